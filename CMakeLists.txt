@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(fovea VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: the cycle budget is only meaningful with optimisation.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FOVEA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FOVEA_BUILD_BENCHMARKS "Build fovea-bench (Google Benchmark)" ON)
+option(FOVEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# Build tree mirrors the install tree (bin/, lib/, lib/fovea/plugins/) so that the fovea program
+# finds its plugins relative to its own location in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(FOVEA_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/fovea/plugins)
+set(FOVEA_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${FOVEA_PLUGIN_INSTALL_DIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+set(FOVEA_WARNINGS -Wall -Wextra -Wpedantic)
+if(FOVEA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(cereal REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+include(FoveaOpenCV)
+
+include(FoveaHelpers)
+
+add_subdirectory(framework)
+add_subdirectory(representations)
+
+# Every module folder carries its own CMakeLists.txt; adding a module never touches this file.
+file(GLOB_RECURSE FOVEA_MODULE_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/modules/*/CMakeLists.txt)
+foreach(list_file ${FOVEA_MODULE_LISTS})
+  get_filename_component(module_dir ${list_file} DIRECTORY)
+  add_subdirectory(${module_dir})
+endforeach()
+
+add_subdirectory(tools)
+
+if(FOVEA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fovea/configs)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fovea/robots)
+include(FoveaPackage)

@@ -1,0 +1,17 @@
+# Debian splits OpenCV into per-component -dev packages; only the meta package ships
+# OpenCVConfig.cmake. Use it when present, else locate the components fovea needs directly.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
+if(OpenCV_FOUND)
+  add_library(fovea_opencv INTERFACE)
+  target_link_libraries(fovea_opencv INTERFACE ${OpenCV_LIBS})
+  target_include_directories(fovea_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+else()
+  find_path(FOVEA_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  add_library(fovea_opencv INTERFACE)
+  target_include_directories(fovea_opencv SYSTEM INTERFACE ${FOVEA_OPENCV_INCLUDE})
+  foreach(component core imgproc imgcodecs videoio)
+    find_library(FOVEA_OPENCV_${component} opencv_${component} REQUIRED)
+    target_link_libraries(fovea_opencv INTERFACE ${FOVEA_OPENCV_${component}})
+  endforeach()
+endif()
+add_library(fovea::opencv ALIAS fovea_opencv)

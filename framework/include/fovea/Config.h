@@ -1,0 +1,82 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace fovea {
+
+/// Where a value came from: file and 1-based line and column (0 when unknown).
+struct Location {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;
+};
+
+/// A configuration problem, with its location already in the message ("file:line:col: what").
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+  ConfigError(const Location& where, const std::string& what);
+};
+
+struct Located {
+  YAML::Node node;
+  Location where;
+};
+
+/// The top-level keys a pipeline file may have beyond the framework's own. Keys in `pathKeys`
+/// hold file names, resolved against the file that names them.
+struct ConfigSchema {
+  std::set<std::string> pathKeys;
+  std::set<std::string> valueKeys;
+};
+
+/// A pipeline configuration after all `extends:` overlays are merged (later files win per key:
+/// per representation in `providers`, per parameter in `parameters`, per top-level key otherwise).
+struct PipelineConfig {
+  std::filesystem::path file;
+  std::map<std::string, Located> providers;  ///< representation -> module name, or `off`
+  std::map<std::string, std::map<std::string, Located>> parameters;  ///< module -> name -> value
+  std::map<std::string, Located> settings;  ///< other top-level keys; path keys already resolved
+  std::vector<std::filesystem::path> pluginPath;
+  double cycleTime = 0.033;  ///< s
+
+  bool has(const std::string& key) const { return settings.count(key) != 0; }
+  /// A resolved path setting; throws ConfigError if it is missing.
+  std::filesystem::path path(const std::string& key) const;
+};
+
+/// Loads a pipeline file and its overlays. Throws ConfigError for missing or unreadable files,
+/// malformed YAML, unknown top-level keys and values of the wrong shape.
+PipelineConfig loadConfig(const std::filesystem::path& file, const ConfigSchema& schema = {});
+
+/// Loads a YAML file, turning yaml-cpp's exceptions into ConfigError with file:line:column.
+YAML::Node loadYamlFile(const std::filesystem::path& file);
+
+Location locationOf(const YAML::Node& node, const std::string& file);
+
+/// Reads `map[key]` as T; a missing key or a value of the wrong type is a located ConfigError.
+template <class T>
+T read(const YAML::Node& map, const std::string& key, const std::string& file) {
+  const YAML::Node n = map[key];
+  if (!n) throw ConfigError(locationOf(map, file), "missing key '" + key + "'");
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(locationOf(n, file), "'" + key + "' has the wrong type");
+  }
+}
+/// As read(), with a fallback when the key is absent.
+template <class T>
+T read(const YAML::Node& map, const std::string& key, const std::string& file, const T& fallback) {
+  return map[key] ? read<T>(map, key, file) : fallback;
+}
+
+}  // namespace fovea

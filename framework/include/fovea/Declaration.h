@@ -1,0 +1,86 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "fovea/Parameter.h"
+#include "fovea/Representation.h"
+
+namespace fovea {
+
+class ModuleBase;
+
+/// A representation a module reads or writes, by blackboard name and type.
+struct Dependency {
+  std::string name;
+  const TypeOps* type = nullptr;
+};
+
+/// Inputs whose names are the value of a list<string> parameter (e.g. the fusion's `layers`).
+struct ParameterNamedDependency {
+  std::string parameter;
+  const TypeOps* type = nullptr;
+};
+
+/// Everything the framework knows about a module without constructing it.
+struct ModuleInfo {
+  int abiVersion = 0;
+  std::string name;
+  std::string description;
+  std::string area;  ///< perception, modeling, behavior, evaluation, ... (the folder in modules/)
+  std::vector<Dependency> requires_;  ///< ordered before this module in the same cycle
+  std::vector<Dependency> uses;       ///< read as they are; may hold last cycle's value
+  std::vector<Dependency> provides;
+  std::vector<ParameterNamedDependency> requiresNamedBy;
+  std::vector<ParameterSpec> parameters;
+  std::function<std::unique_ptr<ModuleBase>()> create;
+  std::string parameterType;  ///< typeid name of the parameter struct, to catch a mismatched declare()
+
+  const ParameterSpec* parameter(std::string_view n) const {
+    for (const auto& p : parameters)
+      if (p.name == n) return &p;
+    return nullptr;
+  }
+};
+
+/// Builder handed to a module's static declare().
+class Declaration {
+ public:
+  explicit Declaration(ModuleInfo& info) : info_(info) {}
+
+  template <class T>
+  Declaration& require(std::string name = std::string(RepresentationTraits<T>::name)) {
+    info_.requires_.push_back({std::move(name), &typeOps<T>()});
+    return *this;
+  }
+  template <class T>
+  Declaration& use(std::string name = std::string(RepresentationTraits<T>::name)) {
+    info_.uses.push_back({std::move(name), &typeOps<T>()});
+    return *this;
+  }
+  template <class T>
+  Declaration& provide(std::string name = std::string(RepresentationTraits<T>::name)) {
+    info_.provides.push_back({std::move(name), &typeOps<T>()});
+    return *this;
+  }
+  /// Requires one representation of type T for each name in the list<string> parameter.
+  template <class T>
+  Declaration& requireEach(std::string parameter) {
+    info_.requiresNamedBy.push_back({std::move(parameter), &typeOps<T>()});
+    return *this;
+  }
+  template <class P, class V>
+  ParameterSpec& parameter(std::string name, V P::*member, std::string doc) {
+    info_.parameterType = typeid(P).name();
+    info_.parameters.push_back(makeParameterSpec(std::move(name), member, std::move(doc)));
+    return info_.parameters.back();
+  }
+
+ private:
+  ModuleInfo& info_;
+};
+
+}  // namespace fovea

@@ -1,0 +1,12 @@
+#pragma once
+
+// Bumped whenever a change to the framework's headers breaks binary compatibility with plugins
+// (ModuleInfo layout, ModuleBase vtable, TypeOps). The loader refuses plugins built against
+// another value. Overridable only so that the test suite can build a deliberately stale plugin.
+#ifndef FOVEA_ABI_VERSION
+#define FOVEA_ABI_VERSION 1
+#endif
+
+namespace fovea {
+inline constexpr int kAbiVersion = FOVEA_ABI_VERSION;
+}  // namespace fovea

@@ -1,0 +1,67 @@
+#include "fovea/Parameter.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fovea {
+
+std::string describeYaml(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  return "a map";
+}
+
+std::string formatNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  // Prefer the shortest text that reads back to the same double.
+  for (int precision = 1; precision <= 17; ++precision) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
+    if (std::strtod(shorter, nullptr) == v) return shorter;
+  }
+  return buffer;
+}
+
+std::string toYamlText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+namespace {
+void requireScalar(const YAML::Node& n, const char* type) {
+  if (!n.IsScalar()) throw ParameterError(std::string("expects ") + type + ", got " + describeYaml(n));
+}
+}  // namespace
+
+bool ParameterCodec<bool>::parse(const YAML::Node& n) {
+  requireScalar(n, "true or false");
+  bool v = false;
+  if (!YAML::convert<bool>::decode(n, v)) throw ParameterError("expects true or false, got " + describeYaml(n));
+  return v;
+}
+
+int ParameterCodec<int>::parse(const YAML::Node& n) {
+  requireScalar(n, "an integer");
+  int v = 0;
+  if (!YAML::convert<int>::decode(n, v)) throw ParameterError("expects an integer, got " + describeYaml(n));
+  return v;
+}
+
+double ParameterCodec<double>::parse(const YAML::Node& n) {
+  requireScalar(n, "a number");
+  double v = 0;
+  if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+    throw ParameterError("expects a finite number, got " + describeYaml(n));
+  }
+  return v;
+}
+
+std::string ParameterCodec<std::string>::parse(const YAML::Node& n) {
+  requireScalar(n, "a string");
+  return n.Scalar();
+}
+
+}  // namespace fovea

@@ -1,0 +1,5 @@
+file(GLOB FOVEA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(fovea ${FOVEA_CLI_SOURCES})
+target_link_libraries(fovea PRIVATE fovea::fovea fovea_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(fovea PRIVATE ${FOVEA_WARNINGS})
+install(TARGETS fovea RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
