@@ -1,0 +1,180 @@
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "GameControllerPacket.h"
+#include "GameControllerReturnPacket.h"
+#include "fovea/Module.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/modeling/GameState.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/platform/FrameInfo.h"
+
+struct GameControllerReceiverParameters {
+  int teamNumber = 1;
+  int playerNumber = 1;
+  std::string bindAddress = "0.0.0.0";
+  int port = 3838;
+  int returnPort = 3939;
+  double returnInterval = 1.0;  ///< s
+  double timeout = 2.0;         ///< s
+};
+
+class GameControllerReceiver : public fovea::Module<GameControllerReceiverParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<FrameInfo>().use<RobotPose>().use<BallModel>().provide<GameState>();
+    d.parameter("teamNumber", &Params::teamNumber, "own team number as the GameController knows it").range(0, 255);
+    d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based)").range(1, 20);
+    d.parameter("bindAddress", &Params::bindAddress,
+                "IPv4 address to receive on: 0.0.0.0 on a robot, 127.255.255.255 for loopback broadcasts");
+    d.parameter("port", &Params::port, "UDP port of GameController data packets").range(1, 65535);
+    d.parameter("returnPort", &Params::returnPort, "UDP port of the GameController's return packets").range(1, 65535);
+    d.parameter("returnInterval", &Params::returnInterval, "time between return packets (the rules ask for 0.5-2 Hz)")
+        .withUnit("s")
+        .range(0.5, 2.0);
+    d.parameter("timeout", &Params::timeout, "time without a valid packet after which the GameController counts as gone")
+        .withUnit("s")
+        .range(0.1, 60.0);
+  }
+
+  ~GameControllerReceiver() override {
+    if (socket_ >= 0) ::close(socket_);
+  }
+
+ protected:
+  void initialize() override {
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    local.sin_port = htons(static_cast<std::uint16_t>(params.port));
+    if (::inet_pton(AF_INET, params.bindAddress.c_str(), &local.sin_addr) != 1) {
+      throw std::invalid_argument("bindAddress '" + params.bindAddress + "' is not an IPv4 address");
+    }
+    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (socket_ < 0) throw std::invalid_argument(std::string("cannot open a UDP socket: ") + std::strerror(errno));
+    // Several robots of one simulation listen to the same broadcasts on one host.
+    const int on = 1;
+    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
+    if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
+      throw std::invalid_argument("cannot bind UDP " + params.bindAddress + ":" + std::to_string(params.port) + ": " +
+                                  std::strerror(errno));
+    }
+    state_.teamNumber = params.teamNumber;
+  }
+
+  void update() override {
+    const double now = input<FrameInfo>().time;
+    receive(now);
+    state_.connected = state_.timeOfLastPacket >= 0.0 && now - state_.timeOfLastPacket <= params.timeout;
+    if (state_.connected && (lastReturn_ < 0.0 || now - lastReturn_ >= params.returnInterval)) {
+      sendReturn();
+      lastReturn_ = now;
+    }
+    output<GameState>() = state_;
+  }
+
+ private:
+  // The GameController sends at most 5 Hz; a bounded drain keeps a flood from stalling the cycle.
+  static constexpr int kMaxDatagramsPerCycle = 64;
+  // Larger than any valid packet so that an oversized datagram is recognised by its size.
+  static constexpr std::size_t kBufferSize = 2048;
+
+  void receive(double now) {
+    std::uint8_t buffer[kBufferSize];
+    for (int i = 0; i < kMaxDatagramsPerCycle; ++i) {
+      sockaddr_in from{};
+      socklen_t fromLength = sizeof from;
+      const ssize_t n = ::recvfrom(socket_, buffer, sizeof buffer, MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &fromLength);
+      if (n < 0) return;  // EAGAIN: drained; other errors are transient for UDP
+      const std::size_t size = static_cast<std::size_t>(n);
+      const std::span<const std::uint8_t> bytes(buffer, std::min(size, kBufferSize));
+      if (size > kBufferSize) {
+        reject("GameController packet has " + std::to_string(size) + " bytes, expected 198");
+        continue;
+      }
+      auto result = parseGameControllerPacket(bytes);
+      if (const auto* error = std::get_if<std::string>(&result)) {
+        reject(*error);
+        continue;
+      }
+      if (apply(std::get<GameControllerPacket>(result))) {
+        ++state_.packetsReceived;
+        state_.timeOfLastPacket = now;
+        gameController_ = from;
+        gameController_.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
+      }
+    }
+  }
+
+  void reject(const std::string& reason) {
+    ++state_.packetsRejected;
+    state_.lastRejectReason = reason;
+  }
+
+  // Copies a packet that concerns the own team into the state; other games are rejected.
+  bool apply(const GameControllerPacket& p) {
+    int own = -1;
+    for (int t = 0; t < 2; ++t)
+      if (p.teams[t].teamNumber == params.teamNumber) own = t;
+    if (own < 0) {
+      reject("GameController packet is for teams " + std::to_string(p.teams[0].teamNumber) + " and " +
+             std::to_string(p.teams[1].teamNumber) + ", not team " + std::to_string(params.teamNumber));
+      return false;
+    }
+    const auto& team = p.teams[own];
+    const auto& opponent = p.teams[1 - own];
+    state_.state = static_cast<GameState::State>(p.state);
+    state_.setPlay = static_cast<GameState::SetPlay>(p.setPlay);
+    state_.gamePhase = static_cast<GameState::GamePhase>(p.gamePhase);
+    state_.stopped = p.stopped != 0;
+    state_.firstHalf = p.firstHalf != 0;
+    state_.kickingTeam = p.kickingTeam;
+    state_.ownTeamKicking = p.kickingTeam == params.teamNumber;
+    state_.secsRemaining = p.secsRemaining;
+    state_.secondaryTime = p.secondaryTime;
+    state_.ownScore = team.score;
+    state_.opponentScore = opponent.score;
+    state_.opponentTeamNumber = opponent.teamNumber;
+    state_.messageBudget = team.messageBudget;
+    state_.players.resize(GameControllerPacket::kMaxPlayers);
+    for (std::size_t r = 0; r < GameControllerPacket::kMaxPlayers; ++r) {
+      const auto& robot = team.players[r];
+      state_.players[r] = {robot.penalty, static_cast<double>(robot.secsTillUnpenalised), robot.warnings, robot.cautions};
+    }
+    const auto& self = state_.players[static_cast<std::size_t>(params.playerNumber - 1)];
+    state_.ownPenalty = self.penalty;
+    state_.ownSecsTillUnpenalised = self.secsTillUnpenalised;
+    state_.penalised = self.penalty != 0;
+    return true;
+  }
+
+  void sendReturn() {
+    const auto& pose = input<RobotPose>();
+    const auto& ball = input<BallModel>();
+    GameControllerReturnPacket r;
+    r.playerNumber = static_cast<std::uint8_t>(params.playerNumber);
+    r.teamNumber = static_cast<std::uint8_t>(params.teamNumber);
+    // The wire speaks millimetres; the blackboard metres.
+    r.pose = {static_cast<float>(pose.x * 1000.0), static_cast<float>(pose.y * 1000.0), static_cast<float>(pose.theta)};
+    r.ballAge = ball.everSeen ? static_cast<float>(ball.timeSinceLastSeen) : -1.0F;
+    r.ball = {static_cast<float>(ball.relativePosition.x() * 1000.0), static_cast<float>(ball.relativePosition.y() * 1000.0)};
+    const auto bytes = buildGameControllerReturnPacket(r);
+    // A lost return packet is harmless; the next one follows within returnInterval.
+    ::sendto(socket_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&gameController_),
+             sizeof gameController_);
+  }
+
+  int socket_ = -1;
+  GameState state_;
+  sockaddr_in gameController_{};
+  double lastReturn_ = -1.0;
+};
+
+FOVEA_MODULE(GameControllerReceiver, "GameController (Humanoid League v19) receiver with v4 return packets over UDP")

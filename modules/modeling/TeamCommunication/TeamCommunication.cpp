@@ -1,0 +1,191 @@
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "TeamMessage.h"
+#include "fovea/Module.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/modeling/GameState.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TeammateData.h"
+#include "representations/platform/FrameInfo.h"
+
+struct TeamCommunicationParameters {
+  int playerNumber = 1;
+  int teamNumber = 1;
+  int port = 0;  ///< 0: 10000 + teamNumber
+  std::string bindAddress = "0.0.0.0";
+  std::string destinationAddress = "255.255.255.255";
+  std::string teamColour = "unknown";
+  double sendInterval = 0.5;     ///< s
+  double teammateTimeout = 2.0;  ///< s
+};
+
+class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<FrameInfo>().use<RobotPose>().use<BallModel>().use<GameState>().provide<TeammateData>();
+    d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based); own messages are ignored").range(1, 20);
+    d.parameter("teamNumber", &Params::teamNumber, "own team number; sets the default port").range(0, 255);
+    d.parameter("port", &Params::port, "UDP port of the team's messages, 0 for 10000 + teamNumber").range(0, 65535);
+    d.parameter("bindAddress", &Params::bindAddress,
+                "IPv4 address to receive on: 0.0.0.0 on a robot, 127.255.255.255 for loopback broadcasts");
+    d.parameter("destinationAddress", &Params::destinationAddress,
+                "IPv4 address messages go to: the team network's broadcast address, 127.255.255.255 in the simulator");
+    d.parameter("teamColour", &Params::teamColour,
+                "own jersey colour (unknown, blue, red); messages of the other colour count as foreign");
+    d.parameter("sendInterval", &Params::sendInterval, "time between own messages").withUnit("s").range(0.05, 10.0);
+    d.parameter("teammateTimeout", &Params::teammateTimeout, "a teammate silent this long is dropped")
+        .withUnit("s")
+        .range(0.1, 60.0);
+  }
+
+  ~TeamCommunication() override {
+    if (socket_ >= 0) ::close(socket_);
+  }
+
+ protected:
+  void initialize() override {
+    if (params.teamColour == "blue") {
+      colour_ = TeamMessage::Team::blue;
+    } else if (params.teamColour == "red") {
+      colour_ = TeamMessage::Team::red;
+    } else if (params.teamColour != "unknown") {
+      throw std::invalid_argument("teamColour '" + params.teamColour + "' is not one of unknown, blue, red");
+    }
+    const int port = params.port != 0 ? params.port : 10000 + params.teamNumber;
+    sockaddr_in local = address("bindAddress", params.bindAddress, port);
+    destination_ = address("destinationAddress", params.destinationAddress, port);
+    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (socket_ < 0) throw std::invalid_argument(std::string("cannot open a UDP socket: ") + std::strerror(errno));
+    // All robots of a simulation share one host and one port; broadcasts reach every socket.
+    const int on = 1;
+    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
+    ::setsockopt(socket_, SOL_SOCKET, SO_BROADCAST, &on, sizeof on);
+    if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
+      throw std::invalid_argument("cannot bind UDP " + params.bindAddress + ":" + std::to_string(port) + ": " +
+                                  std::strerror(errno));
+    }
+  }
+
+  void update() override {
+    const double now = input<FrameInfo>().time;
+    receive(now);
+    for (auto it = teammates_.begin(); it != teammates_.end();) {
+      it->second.age = now - it->second.timeOfLastMessage;
+      it = it->second.age > params.teammateTimeout ? teammates_.erase(it) : std::next(it);
+    }
+    if (lastSend_ < 0.0 || now - lastSend_ >= params.sendInterval) {
+      send();
+      lastSend_ = now;
+    }
+    auto& out = output<TeammateData>();
+    out = counters_;
+    for (const auto& [number, mate] : teammates_) out.teammates.push_back(mate);
+  }
+
+ private:
+  // Bounds the work per cycle even under a flood; what is left waits for the next cycle.
+  static constexpr int kMaxDatagramsPerCycle = 256;
+  static constexpr int kMaxPlayerNumber = 20;  ///< the GameController's players per team
+
+  static sockaddr_in address(const std::string& what, const std::string& text, int port) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    if (::inet_pton(AF_INET, text.c_str(), &a.sin_addr) != 1) {
+      throw std::invalid_argument(what + " '" + text + "' is not an IPv4 address");
+    }
+    return a;
+  }
+
+  void receive(double now) {
+    // One byte more than allowed, so that MSG_TRUNC's true length tells an oversized datagram.
+    std::uint8_t buffer[TeamMessage::kMaxSize + 1];
+    for (int i = 0; i < kMaxDatagramsPerCycle; ++i) {
+      const ssize_t n = ::recv(socket_, buffer, sizeof buffer, MSG_TRUNC);
+      if (n < 0) return;  // EAGAIN: drained; other errors are transient for UDP
+      if (static_cast<std::size_t>(n) > TeamMessage::kMaxSize) {
+        ++counters_.droppedOversized;
+        continue;
+      }
+      auto result = decodeTeamMessage(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)));
+      if (std::holds_alternative<std::string>(result)) {
+        ++counters_.droppedMalformed;
+        continue;
+      }
+      accept(std::get<TeamMessage>(result), now);
+    }
+  }
+
+  void accept(const TeamMessage& m, double now) {
+    if (m.playerNumber == params.playerNumber) return;  // our own broadcast, looped back
+    const bool otherColour = colour_ != TeamMessage::Team::unknown && m.team != TeamMessage::Team::unknown && m.team != colour_;
+    if (m.playerNumber < 1 || m.playerNumber > kMaxPlayerNumber || otherColour) {
+      ++counters_.droppedForeign;
+      return;
+    }
+    ++counters_.packetsReceived;
+    TeammateData::Teammate& t = teammates_[m.playerNumber];
+    t.playerNumber = m.playerNumber;
+    t.state = static_cast<TeammateData::State>(m.state);
+    t.poseKnown = m.hasPose;
+    t.x = m.pose.x();
+    t.y = m.pose.y();
+    t.theta = m.pose.z();
+    t.poseCovariance = m.poseCovariance;
+    t.ballKnown = m.hasBall;
+    t.ballPosition = m.ballPosition;
+    t.ballVelocity = m.ballVelocity;
+    t.ballCovariance = m.ballCovariance;
+    t.timeOfLastMessage = now;
+    t.age = 0.0;
+  }
+
+  void send() {
+    TeamMessage m;
+    m.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    m.playerNumber = params.playerNumber;
+    m.team = colour_;
+    if (hasProvider("GameState")) {
+      m.state = input<GameState>().penalised ? TeamMessage::State::penalised : TeamMessage::State::unpenalised;
+    }
+    if (hasProvider("RobotPose")) {
+      const auto& pose = input<RobotPose>();
+      m.hasPose = true;
+      m.pose = {pose.x, pose.y, pose.theta};
+      m.poseCovariance = pose.covariance;
+    }
+    if (hasProvider("BallModel") && input<BallModel>().valid) {
+      const auto& ball = input<BallModel>();
+      m.hasBall = true;
+      m.ballPosition = ball.position;
+      m.ballVelocity = ball.velocity;
+      m.ballCovariance = ball.covariance.topLeftCorner<2, 2>();
+    }
+    const auto bytes = encodeTeamMessage(m);
+    // A lost message is harmless; the next one follows within sendInterval.
+    if (::sendto(socket_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&destination_),
+                 sizeof destination_) == static_cast<ssize_t>(bytes.size())) {
+      ++counters_.packetsSent;
+    }
+  }
+
+  int socket_ = -1;
+  sockaddr_in destination_{};
+  TeamMessage::Team colour_ = TeamMessage::Team::unknown;
+  TeammateData counters_;  ///< counters only; the teammates are kept by number in teammates_
+  std::map<int, TeammateData::Teammate> teammates_;
+  double lastSend_ = -1.0;
+};
+
+FOVEA_MODULE(TeamCommunication, "Standard RoboCup Humanoid team messages (protobuf) over UDP")
