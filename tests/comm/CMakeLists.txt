@@ -1,2 +1,5 @@
 fovea_add_test(comm_codec_test SOURCES GameControllerPacketTest.cpp TeamMessageTest.cpp
                LIBS fovea_teamcomm_codec fovea_gamecontroller_codec nlohmann_json::nlohmann_json)
+# Drives the module plugins through real pipelines over loopback UDP.
+fovea_add_test(comm_modules_test SOURCES CommModulesTest.cpp LIBS fovea_teamcomm_codec fovea_gamecontroller_codec)
+add_dependencies(comm_modules_test TeamCommunication GameControllerReceiver)

@@ -1,0 +1,346 @@
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include "GameControllerPacket.h"
+#include "GameControllerReturnPacket.h"
+#include "TeamMessage.h"
+#include "fovea/Pipeline.h"
+#include "fovea/Registry.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/modeling/GameState.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TeammateData.h"
+#include "representations/platform/FrameInfo.h"
+
+namespace {
+
+// Ports derived from the process id, so that concurrent test processes do not hear each other.
+int basePort() { return 20000 + static_cast<int>(::getpid() % 4000) * 10; }
+
+const char* kLoopbackBroadcast = "127.255.255.255";
+
+const fovea::Registry& registry() {
+  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
+  return reg;
+}
+
+// One robot: a pipeline with a single module, fed by a platform that writes FrameInfo and,
+// standing in for the localization, RobotPose and BallModel.
+class Robot {
+ public:
+  Robot(const std::string& representation, const std::string& module, const std::map<std::string, YAML::Node>& parameters) {
+    fovea::PipelineConfig config;
+    config.providers[representation] = fovea::Located{YAML::Node(module), {}};
+    for (const auto& [name, value] : parameters) config.parameters[module][name] = fovea::Located{value, {}};
+    fovea::PlatformSpec platform;
+    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
+                         {"RobotPose", &fovea::typeOps<RobotPose>()},
+                         {"BallModel", &fovea::typeOps<BallModel>()}};
+    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
+  }
+  RobotPose& pose() { return pipeline_->blackboard().get<RobotPose>(); }
+  BallModel& ball() { return pipeline_->blackboard().get<BallModel>(); }
+  template <class T>
+  const T& get() {
+    return pipeline_->blackboard().get<T>();
+  }
+  void step(double time) {
+    pipeline_->blackboard().get<FrameInfo>().time = time;
+    pipeline_->runCycle();
+  }
+
+ private:
+  std::unique_ptr<fovea::Pipeline> pipeline_;
+};
+
+std::map<std::string, YAML::Node> teamParameters(int player, int port, const std::string& colour = "unknown") {
+  return {{"playerNumber", YAML::Node(player)},
+          {"teamNumber", YAML::Node(7)},
+          {"port", YAML::Node(port)},
+          {"bindAddress", YAML::Node(kLoopbackBroadcast)},
+          {"destinationAddress", YAML::Node(kLoopbackBroadcast)},
+          {"teamColour", YAML::Node(colour)},
+          {"sendInterval", YAML::Node(0.5)},
+          {"teammateTimeout", YAML::Node(2.0)}};
+}
+
+// Steps a robot until a condition holds; loopback delivery is fast but not synchronous.
+template <class Condition>
+bool stepUntil(Robot& robot, double time, Condition condition) {
+  for (int i = 0; i < 200; ++i) {
+    robot.step(time);
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+class TestSocket {
+ public:
+  explicit TestSocket(int bindPort = 0) {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    const int on = 1;
+    ::setsockopt(fd_, SOL_SOCKET, SO_BROADCAST, &on, sizeof on);
+    timeval timeout{1, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    sockaddr_in local = address("127.0.0.1", bindPort);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<const sockaddr*>(&local), sizeof local), 0);
+  }
+  ~TestSocket() { ::close(fd_); }
+  static sockaddr_in address(const char* ip, int port) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    ::inet_pton(AF_INET, ip, &a.sin_addr);
+    return a;
+  }
+  void send(const char* ip, int port, std::span<const std::uint8_t> bytes) {
+    const sockaddr_in to = address(ip, port);
+    ASSERT_EQ(::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to),
+              static_cast<ssize_t>(bytes.size()));
+  }
+  std::vector<std::uint8_t> receive() {
+    std::vector<std::uint8_t> buffer(2048);
+    const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
+    buffer.resize(n < 0 ? 0 : static_cast<std::size_t>(n));
+    return buffer;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+TEST(TeamCommunication, TwoRobotsExchangePosesOverLoopbackUdp) {
+  const int port = basePort();
+  Robot one("TeammateData", "TeamCommunication", teamParameters(1, port));
+  Robot two("TeammateData", "TeamCommunication", teamParameters(2, port));
+  one.pose().x = 1.25;
+  one.pose().y = -0.5;
+  one.pose().theta = 0.3;
+  one.pose().covariance = Eigen::Vector3d(0.01, 0.04, 0.02).asDiagonal();
+  one.ball().valid = true;
+  one.ball().position = {2.0, 1.0};
+  one.ball().covariance(0, 0) = 0.05;
+  two.pose().x = -2.0;
+
+  one.step(0.0);
+  ASSERT_TRUE(stepUntil(two, 0.0, [&] { return !two.get<TeammateData>().teammates.empty(); }));
+  const auto& heard = two.get<TeammateData>().teammates;
+  ASSERT_EQ(heard.size(), 1U);
+  EXPECT_EQ(heard[0].playerNumber, 1);
+  EXPECT_TRUE(heard[0].poseKnown);
+  EXPECT_NEAR(heard[0].x, 1.25, 1e-6);
+  EXPECT_NEAR(heard[0].y, -0.5, 1e-6);
+  EXPECT_NEAR(heard[0].theta, 0.3, 1e-6);
+  EXPECT_NEAR(heard[0].poseCovariance(1, 1), 0.04, 1e-7);
+  EXPECT_TRUE(heard[0].ballKnown);
+  EXPECT_NEAR(heard[0].ballPosition.x(), 2.0, 1e-6);
+  EXPECT_NEAR(heard[0].ballCovariance(0, 0), 0.05, 1e-7);
+  EXPECT_EQ(heard[0].state, TeammateData::State::unknown);  // no GameState provider
+
+  // Robot two's first message went out in its first cycle; robot one hears it and not itself.
+  ASSERT_TRUE(stepUntil(one, 0.1, [&] { return !one.get<TeammateData>().teammates.empty(); }));
+  ASSERT_EQ(one.get<TeammateData>().teammates.size(), 1U);
+  EXPECT_EQ(one.get<TeammateData>().teammates[0].playerNumber, 2);
+  EXPECT_NEAR(one.get<TeammateData>().teammates[0].x, -2.0, 1e-6);
+  EXPECT_FALSE(one.get<TeammateData>().teammates[0].ballKnown);
+  EXPECT_EQ(one.get<TeammateData>().droppedMalformed, 0U);
+}
+
+TEST(TeamCommunication, SilentTeammatesAgeAndAreDropped) {
+  const int port = basePort() + 1;
+  Robot one("TeammateData", "TeamCommunication", teamParameters(1, port));
+  Robot two("TeammateData", "TeamCommunication", teamParameters(2, port));
+  one.step(10.0);
+  ASSERT_TRUE(stepUntil(two, 10.0, [&] { return !two.get<TeammateData>().teammates.empty(); }));
+  two.step(11.5);
+  ASSERT_EQ(two.get<TeammateData>().teammates.size(), 1U);
+  EXPECT_DOUBLE_EQ(two.get<TeammateData>().teammates[0].age, 1.5);
+  two.step(12.1);
+  EXPECT_TRUE(two.get<TeammateData>().teammates.empty());
+}
+
+TEST(TeamCommunication, BadDatagramsAreCountedNotFatal) {
+  const int port = basePort() + 2;
+  Robot robot("TeammateData", "TeamCommunication", teamParameters(1, port, "blue"));
+  robot.step(0.0);
+  TestSocket raw;
+  const std::vector<std::uint8_t> garbage = {0xFF, 0xFF, 0xFF, 0x01};
+  raw.send(kLoopbackBroadcast, port, garbage);
+  raw.send(kLoopbackBroadcast, port, std::vector<std::uint8_t>(513, 0x08));
+  raw.send(kLoopbackBroadcast, port, std::vector<std::uint8_t>(9000, 0x00));
+  TeamMessage other;
+  other.playerNumber = 30;
+  raw.send(kLoopbackBroadcast, port, encodeTeamMessage(other));
+  other.playerNumber = 3;
+  other.team = TeamMessage::Team::red;
+  raw.send(kLoopbackBroadcast, port, encodeTeamMessage(other));
+  TeamMessage own;
+  own.playerNumber = 1;
+  raw.send(kLoopbackBroadcast, port, encodeTeamMessage(own));
+  TeamMessage mate;
+  mate.playerNumber = 4;
+  mate.team = TeamMessage::Team::blue;
+  raw.send(kLoopbackBroadcast, port, encodeTeamMessage(mate));
+
+  ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<TeammateData>().packetsReceived == 1; }));
+  const auto& data = robot.get<TeammateData>();
+  EXPECT_EQ(data.droppedMalformed, 1U);
+  EXPECT_EQ(data.droppedOversized, 2U);
+  EXPECT_EQ(data.droppedForeign, 2U);
+  ASSERT_EQ(data.teammates.size(), 1U);
+  EXPECT_EQ(data.teammates[0].playerNumber, 4);
+  EXPECT_FALSE(data.teammates[0].poseKnown);
+}
+
+TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
+  const int port = basePort() + 3;
+  TestSocket listener;
+  Robot robot("TeammateData", "TeamCommunication", teamParameters(5, port, "red"));
+  // The listener is a second socket on the robot's port, like a teammate.
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
+  timeval timeout{1, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  const sockaddr_in local = TestSocket::address(kLoopbackBroadcast, port);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof local), 0);
+  robot.pose().x = 3.0;
+  robot.step(0.0);
+  robot.step(0.2);  // within sendInterval: nothing sent
+  robot.step(0.5);
+  std::vector<std::uint8_t> buffer(2048);
+  int messages = 0;
+  for (;;) {
+    const ssize_t n = ::recv(fd, buffer.data(), buffer.size(), MSG_DONTWAIT);
+    if (n < 0) break;
+    ASSERT_LE(static_cast<std::size_t>(n), TeamMessage::kMaxSize);
+    const auto decoded = decodeTeamMessage(std::span(buffer.data(), static_cast<std::size_t>(n)));
+    ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded));
+    EXPECT_EQ(std::get<TeamMessage>(decoded).playerNumber, 5);
+    EXPECT_EQ(std::get<TeamMessage>(decoded).team, TeamMessage::Team::red);
+    EXPECT_NEAR(std::get<TeamMessage>(decoded).pose.x(), 3.0, 1e-6);
+    ++messages;
+  }
+  ::close(fd);
+  EXPECT_EQ(messages, 2);
+  EXPECT_EQ(robot.get<TeammateData>().packetsSent, 2U);
+}
+
+namespace {
+
+std::map<std::string, YAML::Node> gameControllerParameters(int port, int returnPort) {
+  return {{"teamNumber", YAML::Node(7)},         {"playerNumber", YAML::Node(2)},
+          {"bindAddress", YAML::Node("127.0.0.1")}, {"port", YAML::Node(port)},
+          {"returnPort", YAML::Node(returnPort)},   {"returnInterval", YAML::Node(1.0)},
+          {"timeout", YAML::Node(2.0)}};
+}
+
+GameControllerPacket playingPacket() {
+  GameControllerPacket p;
+  p.state = 3;
+  p.setPlay = 1;
+  p.kickingTeam = 7;
+  p.secsRemaining = 512;
+  p.secondaryTime = 20;
+  p.teams[0].teamNumber = 12;
+  p.teams[0].score = 2;
+  p.teams[1].teamNumber = 7;
+  p.teams[1].score = 1;
+  p.teams[1].messageBudget = 1100;
+  p.teams[1].players[1] = {34, 15, 0, 1};
+  return p;
+}
+
+}  // namespace
+
+TEST(GameControllerReceiver, ProvidesGameStateAndAnswersWithReturnPackets) {
+  const int port = basePort() + 4;
+  const int returnPort = basePort() + 5;
+  TestSocket gameController(returnPort);
+  Robot robot("GameState", "GameControllerReceiver", gameControllerParameters(port, returnPort));
+  robot.pose().x = 1.5;
+  robot.pose().y = -0.25;
+  robot.pose().theta = 0.5;
+  robot.ball().everSeen = true;
+  robot.ball().timeSinceLastSeen = 0.75;
+  robot.ball().relativePosition = {0.8, -0.1};
+
+  robot.step(0.0);
+  EXPECT_FALSE(robot.get<GameState>().connected);
+  gameController.send("127.0.0.1", port, buildGameControllerPacket(playingPacket()));
+  ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsReceived == 1; }));
+  const auto& gs = robot.get<GameState>();
+  EXPECT_TRUE(gs.connected);
+  EXPECT_EQ(gs.state, GameState::State::playing);
+  EXPECT_EQ(gs.setPlay, GameState::SetPlay::directFreeKick);
+  EXPECT_TRUE(gs.ownTeamKicking);
+  EXPECT_DOUBLE_EQ(gs.secsRemaining, 512.0);
+  EXPECT_DOUBLE_EQ(gs.secondaryTime, 20.0);
+  EXPECT_EQ(gs.ownScore, 1);
+  EXPECT_EQ(gs.opponentScore, 2);
+  EXPECT_EQ(gs.opponentTeamNumber, 12);
+  EXPECT_EQ(gs.messageBudget, 1100);
+  EXPECT_EQ(gs.ownPenalty, 34);
+  EXPECT_TRUE(gs.penalised);
+  EXPECT_DOUBLE_EQ(gs.ownSecsTillUnpenalised, 15.0);
+  EXPECT_EQ(gs.players[1].cautions, 1);
+  EXPECT_DOUBLE_EQ(gs.timeOfLastPacket, 0.1);
+
+  const auto answer = gameController.receive();
+  const auto parsed = parseGameControllerReturnPacket(answer);
+  ASSERT_TRUE(std::holds_alternative<GameControllerReturnPacket>(parsed)) << answer.size();
+  const auto& r = std::get<GameControllerReturnPacket>(parsed);
+  EXPECT_EQ(r.playerNumber, 2);
+  EXPECT_EQ(r.teamNumber, 7);
+  EXPECT_FALSE(r.fallen);
+  EXPECT_FLOAT_EQ(r.pose[0], 1500.0F);
+  EXPECT_FLOAT_EQ(r.pose[1], -250.0F);
+  EXPECT_FLOAT_EQ(r.pose[2], 0.5F);
+  EXPECT_FLOAT_EQ(r.ballAge, 0.75F);
+  EXPECT_FLOAT_EQ(r.ball[0], 800.0F);
+  EXPECT_FLOAT_EQ(r.ball[1], -100.0F);
+
+  robot.step(2.2);  // more than the timeout after the last packet
+  EXPECT_FALSE(robot.get<GameState>().connected);
+}
+
+TEST(GameControllerReceiver, RejectsBadPacketsWithACounter) {
+  const int port = basePort() + 6;
+  TestSocket gameController(basePort() + 7);
+  Robot robot("GameState", "GameControllerReceiver", gameControllerParameters(port, basePort() + 7));
+  robot.step(0.0);
+  auto packet = buildGameControllerPacket(playingPacket());
+  auto header = packet;
+  header[2] = 'x';
+  gameController.send("127.0.0.1", port, header);
+  auto version = packet;
+  version[4] = 18;
+  gameController.send("127.0.0.1", port, version);
+  ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsRejected == 2; }));
+  EXPECT_EQ(robot.get<GameState>().lastRejectReason, "GameController packet version is 18, expected 19");
+  auto longer = packet;
+  longer.resize(300, 0);
+  gameController.send("127.0.0.1", port, longer);
+  ASSERT_TRUE(stepUntil(robot, 0.2, [&] { return robot.get<GameState>().packetsRejected == 3; }));
+  EXPECT_EQ(robot.get<GameState>().lastRejectReason, "GameController packet has 300 bytes, expected 198");
+  auto otherGame = playingPacket();
+  otherGame.teams[1].teamNumber = 8;
+  gameController.send("127.0.0.1", port, buildGameControllerPacket(otherGame));
+  ASSERT_TRUE(stepUntil(robot, 0.3, [&] { return robot.get<GameState>().packetsRejected == 4; }));
+  EXPECT_EQ(robot.get<GameState>().lastRejectReason, "GameController packet is for teams 12 and 8, not team 7");
+  EXPECT_EQ(robot.get<GameState>().packetsReceived, 0U);
+  EXPECT_FALSE(robot.get<GameState>().connected);
+  EXPECT_EQ(robot.get<GameState>().state, GameState::State::initial);
+}
