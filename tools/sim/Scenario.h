@@ -1,0 +1,77 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fovea/math/Pose2.h"
+
+namespace fovea {
+
+/// A point a scripted robot or moving obstacle walks to.
+struct Waypoint {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, field frame
+  std::optional<double> theta;  ///< rad, heading to turn to on the way; keep the heading if absent
+  double speed = 0.2;           ///< m/s towards this point (limited by the robot's maximum)
+};
+
+/// Who decides a robot's motion.
+enum class Controller {
+  cognition,  ///< a fovea pipeline (HeadJointRequest, WalkRequest)
+  scripted,   ///< follows the waypoints
+  still,      ///< stands where it starts ("static" in the file)
+};
+
+struct ScenarioRobot {
+  std::string name;         ///< unique in the scenario
+  std::string role;         ///< free text for behaviour and logs, e.g. striker, goalie
+  bool opponent = false;    ///< team: own or opponent
+  Pose2 start;              ///< m, m, rad, field frame
+  Controller controller = Controller::still;
+  std::vector<Waypoint> waypoints;  ///< scripted only
+  bool loop = false;                ///< start over after the last waypoint
+  std::filesystem::path robotFile;  ///< resolved; the scenario's robot file unless overridden
+};
+
+struct ScenarioBall {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, field frame
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
+};
+
+/// An obstacle pole placed by the scenario: static without waypoints, moving with them.
+struct ScenarioObstacle {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, start, field frame
+  double radius = 0.1;  ///< m
+  double height = 0.9;  ///< m
+  std::vector<Waypoint> waypoints;
+  bool loop = false;
+};
+
+/// A GameController state change the scenario asks a sender to broadcast; parsed and stored,
+/// the simulator itself does not act on it.
+struct GameControllerEntry {
+  double time = 0.0;           ///< s since the start of the run
+  std::string state;           ///< initial, ready, set, playing, finished
+  std::string setPlay = "none";  ///< none, direct-free-kick, indirect-free-kick, penalty-kick, throw-in, goal-kick, corner-kick
+  std::string kickingTeam = "none";  ///< own, opponent, none
+};
+
+/// A scenario file (configs/scenarios/*.yaml, schema in docs/scenarios.md) with its file paths
+/// resolved relative to the scenario file.
+struct Scenario {
+  std::filesystem::path file;
+  std::string description;
+  std::filesystem::path fieldFile;
+  std::filesystem::path robotFile;
+  std::vector<ScenarioRobot> robots;
+  ScenarioBall ball;
+  std::vector<ScenarioObstacle> obstacles;
+  std::vector<GameControllerEntry> gameController;  ///< sorted by time
+};
+
+Scenario loadScenario(const std::filesystem::path& file);
+
+}  // namespace fovea

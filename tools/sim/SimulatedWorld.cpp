@@ -1,0 +1,381 @@
+#include "SimulatedWorld.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+#include "FieldLoader.h"
+#include "RobotLoader.h"
+#include "fovea/math/Angle.h"
+#include "fovea/math/Rotation.h"
+#include "representations/platform/CameraImage.h"
+#include "representations/platform/CameraInfo.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/InertialData.h"
+#include "representations/platform/JointAngles.h"
+#include "representations/platform/OdometryData.h"
+
+namespace fovea {
+
+namespace {
+
+constexpr double kGravity = 9.81;             // m/s^2
+constexpr double kStartTilt = 0.3;            // rad: heads start looking a little down, at the near field
+constexpr double kSwayRampRate = 4.0;         // 1/s: sway fades in and out over about a step
+constexpr double kTargetGain = 1.5;           // 1/s: walk-to-target and heading control gain
+constexpr double kWaypointReached = 0.05;     // m
+constexpr double kStandingSpeed = 1e-3;       // m/s, rad/s: below this the walking engine stands
+
+bool finite(double v) { return std::isfinite(v); }
+
+Eigen::Vector3d limitVelocity(const RobotDescription::Walk& w, const Eigen::Vector3d& v) {
+  return {std::clamp(v.x(), -w.maxBackwardSpeed, w.maxForwardSpeed), std::clamp(v.y(), -w.maxSidewaysSpeed, w.maxSidewaysSpeed),
+          std::clamp(v.z(), -w.maxTurnSpeed, w.maxTurnSpeed)};
+}
+
+/// Velocity towards a waypoint (field frame), slowing down over the last metre/2 so that it
+/// stops on the point instead of circling it; advances `index` when the point is reached.
+Eigen::Vector2d towardsWaypoint(const std::vector<Waypoint>& points, bool loop, std::size_t& index,
+                                const Eigen::Vector2d& position) {
+  if (index >= points.size()) return Eigen::Vector2d::Zero();
+  Eigen::Vector2d delta = points[index].position - position;
+  if (delta.norm() < kWaypointReached) {
+    ++index;
+    if (index >= points.size()) {
+      if (!loop) return Eigen::Vector2d::Zero();
+      index = 0;
+    }
+    delta = points[index].position - position;
+  }
+  const double distance = delta.norm();
+  if (distance < 1e-9) return Eigen::Vector2d::Zero();
+  return delta / distance * std::min(points[index].speed, 2.0 * distance);
+}
+
+}  // namespace
+
+SimulatedWorld::SimulatedWorld(const Scenario& scenario, const FieldDimensions& field,
+                               const std::vector<RobotDescription>& robots, std::uint64_t seed)
+    : scenario_(scenario), field_(field), rng_(seed) {
+  if (robots.size() != scenario.robots.size()) {
+    throw std::invalid_argument("SimulatedWorld needs one robot description per scenario robot");
+  }
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    Robot r;
+    r.setup = scenario.robots[i];
+    r.description = robots[i];
+    r.pose = r.setup.start;
+    r.walkTarget = r.pose;
+    const auto& head = r.description.head;
+    r.tilt.angle = r.tilt.target = std::clamp(kStartTilt, head.tiltMin, head.tiltMax);
+    r.pan.angle = r.pan.target = std::clamp(0.0, head.panMin, head.panMax);
+    if (r.setup.controller == Controller::cognition) {
+      const auto& c = r.description.camera;
+      r.renderer = std::make_unique<Renderer>(field_, CameraModel(c.width, c.height, c.horizontalFov),
+                                              RenderSettings{c.pixelNoise, c.exposureTime, 0.01}, rng_);
+    }
+    robots_.push_back(std::move(r));
+  }
+  for (const auto& o : scenario.obstacles) obstacles_.push_back({o, o.position, 0});
+  ball_.position = scenario.ball.position;
+  ball_.velocity = scenario.ball.velocity;
+}
+
+std::unique_ptr<SimulatedWorld> SimulatedWorld::fromFiles(const std::filesystem::path& scenarioFile, std::uint64_t seed,
+                                                          const std::filesystem::path& fieldOverride) {
+  const Scenario scenario = loadScenario(scenarioFile);
+  const FieldDimensions field = loadField(fieldOverride.empty() ? scenario.fieldFile : fieldOverride);
+  std::map<std::filesystem::path, RobotDescription> loaded;
+  std::vector<RobotDescription> robots;
+  for (const auto& r : scenario.robots) {
+    auto it = loaded.find(r.robotFile);
+    if (it == loaded.end()) it = loaded.emplace(r.robotFile, loadRobot(r.robotFile)).first;
+    robots.push_back(it->second);
+  }
+  return std::make_unique<SimulatedWorld>(scenario, field, robots, seed);
+}
+
+double SimulatedWorld::gauss(double sigma) {
+  if (!(sigma > 0.0)) return 0.0;
+  return std::normal_distribution<double>(0.0, sigma)(rng_);
+}
+
+std::vector<std::size_t> SimulatedWorld::cognitionRobots() const {
+  std::vector<std::size_t> ids;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (robots_[i].setup.controller == Controller::cognition) ids.push_back(i);
+  }
+  return ids;
+}
+
+const Renderer& SimulatedWorld::renderer(std::size_t robot) const {
+  const auto& r = robots_.at(robot);
+  if (!r.renderer) throw std::logic_error("robot '" + r.setup.name + "' has no camera: only cognition robots render");
+  return *r.renderer;
+}
+
+const CameraModel& SimulatedWorld::camera(std::size_t robot) const { return renderer(robot).camera(); }
+
+Eigen::Vector2d SimulatedWorld::headVelocity(std::size_t robot) const {
+  return {robots_.at(robot).pan.velocity, robots_.at(robot).tilt.velocity};
+}
+
+Pose3 SimulatedWorld::cameraPose(const RobotDescription& d, const Pose2& pose, double roll, double pitch, double pan,
+                                 double tilt) {
+  const Pose3 torso(rotationFromRollPitchYaw(roll, pitch, pose.theta), Eigen::Vector3d(pose.x, pose.y, 0.0));
+  const Pose3 head = torso.translated(d.head.neckOffset).rotated(rotationZ(pan) * rotationY(tilt));
+  return head.translated(d.head.cameraOffset).rotated(rotationY(d.head.cameraPitch));
+}
+
+Pose3 SimulatedWorld::cameraPose(std::size_t robot) const {
+  const auto& r = robots_.at(robot);
+  return cameraPose(r.description, r.pose, r.roll, r.pitch, r.pan.angle, r.tilt.angle);
+}
+
+Eigen::Vector3d SimulatedWorld::commandedVelocity(Robot& r) const {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  switch (r.setup.controller) {
+    case Controller::cognition:
+      if (r.walk.mode == WalkRequest::Mode::velocity) {
+        v = {r.walk.vx, r.walk.vy, r.walk.vtheta};
+      } else if (r.walk.mode == WalkRequest::Mode::target) {
+        const Pose2 rel = r.pose.inverse() * r.walkTarget;
+        v = kTargetGain * Eigen::Vector3d(rel.x, rel.y, rel.theta);
+      }
+      break;
+    case Controller::scripted: {
+      const Eigen::Vector2d field = towardsWaypoint(r.setup.waypoints, r.setup.loop, r.waypoint, r.pose.translation());
+      v.head<2>() = r.pose.rotation().transpose() * field;
+      if (r.waypoint < r.setup.waypoints.size() && r.setup.waypoints[r.waypoint].theta) {
+        v.z() = kTargetGain * angleDifference(*r.setup.waypoints[r.waypoint].theta, r.pose.theta);
+      }
+      break;
+    }
+    case Controller::still:
+      break;
+  }
+  return limitVelocity(r.description.walk, v);
+}
+
+void SimulatedWorld::stepHead(Robot& r, double dt) {
+  const auto& h = r.description.head;
+  const double maxSpeed = r.headMaxSpeed > 0.0 ? std::min(r.headMaxSpeed, h.maxSpeed) : h.maxSpeed;
+  for (Joint* j : {&r.pan, &r.tilt}) {
+    const double error = j->target - j->angle;
+    // Fastest approach that can still brake within the acceleration limit.
+    const double desired = std::copysign(std::min(maxSpeed, std::sqrt(2.0 * h.maxAcceleration * std::abs(error))), error);
+    j->velocity += std::clamp(desired - j->velocity, -h.maxAcceleration * dt, h.maxAcceleration * dt);
+    const double next = j->angle + j->velocity * dt;
+    if ((j->target - next) * error <= 0.0 && std::abs(j->velocity) <= h.maxAcceleration * dt * 2.0 + 1e-9) {
+      j->angle = j->target;
+      j->velocity = 0.0;
+    } else {
+      j->angle = next;
+    }
+  }
+  r.pan.angle = std::clamp(r.pan.angle, h.panMin, h.panMax);
+  r.tilt.angle = std::clamp(r.tilt.angle, h.tiltMin, h.tiltMax);
+}
+
+void SimulatedWorld::stepRobot(Robot& r, double dt) {
+  const auto& w = r.description.walk;
+  const Eigen::Vector3d command = commandedVelocity(r);
+  const double dv = w.maxAcceleration * dt;
+  const double dw = w.maxAngularAcceleration * dt;
+  r.velocity.x() += std::clamp(command.x() - r.velocity.x(), -dv, dv);
+  r.velocity.y() += std::clamp(command.y() - r.velocity.y(), -dv, dv);
+  r.velocity.z() += std::clamp(command.z() - r.velocity.z(), -dw, dw);
+
+  const Pose2 delta(r.velocity.x() * dt, r.velocity.y() * dt, r.velocity.z() * dt);
+  r.pose = r.pose * delta;
+
+  // Odometry: the true step with noise proportional to it, so that it drifts with distance.
+  const auto& n = r.description.noise;
+  const double distance = delta.translation().norm();
+  const Pose2 measured(delta.x + gauss(n.odometryTranslation * distance), delta.y + gauss(n.odometryTranslation * distance),
+                       delta.theta + gauss(n.odometryRotation * std::abs(delta.theta) + n.odometryRotationPerMetre * distance));
+  r.odometry = r.odometry * measured;
+
+  r.walking = r.velocity.head<2>().norm() > kStandingSpeed || std::abs(r.velocity.z()) > kStandingSpeed ||
+              command.head<2>().norm() > kStandingSpeed || std::abs(command.z()) > kStandingSpeed;
+  const double targetWeight = r.walking ? 1.0 : 0.0;
+  r.swayWeight += std::clamp(targetWeight - r.swayWeight, -kSwayRampRate * dt, kSwayRampRate * dt);
+  if (r.swayWeight > 0.0) r.gaitPhase = std::fmod(r.gaitPhase + 2.0 * std::numbers::pi * w.stepFrequency * dt, 2.0 * std::numbers::pi);
+  else r.gaitPhase = 0.0;
+  // The torso rolls once per gait cycle (over each stance foot in turn) and pitches once per step.
+  const double roll = r.swayWeight * w.swayRollAmplitude * std::sin(r.gaitPhase);
+  const double pitch = r.swayWeight * w.swayPitchAmplitude * std::sin(2.0 * r.gaitPhase);
+  r.rollRate = (roll - r.roll) / dt;
+  r.pitchRate = (pitch - r.pitch) / dt;
+  r.roll = roll;
+  r.pitch = pitch;
+  stepHead(r, dt);
+}
+
+void SimulatedWorld::stepBall(double dt) {
+  const double speed = ball_.velocity.norm();
+  if (speed > 0.0) {
+    const double slower = std::max(0.0, speed - field_.ballRollingDeceleration * dt);
+    ball_.velocity *= slower / speed;
+  }
+  ball_.position += ball_.velocity * dt;
+  const double r = 0.5 * field_.ballDiameter;
+  const double e = field_.ballRestitution;
+  // Bounce off the carpet's edge (the hall's boards).
+  const Eigen::Vector2d limit(field_.carpetHalfLength() - r, field_.carpetHalfWidth() - r);
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(ball_.position[k]) > limit[k]) {
+      ball_.position[k] = std::copysign(limit[k], ball_.position[k]);
+      ball_.velocity[k] = -e * ball_.velocity[k];
+    }
+  }
+  // Robots and obstacles push the ball away: it bounces off the moving cylinder.
+  auto collide = [&](const Eigen::Vector2d& centre, double radius, const Eigen::Vector2d& velocity) {
+    const Eigen::Vector2d d = ball_.position - centre;
+    const double minDistance = radius + r;
+    const double distance = d.norm();
+    if (distance >= minDistance || distance < 1e-9) return;
+    const Eigen::Vector2d normal = d / distance;
+    ball_.position = centre + normal * minDistance;
+    Eigen::Vector2d relative = ball_.velocity - velocity;
+    const double approach = relative.dot(normal);
+    if (approach < 0.0) relative -= (1.0 + e) * approach * normal;
+    ball_.velocity = relative + velocity;
+  };
+  for (const auto& robot : robots_) {
+    collide(robot.pose.translation(), robot.description.body.radius, robot.pose.rotation() * robot.velocity.head<2>());
+  }
+  for (const auto& o : obstacles_) collide(o.position, o.setup.radius, Eigen::Vector2d::Zero());
+  for (const auto& o : field_.obstacles) collide(o.position, o.radius, Eigen::Vector2d::Zero());
+}
+
+void SimulatedWorld::step(double dt) {
+  if (!(dt > 0.0) || !finite(dt)) throw std::invalid_argument("SimulatedWorld::step needs a positive time step");
+  for (auto& r : robots_) stepRobot(r, dt);
+  for (auto& o : obstacles_) {
+    const Eigen::Vector2d v = towardsWaypoint(o.setup.waypoints, o.setup.loop, o.waypoint, o.position);
+    o.position += v * dt;
+  }
+  stepBall(dt);
+  time_ += dt;
+  lastDt_ = dt;
+  ++cycle_;
+}
+
+void SimulatedWorld::applyRequests(std::size_t robot, const HeadJointRequest& head, const WalkRequest& walk) {
+  Robot& r = robots_.at(robot);
+  const auto& h = r.description.head;
+  // Non-finite requests are ignored: a module's NaN must not fling the head or the robot.
+  if (finite(head.pan)) r.pan.target = std::clamp(head.pan, h.panMin, h.panMax);
+  if (finite(head.tilt)) r.tilt.target = std::clamp(head.tilt, h.tiltMin, h.tiltMax);
+  r.headMaxSpeed = finite(head.maxSpeed) && head.maxSpeed > 0.0 ? head.maxSpeed : 0.0;
+  if (finite(walk.vx) && finite(walk.vy) && finite(walk.vtheta) && finite(walk.target.x) && finite(walk.target.y) &&
+      finite(walk.target.theta)) {
+    r.walk = walk;
+    if (walk.mode == WalkRequest::Mode::target) r.walkTarget = r.pose * walk.target;
+  }
+}
+
+RenderScene SimulatedWorld::dynamicScene(std::size_t exceptRobot) const {
+  RenderScene scene;
+  const FieldColour black = field_.colour("robot");
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (i == exceptRobot) continue;
+    const auto& r = robots_[i];
+    scene.cylinders.push_back({r.pose.translation(), r.description.body.radius, 0.0, r.description.body.height, black});
+  }
+  for (const auto& o : obstacles_) scene.cylinders.push_back({o.position, o.setup.radius, 0.0, o.setup.height, black});
+  const double radius = 0.5 * field_.ballDiameter;
+  scene.spheres.push_back({Eigen::Vector3d(ball_.position.x(), ball_.position.y(), radius), radius, field_.colour("ball")});
+  return scene;
+}
+
+void SimulatedWorld::renderImage(std::size_t robot, cv::Mat& image) {
+  const Renderer& renderer = this->renderer(robot);
+  renderer.render(cameraPose(robot), dynamicScene(robot), headVelocity(robot), image, rng_);
+}
+
+GroundTruth SimulatedWorld::groundTruth(std::size_t robot) const {
+  const Robot& me = robots_.at(robot);
+  GroundTruth t;
+  t.robotName = me.setup.name;
+  t.robotPose = me.pose;
+  t.cameraPose = cameraPose(robot);
+  t.headPan = me.pan.angle;
+  t.headTilt = me.tilt.angle;
+  t.walking = me.walking;
+  t.ballPosition = ball_.position;
+  t.ballVelocity = ball_.velocity;
+  t.ballRadius = 0.5 * field_.ballDiameter;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    if (i == robot) continue;
+    const Robot& r = robots_[i];
+    t.robots.push_back({r.setup.name, r.pose.translation(), r.pose.theta, r.description.body.radius, r.description.body.height,
+                        r.setup.opponent == me.setup.opponent, r.setup.controller == Controller::still});
+  }
+  int n = 0;
+  for (const auto& o : field_.obstacles) t.obstacles.push_back({"obstacle" + std::to_string(n++), o.position, 0.0, o.radius, o.height, false, true});
+  for (const auto& o : obstacles_) {
+    t.obstacles.push_back({"obstacle" + std::to_string(n++), o.position, 0.0, o.setup.radius, o.setup.height, false,
+                           o.setup.waypoints.empty()});
+  }
+  return t;
+}
+
+void SimulatedWorld::fillInputs(std::size_t robot, Blackboard& bb) {
+  Robot& r = robots_.at(robot);
+  const CameraModel& cam = camera(robot);
+
+  auto& frame = bb.add<FrameInfo>(std::string(RepresentationTraits<FrameInfo>::name));
+  frame.time = time_;
+  frame.cycle = cycle_;
+  frame.cycleTime = lastDt_;
+
+  auto& image = bb.add<CameraImage>(std::string(RepresentationTraits<CameraImage>::name));
+  renderImage(robot, image.image);
+  image.timestamp = time_;
+
+  auto& info = bb.add<CameraInfo>(std::string(RepresentationTraits<CameraInfo>::name));
+  info = {cam.width(), cam.height(), cam.horizontalFov(), cam.verticalFov(), cam.focalLength(), cam.cx(), cam.cy()};
+
+  const auto& n = r.description.noise;
+  auto& joints = bb.add<JointAngles>(std::string(RepresentationTraits<JointAngles>::name));
+  joints.headPan = r.pan.angle + gauss(n.jointAngle);
+  joints.headTilt = r.tilt.angle + gauss(n.jointAngle);
+  joints.time = time_;
+
+  auto& imu = bb.add<InertialData>(std::string(RepresentationTraits<InertialData>::name));
+  imu.roll = r.roll + gauss(n.imuAngle);
+  imu.pitch = r.pitch + gauss(n.imuAngle);
+  imu.gyro = Eigen::Vector3d(r.rollRate + gauss(n.gyro), r.pitchRate + gauss(n.gyro), r.velocity.z() + gauss(n.gyro));
+  const Eigen::Matrix3d torso = rotationFromRollPitchYaw(r.roll, r.pitch, 0.0);
+  imu.acc = torso.transpose() * Eigen::Vector3d(0.0, 0.0, kGravity);
+  for (int k = 0; k < 3; ++k) imu.acc[k] += gauss(n.acc);
+
+  bb.add<OdometryData>(std::string(RepresentationTraits<OdometryData>::name)).pose = r.odometry;
+  bb.add<FieldDimensions>(std::string(RepresentationTraits<FieldDimensions>::name)) = field_;
+  bb.add<RobotDescription>(std::string(RepresentationTraits<RobotDescription>::name)) = r.description;
+  bb.add<GroundTruth>(std::string(RepresentationTraits<GroundTruth>::name)) = groundTruth(robot);
+}
+
+void SimulatedWorld::setRobotPose(std::size_t robot, const Pose2& pose) {
+  Robot& r = robots_.at(robot);
+  r.pose = pose;
+  r.walkTarget = pose;
+}
+
+void SimulatedWorld::setHeadAngles(std::size_t robot, double pan, double tilt) {
+  Robot& r = robots_.at(robot);
+  const auto& h = r.description.head;
+  r.pan = {std::clamp(pan, h.panMin, h.panMax), 0.0, std::clamp(pan, h.panMin, h.panMax)};
+  r.tilt = {std::clamp(tilt, h.tiltMin, h.tiltMax), 0.0, std::clamp(tilt, h.tiltMin, h.tiltMax)};
+}
+
+void SimulatedWorld::setBall(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity) {
+  ball_.position = position;
+  ball_.velocity = velocity;
+}
+
+}  // namespace fovea
