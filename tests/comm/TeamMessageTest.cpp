@@ -107,6 +107,12 @@ TEST(TeamMessage, RejectionsSayWhatIsWrong) {
   EXPECT_EQ(errorOf(decodeTeamMessage(std::vector<std::uint8_t>{0xFF, 0xFF, 0xFF})),
             "not a robocup.humanoid.Message (protobuf parse failed)");
   EXPECT_EQ(errorOf(decodeTeamMessage(std::vector<std::uint8_t>{0x10, 0x01})), "team message has no current_pose");
+  robocup::humanoid::Message badTime;
+  badTime.mutable_current_pose()->set_player_id(1);
+  badTime.mutable_timestamp()->set_nanos(-1);
+  const std::string badTimeBytes = badTime.SerializeAsString();
+  EXPECT_EQ(errorOf(decodeTeamMessage(std::vector<std::uint8_t>(badTimeBytes.begin(), badTimeBytes.end()))),
+            "team message has an invalid timestamp");
   TeamMessage nan;
   nan.playerNumber = 1;
   nan.hasPose = true;

@@ -79,6 +79,12 @@ std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::ui
   pb::Message msg;
   if (!parse(bytes, msg)) return std::string(kNotAMessage);
   if (!msg.has_current_pose()) return std::string("team message has no current_pose");
+  // The range google.protobuf.Timestamp allows (years 1 to 9999); also keeps the conversion to
+  // double seconds and back exact enough and free of overflow.
+  const auto& stamp = msg.timestamp();
+  if (stamp.seconds() < -62135596800 || stamp.seconds() > 253402300799 || stamp.nanos() < 0 || stamp.nanos() > 999999999) {
+    return std::string("team message has an invalid timestamp");
+  }
   TeamMessage m;
   m.timestamp = static_cast<double>(msg.timestamp().seconds()) + msg.timestamp().nanos() * 1e-9;
   // proto3 enums are open: an unknown code from a newer sender reads as unknown, not as an error.

@@ -35,8 +35,8 @@ struct TeamMessage {
 std::vector<std::uint8_t> encodeTeamMessage(const TeamMessage& message);
 
 /// Either the message or one line saying why the datagram is not a usable team message:
-/// more than 512 bytes, not a robocup.humanoid.Message, no current_pose, non-finite numbers or
-/// negative variances.
+/// more than 512 bytes, not a robocup.humanoid.Message, no current_pose, a timestamp outside
+/// google.protobuf.Timestamp's range, non-finite numbers or negative variances.
 std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::uint8_t> bytes);
 
 /// Every field of a standard message as protobuf text format or as JSON (proto3 JSON mapping,
