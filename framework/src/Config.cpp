@@ -12,10 +12,7 @@ namespace fs = std::filesystem;
 
 std::string Location::str() const {
   std::string s = file;
-  if (line > 0) {
-    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on ":" + std::to_string(...).
-    s.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
-  }
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
   return s;
 }
 
@@ -124,6 +121,7 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
       if (module.second.IsNull()) continue;
       requireMap(module.second, name, "parameters." + moduleName);
       auto& target = config.parameters[moduleName];
+      config.parameterModules[moduleName] = locationOf(module.first, name);
       for (const auto& p : module.second) target[p.first.as<std::string>()] = {p.second, locationOf(p.first, name)};
     }
   }

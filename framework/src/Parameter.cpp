@@ -1,7 +1,7 @@
 #include "fovea/Parameter.h"
 
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 
 namespace fovea {
 
@@ -13,15 +13,10 @@ std::string describeYaml(const YAML::Node& n) {
 }
 
 std::string formatNumber(double v) {
+  // Shortest text that reads back to the same double.
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  // Prefer the shortest text that reads back to the same double.
-  for (int precision = 1; precision <= 17; ++precision) {
-    char shorter[32];
-    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
-    if (std::strtod(shorter, nullptr) == v) return shorter;
-  }
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
 }
 
 std::string toYamlText(const YAML::Node& n) {

@@ -114,7 +114,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
   for (const auto& [module, values] : config.parameters) {
     const ModuleInfo* info = registry.find(module);
     if (!info) {
-      const Location where = values.empty() ? Location{file} : values.begin()->second.where;
+      auto at = config.parameterModules.find(module);
+      const Location where = at == config.parameterModules.end() ? Location{file} : at->second;
       throw ConfigError(where, "parameters for unknown module '" + module + "'" + didYouMean(module, known));
     }
     for (const auto& [param, value] : values) {

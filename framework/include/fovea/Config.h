@@ -44,6 +44,7 @@ struct PipelineConfig {
   std::filesystem::path file;
   std::map<std::string, Located> providers;  ///< representation -> module name, or `off`
   std::map<std::string, std::map<std::string, Located>> parameters;  ///< module -> name -> value
+  std::map<std::string, Location> parameterModules;  ///< module -> where its parameters were last set
   std::map<std::string, Located> settings;  ///< other top-level keys; path keys already resolved
   std::vector<std::filesystem::path> pluginPath;
   double cycleTime = 0.033;  ///< s

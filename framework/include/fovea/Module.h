@@ -100,6 +100,9 @@ ModuleInfo makeModuleInfo(std::string name, std::string description, std::string
 #define FOVEA_MODULE_AREA "custom"
 #endif
 
+#define FOVEA_STRINGIZE_IMPL(x) #x
+#define FOVEA_STRINGIZE(x) FOVEA_STRINGIZE_IMPL(x)
+
 /// Exports a module from its plugin: the ABI version (checked before anything else is touched)
 /// and a function returning the module's static metadata with its factory.
 #define FOVEA_MODULE(Class, Description)                                                     \
@@ -107,6 +110,6 @@ ModuleInfo makeModuleInfo(std::string name, std::string description, std::string
   const int fovea_abi_version = FOVEA_ABI_VERSION;                                           \
   extern "C" BOOST_SYMBOL_EXPORT const ::fovea::ModuleInfo* fovea_module_info() {            \
     static const ::fovea::ModuleInfo info =                                                  \
-        ::fovea::makeModuleInfo<Class>(#Class, Description, FOVEA_MODULE_AREA);               \
+        ::fovea::makeModuleInfo<Class>(FOVEA_STRINGIZE(Class), Description, FOVEA_MODULE_AREA);               \
     return &info;                                                                            \
   }

@@ -1,0 +1,3 @@
+providers:
+  A: CycleA
+  B: CycleB

@@ -1,0 +1,4 @@
+providers:
+  Thrown: Thrower
+parameters:
+  Thrower: { failAtCycle: 0 }

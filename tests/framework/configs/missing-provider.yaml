@@ -1,0 +1,2 @@
+providers:
+  Doubled: Doubler

@@ -1,0 +1,3 @@
+providers:
+  Raw: Producer
+  Twin: Twin

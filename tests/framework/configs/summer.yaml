@@ -1,0 +1,6 @@
+extends: base.yaml
+providers:
+  Sum: Summer
+parameters:
+  Summer:
+    inputs: [Raw, Doubled]

@@ -1,0 +1,6 @@
+extends: base.yaml
+providers:
+  Doubled: Negator
+parameters:
+  Producer:
+    repeat: 2

@@ -1,0 +1,3 @@
+providers:
+  Raw: Producer
+  Message: TextReader

@@ -1,0 +1,2 @@
+provders:
+  Raw: Producer

@@ -1,0 +1,4 @@
+extends: base.yaml
+parameters:
+  Prodcer:
+    step: 2

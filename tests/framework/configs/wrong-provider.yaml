@@ -1,0 +1,2 @@
+providers:
+  Raw: Doubler

@@ -1,0 +1,4 @@
+extends: base.yaml
+parameters:
+  Producer:
+    step: fast

@@ -1,0 +1,27 @@
+// Provides "Raw": step, 2 step, 3 step, ... one per cycle.
+#include "../TestRepresentations.h"
+#include "fovea/Module.h"
+
+struct ProducerParameters {
+  double step = 1.0;
+  int repeat = 1;
+  bool enabled = true;
+  std::string label = "raw";
+  std::vector<double> weights = {1.0, 2.0};
+};
+
+class Producer : public fovea::Module<ProducerParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.provide<Number>("Raw");
+    d.parameter("step", &Params::step, "increment per cycle").withUnit("m").range(0.0, 100.0);
+    d.parameter("repeat", &Params::repeat, "increments per cycle").range(1, 10);
+    d.parameter("enabled", &Params::enabled, "whether to count at all");
+    d.parameter("label", &Params::label, "a name");
+    d.parameter("weights", &Params::weights, "some weights").range(0.0, 10.0);
+  }
+  void update() override {
+    if (params.enabled) output<Number>("Raw").value += params.step * params.repeat;
+  }
+};
+FOVEA_MODULE(Producer, "Counts up by a step every cycle")

@@ -1,0 +1,10 @@
+#include "../TestRepresentations.h"
+#include "fovea/Module.h"
+
+// Compiled with FOVEA_ABI_VERSION=999 to stand for a plugin built against another framework.
+class StaleAbi : public fovea::Module<> {
+ public:
+  static void declare(fovea::Declaration& d) { d.provide<Number>("Stale"); }
+  void update() override {}
+};
+FOVEA_MODULE(StaleAbi, "Built against another ABI")
