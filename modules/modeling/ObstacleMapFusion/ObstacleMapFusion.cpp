@@ -1,0 +1,157 @@
+// Fuses the obstacle layers named in `layers` into one ObstacleMap and extracts the obstacles.
+//
+// Combination rule, per cell: the maximum occupancy probability over the layers that know the
+// cell (OccupancyLayer::known at the current time); a layer that does not know a cell has no say,
+// so unknown never overrides known, and a cell no layer knows is unknown (p = 0.5, known = 0).
+// Taking the maximum is conservative: a single source that sees an obstacle (vision, the field's
+// static posts, a teammate's reported pose) is enough, and no source can clear another's obstacle,
+// which matters because the sources are not independent observations of one state (a teammate's
+// footprint and vision both see the same robot; Bayesian multiplication would double count it).
+// All layers must share one geometry (the same field and cellSize); otherwise update() fails with
+// a message naming both geometries.
+//
+// ObstacleList: the 8-connected components of known cells with p > obstacleThreshold, each
+// reported with its probability-weighted centroid, bounding box, covariance and cell count;
+// regions smaller than minCells are dropped. Fusion and extraction cost the map's area.
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fovea/Module.h"
+#include "fovea/math/Grid.h"
+#include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/OccupancyLayer.h"
+#include "representations/platform/FrameInfo.h"
+
+namespace {
+
+std::string describe(const fovea::GridGeometry& g) {
+  std::ostringstream s;
+  s << g.columns() << " x " << g.rows() << " cells of " << g.cellSize() << " m from (" << g.origin().x() << ", "
+    << g.origin().y() << ")";
+  return s.str();
+}
+
+}  // namespace
+
+struct ObstacleMapFusionParameters {
+  std::vector<std::string> layers = {"VisionObstacleLayer", "StaticObstacleLayer"};
+  double obstacleThreshold = 0.7;  ///< p above which a cell belongs to an obstacle
+  int minCells = 1;
+};
+
+class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<FrameInfo>();
+    d.requireEach<OccupancyLayer>("layers");
+    d.provide<ObstacleMap>().provide<ObstacleList>();
+    d.parameter("layers", &Params::layers, "the OccupancyLayer representations to fuse");
+    d.parameter("obstacleThreshold", &Params::obstacleThreshold, "p above which a known cell belongs to an obstacle")
+        .range(0.5, 1.0);
+    d.parameter("minCells", &Params::minCells, "smallest region reported as an obstacle").range(1, 1000000);
+  }
+
+  void initialize() override {
+    if (params.layers.empty()) throw std::invalid_argument("'layers' names no OccupancyLayer to fuse");
+  }
+
+  void update() override {
+    const double now = input<FrameInfo>().time;
+    std::vector<const OccupancyLayer*> layers;
+    for (const std::string& name : params.layers) layers.push_back(&input<OccupancyLayer>(name));
+    const fovea::GridGeometry& grid = layers.front()->geometry;
+    for (std::size_t k = 0; k < layers.size(); ++k) {
+      if (!(layers[k]->geometry == grid) || layers[k]->cells.size() != grid.cellCount()) {
+        throw std::runtime_error("layer '" + params.layers[k] + "' has " + describe(layers[k]->geometry) + ", but '" +
+                                 params.layers.front() + "' has " + describe(grid) +
+                                 "; fused layers need the same field and cellSize");
+      }
+    }
+
+    ObstacleMap& map = output<ObstacleMap>();
+    map.time = now;
+    if (!(map.geometry == grid) || map.probability.size() != grid.cellCount()) {
+      map.geometry = grid;
+      map.probability.assign(grid.cellCount(), 0.5f);
+      map.known.assign(grid.cellCount(), 0);
+    }
+    const std::size_t n = grid.cellCount();
+    for (std::size_t i = 0; i < n; ++i) {
+      double p = 0.5;
+      bool known = false;
+      for (const OccupancyLayer* layer : layers) {
+        if (!layer->known(i, now)) continue;
+        const double q = layer->probability(i, now);
+        p = known ? std::max(p, q) : q;
+        known = true;
+      }
+      map.probability[i] = static_cast<float>(p);
+      map.known[i] = known ? 1 : 0;
+    }
+    extract(map, output<ObstacleList>());
+  }
+
+ private:
+  void extract(const ObstacleMap& map, ObstacleList& list) {
+    const fovea::GridGeometry& grid = map.geometry;
+    const std::size_t n = grid.cellCount();
+    const float threshold = static_cast<float>(params.obstacleThreshold);
+    list.time = map.time;
+    list.obstacles.clear();
+    visited_.assign(n, 0);
+    const double cell = grid.cellSize();
+    for (std::size_t seed = 0; seed < n; ++seed) {
+      if (visited_[seed] || !map.known[seed] || !(map.probability[seed] > threshold)) continue;
+      // Breadth-first flood fill over the 8-neighbourhood.
+      region_.assign(1, seed);
+      visited_[seed] = 1;
+      for (std::size_t head = 0; head < region_.size(); ++head) {
+        const fovea::CellIndex c = grid.cellAt(region_[head]);
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const fovea::CellIndex nb(c.x() + dx, c.y() + dy);
+            if (!grid.contains(nb)) continue;
+            const std::size_t j = grid.index(nb);
+            if (visited_[j] || !map.known[j] || !(map.probability[j] > threshold)) continue;
+            visited_[j] = 1;
+            region_.push_back(j);
+          }
+        }
+      }
+      if (static_cast<int>(region_.size()) < params.minCells) continue;
+      Obstacle o;
+      o.cellCount = static_cast<int>(region_.size());
+      o.min = Eigen::Vector2d::Constant(1e300);
+      o.max = Eigen::Vector2d::Constant(-1e300);
+      double total = 0.0;
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      Eigen::Matrix2d sumSquares = Eigen::Matrix2d::Zero();
+      for (const std::size_t i : region_) {
+        const double w = map.probability[i];
+        const Eigen::Vector2d centre = grid.centreOf(grid.cellAt(i));
+        total += w;
+        sum += w * centre;
+        sumSquares += w * centre * centre.transpose();
+        o.min = o.min.cwiseMin(centre - Eigen::Vector2d::Constant(0.5 * cell));
+        o.max = o.max.cwiseMax(centre + Eigen::Vector2d::Constant(0.5 * cell));
+        o.maxProbability = std::max(o.maxProbability, w);
+      }
+      o.centroid = sum / total;
+      o.covariance = sumSquares / total - o.centroid * o.centroid.transpose() +
+                     Eigen::Matrix2d::Identity() * (cell * cell / 12.0);
+      list.obstacles.push_back(o);
+    }
+  }
+
+  std::vector<std::uint8_t> visited_;
+  std::vector<std::size_t> region_;
+};
+
+FOVEA_MODULE(ObstacleMapFusion, "Fuses obstacle layers into one map (maximum over known cells) and lists the obstacles")

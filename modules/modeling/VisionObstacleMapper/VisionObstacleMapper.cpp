@@ -1,0 +1,222 @@
+// Learns the vision obstacle layer online from camera scanlines (paper section V-C).
+//
+// Per cycle, for every scanline of the ObstaclePercept, both ends are moved from the robot frame
+// into the field frame with the RobotPose mean. Then:
+//  - scanlines that ended on an obstacle lay a 2D Gaussian of occupied evidence around the
+//    endpoint (GaussianStamp, out to `stampSigmas`); a cell at Mahalanobis distance d gets the
+//    weight w = exp(-d^2 / 2) and the evidence (c_o, c_f) += (0.5 + w / 2, 0.5 - w / 2): certain
+//    occupancy at the mean, an undecided observation at the rim, never evidence for free space;
+//  - every scanline marks the cells of its Bresenham line from start to end free, (c_f) += 1.
+// Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
+// keeps a per-cell stamp (the number of the cycle that last touched the cell): the Gaussians are
+// laid first and record the largest weight per cell; a ray then frees only cells not yet
+// stamped this cycle; finally each stamped cell receives its single occupied update. Every
+// touched cell counts as observed now. The cost is the cells touched, not the map's area.
+//
+// Endpoint covariance in the field frame: Sigma = R Sigma_robot R^T + J Sigma_pose J^T +
+// (cellSize^2 / 12) I, where R rotates by the pose heading, J = [I | R (-y, x)^T] is the Jacobian
+// of the endpoint with respect to the pose (x, y, theta) at the robot-frame endpoint (x, y), and
+// the last term is the spread of a point within a cell, which keeps a very precise endpoint from
+// falling between cell centres. The free rays ignore the uncertainty, as in the paper.
+//
+// updateRule "octomap" accumulates OctoMap's clamped log-odds instead (hit 0.7 scaled by w, miss
+// 0.4, clamped to [0.12, 0.97]) and leaves everything else the same; with reliabilityTimeout 0 it
+// is OctoMap's rule exactly, the baseline for ghost lifetime.
+//
+// Bad input never reaches the map: a scanline with a non-finite coordinate or covariance, or an
+// endpoint covariance wider than maxEndpointSigma, is skipped and counted in the layer's
+// rejectedObservations; a cycle with an invalid or non-finite pose changes nothing.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "fovea/Module.h"
+#include "fovea/math/Bresenham.h"
+#include "fovea/math/GaussianStamp.h"
+#include "fovea/math/Grid.h"
+#include "representations/modeling/OccupancyLayer.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/perception/ObstaclePercept.h"
+#include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FrameInfo.h"
+
+namespace {
+
+float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
+
+}  // namespace
+
+struct VisionObstacleMapperParameters {
+  double cellSize = 0.05;            ///< m
+  double reliabilityTimeout = 4.0;   ///< s
+  std::string updateRule = "counting";
+  double stampSigmas = 3.0;          ///< Mahalanobis radius of the endpoint Gaussian
+  double evidenceLimit = 0.0;        ///< largest c_f + c_o per cell, 0: unlimited
+  double maxEndpointSigma = 1.0;     ///< m
+  bool usePoseCovariance = true;
+  double hitProbability = 0.7;       ///< octomap rule
+  double missProbability = 0.4;      ///< octomap rule
+  double clampMin = 0.12;            ///< octomap rule
+  double clampMax = 0.97;            ///< octomap rule
+};
+
+class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<ObstaclePercept>().require<RobotPose>().require<FrameInfo>().require<FieldDimensions>();
+    d.provide<OccupancyLayer>("VisionObstacleLayer");
+    d.parameter("cellSize", &Params::cellSize, "grid resolution").withUnit("m").range(0.005, 0.5);
+    d.parameter("reliabilityTimeout", &Params::reliabilityTimeout,
+                "time without observation after which a cell is unknown again (linear decay of the reliability); 0: never")
+        .withUnit("s")
+        .range(0.0, 3600.0);
+    d.parameter("updateRule", &Params::updateRule, "'counting' (the paper's model) or 'octomap' (clamped log-odds)");
+    d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius out to which an obstacle endpoint adds evidence")
+        .range(1.0, 5.0);
+    d.parameter("evidenceLimit", &Params::evidenceLimit,
+                "counting rule: largest c_f + c_o per cell, older evidence is scaled down beyond it; 0: unlimited")
+        .range(0.0, 1e9);
+    d.parameter("maxEndpointSigma", &Params::maxEndpointSigma,
+                "scanlines whose endpoint standard deviation (largest axis, robot frame) exceeds this are skipped")
+        .withUnit("m")
+        .range(0.0, 100.0);
+    d.parameter("usePoseCovariance", &Params::usePoseCovariance, "spread endpoints by the robot pose's covariance too");
+    d.parameter("hitProbability", &Params::hitProbability, "octomap rule: p of a hit").range(0.5, 0.999);
+    d.parameter("missProbability", &Params::missProbability, "octomap rule: p of a miss").range(0.001, 0.5);
+    d.parameter("clampMin", &Params::clampMin, "octomap rule: lower probability clamp").range(0.001, 0.5);
+    d.parameter("clampMax", &Params::clampMax, "octomap rule: upper probability clamp").range(0.5, 0.999);
+  }
+
+  void initialize() override {
+    if (params.updateRule == "counting") {
+      model_ = OccupancyLayer::Model::counting;
+    } else if (params.updateRule == "octomap") {
+      model_ = OccupancyLayer::Model::logOdds;
+    } else {
+      throw std::invalid_argument("updateRule '" + params.updateRule + "' is unknown (expected 'counting' or 'octomap')");
+    }
+    hitLogOdds_ = logit(params.hitProbability);
+    missLogOdds_ = logit(params.missProbability);
+  }
+
+  void update() override {
+    const FieldDimensions& field = input<FieldDimensions>();
+    const double now = input<FrameInfo>().time;
+    OccupancyLayer& layer = output<OccupancyLayer>("VisionObstacleLayer");
+    prepare(field, layer);
+    layer.time = now;
+    const RobotPose& pose = input<RobotPose>();
+    if (!pose.valid || !std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) ||
+        !pose.covariance.allFinite()) {
+      return;
+    }
+    if (++cycle_ == 0) {  // the stamp counter wrapped: forget every stamp once
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      cycle_ = 1;
+    }
+
+    const fovea::GridGeometry& grid = layer.geometry;
+    const Eigen::Rotation2Dd rotation(pose.theta);
+    const Eigen::Matrix2d r = rotation.toRotationMatrix();
+    const Eigen::Vector2d position(pose.x, pose.y);
+    const Eigen::Matrix2d cellSpread = Eigen::Matrix2d::Identity() * (grid.cellSize() * grid.cellSize() / 12.0);
+    const double maxVariance = params.maxEndpointSigma * params.maxEndpointSigma;
+
+    // 1. Accept or reject each scanline; lay the Gaussians of those ending on an obstacle.
+    rays_.clear();
+    stamped_.clear();
+    for (const ObstacleScanline& s : input<ObstaclePercept>().scanlines) {
+      if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() || (s.endsOnObstacle && !s.endCovariance.allFinite())) {
+        ++layer.rejectedObservations;
+        continue;
+      }
+      if (s.endsOnObstacle) {
+        const Eigen::Matrix2d robotCovariance = 0.5 * (s.endCovariance + s.endCovariance.transpose());
+        const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(robotCovariance, Eigen::EigenvaluesOnly).eigenvalues()(1);
+        if (!(largest <= maxVariance)) {
+          ++layer.rejectedObservations;
+          continue;
+        }
+      }
+      const Eigen::Vector2d start = position + r * s.groundStart;
+      const Eigen::Vector2d end = position + r * s.groundEnd;
+      rays_.push_back({start, end});
+      if (!s.endsOnObstacle) continue;
+      Eigen::Matrix2d covariance = r * s.endCovariance * r.transpose() + cellSpread;
+      if (params.usePoseCovariance) {
+        Eigen::Matrix<double, 2, 3> jacobian;
+        jacobian.leftCols<2>().setIdentity();
+        jacobian.col(2) = r * Eigen::Vector2d(-s.groundEnd.y(), s.groundEnd.x());
+        covariance += jacobian * pose.covariance * jacobian.transpose();
+      }
+      fovea::GaussianStamp(end, covariance, params.stampSigmas).visit(grid, [&](int column, int row, double weight, double) {
+        const std::size_t i = grid.index(column, row);
+        if (stamp_[i] != cycle_) {
+          stamp_[i] = cycle_;
+          weight_[i] = static_cast<float>(weight);
+          stamped_.push_back(i);
+        } else {
+          weight_[i] = std::max(weight_[i], static_cast<float>(weight));
+        }
+      });
+    }
+
+    // 2. Free space along every ray, for the cells no Gaussian claimed this cycle.
+    for (const Ray& ray : rays_) {
+      fovea::bresenhamLine(grid, ray.start, ray.end, [&](int column, int row) {
+        const std::size_t i = grid.index(column, row);
+        if (stamp_[i] == cycle_) return;
+        stamp_[i] = cycle_;
+        layer.observe(i, now, 0.0f, 1.0f, missLogOdds_);
+      });
+    }
+
+    // 3. One occupied update per stamped cell, with its largest weight.
+    for (const std::size_t i : stamped_) {
+      const float w = weight_[i];
+      layer.observe(i, now, 0.5f + 0.5f * w, 0.5f - 0.5f * w, w * hitLogOdds_);
+    }
+  }
+
+ private:
+  struct Ray {
+    Eigen::Vector2d start;
+    Eigen::Vector2d end;
+  };
+
+  // The grid covers the carpet (field plus border strip); it is rebuilt, and the layer reset,
+  // only when the field or the resolution changes.
+  void prepare(const FieldDimensions& field, OccupancyLayer& layer) {
+    const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
+    const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
+    layer.model = model_;
+    layer.reliabilityTimeout = params.reliabilityTimeout;
+    layer.evidenceLimit = params.evidenceLimit;
+    layer.logOddsMin = logit(params.clampMin);
+    layer.logOddsMax = logit(params.clampMax);
+    if (grid == layer.geometry && layer.cells.size() == grid.cellCount()) return;
+    layer.reset(grid);
+    stamp_.assign(grid.cellCount(), 0u);
+    weight_.assign(grid.cellCount(), 0.0f);
+    cycle_ = 0;
+  }
+
+  OccupancyLayer::Model model_ = OccupancyLayer::Model::counting;
+  float hitLogOdds_ = 0.0f;
+  float missLogOdds_ = 0.0f;
+  std::vector<std::uint32_t> stamp_;  ///< per cell: the cycle that last touched it
+  std::vector<float> weight_;         ///< per cell: largest Gaussian weight of the stamping cycle
+  std::vector<std::size_t> stamped_;  ///< cells stamped by a Gaussian this cycle
+  std::vector<Ray> rays_;
+  std::uint32_t cycle_ = 0;
+};
+
+FOVEA_MODULE(VisionObstacleMapper, "Counting-model occupancy layer from camera scanlines")
