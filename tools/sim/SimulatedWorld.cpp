@@ -162,13 +162,18 @@ Eigen::Vector3d SimulatedWorld::commandedVelocity(Robot& r) const {
 void SimulatedWorld::stepHead(Robot& r, double dt) {
   const auto& h = r.description.head;
   const double maxSpeed = r.headMaxSpeed > 0.0 ? std::min(r.headMaxSpeed, h.maxSpeed) : h.maxSpeed;
+  const double dv = h.maxAcceleration * dt;
   for (Joint* j : {&r.pan, &r.tilt}) {
     const double error = j->target - j->angle;
-    // Fastest approach that can still brake within the acceleration limit.
-    const double desired = std::copysign(std::min(maxSpeed, std::sqrt(2.0 * h.maxAcceleration * std::abs(error))), error);
-    j->velocity += std::clamp(desired - j->velocity, -h.maxAcceleration * dt, h.maxAcceleration * dt);
+    // Fastest speed from which the joint still stops on the target, braking by dv per step:
+    // k steps of braking from k * dv cover dv * dt * k (k + 1) / 2.
+    const double k = 0.5 * (std::sqrt(1.0 + 8.0 * std::abs(error) / (dv * dt)) - 1.0);
+    const double desired = std::copysign(std::min({maxSpeed, k * dv, std::abs(error) / dt}), error);
+    const double previous = j->velocity;
+    j->velocity += std::clamp(desired - j->velocity, -dv, dv);
     const double next = j->angle + j->velocity * dt;
-    if ((j->target - next) * error <= 0.0 && std::abs(j->velocity) <= h.maxAcceleration * dt * 2.0 + 1e-9) {
+    if ((j->target - next) * error <= 0.0 && std::abs(previous) <= dv) {
+      // Arriving slowly enough to stop within one step's acceleration: stop on the target.
       j->angle = j->target;
       j->velocity = 0.0;
     } else {

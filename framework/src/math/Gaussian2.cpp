@@ -11,12 +11,15 @@ namespace fovea {
 namespace {
 // Smallest variance kept, m^2: (0.1 mm)^2, far below any sensor's resolution.
 constexpr double kMinVariance = 1e-8;
+// Variance standing for "no information", m^2: (1 km)^2, so a density update from it is negligible.
+constexpr double kUninformativeVariance = 1e6;
 }  // namespace
 
 Gaussian2::Gaussian2(const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance) : mean_(mean) {
   covariance_ = 0.5 * (covariance + covariance.transpose());
+  if (!covariance_.allFinite()) covariance_ = Eigen::Matrix2d::Identity() * kUninformativeVariance;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance_);
-  if (!covariance_.allFinite() || eigen.eigenvalues()(0) < kMinVariance) {
+  if (eigen.eigenvalues()(0) < kMinVariance) {
     covariance_ += Eigen::Matrix2d::Identity() * (kMinVariance - std::min(0.0, eigen.eigenvalues()(0)));
   }
   determinant_ = covariance_.determinant();

@@ -15,7 +15,8 @@ struct EllipseAxes {
 
 /// A 2D normal distribution. The covariance must be symmetric positive definite; inputs that
 /// are not (a zero covariance from a degenerate fit) are regularised by a tiny diagonal so that
-/// distances stay finite instead of poisoning a map with NaN.
+/// distances stay finite instead of poisoning a map with NaN; a non-finite covariance is
+/// replaced by an uninformative one ((1 km)^2), whose density is negligible everywhere.
 class Gaussian2 {
  public:
   Gaussian2() = default;

@@ -1,0 +1,183 @@
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "FieldLoader.h"
+#include "RobotLoader.h"
+#include "Scenario.h"
+#include "fovea/Config.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Writes `text` to a fresh file in the test's temporary directory and returns its path.
+fs::path writeFile(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "fovea-sim-test";
+  fs::create_directories(dir);
+  const fs::path file = dir / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// The message of the ConfigError that loading `file` throws, with the file name replaced by "F".
+template <class Load>
+std::string errorOf(Load load, const fs::path& file) {
+  try {
+    load(file);
+  } catch (const fovea::ConfigError& e) {
+    std::string m = e.what();
+    const std::string name = file.string();
+    if (m.rfind(name, 0) == 0) m = "F" + m.substr(name.size());
+    return m;
+  }
+  return "no error";
+}
+
+/// The field file with one line replaced.
+std::string fieldWith(const std::string& from, const std::string& to) {
+  std::string text = readText("configs/fields/kidsize-2011.yaml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(FieldFile, KidSize2011) {
+  const auto f = fovea::loadField("configs/fields/kidsize-2011.yaml");
+  EXPECT_EQ(f.name, "kidsize-2011");
+  EXPECT_DOUBLE_EQ(f.length, 6.0);
+  EXPECT_DOUBLE_EQ(f.width, 4.0);
+  // Boundary (4), halfway line, two goal areas of three lines each; no penalty area.
+  EXPECT_EQ(f.lines.size(), 11u);
+  ASSERT_EQ(f.goals.size(), 2u);
+  EXPECT_EQ(f.goals[0].colour, "blue");
+  EXPECT_FALSE(f.goals[0].opponent);
+  EXPECT_EQ(f.goals[1].colour, "yellow");
+  // Posts: 1.5 m clear width plus half a 0.1 m post on each side; left as seen from the centre.
+  EXPECT_TRUE(f.goals[1].leftPost.isApprox(Eigen::Vector2d(3.0, 0.8)));
+  EXPECT_TRUE(f.goals[1].rightPost.isApprox(Eigen::Vector2d(3.0, -0.8)));
+  EXPECT_TRUE(f.goals[0].leftPost.isApprox(Eigen::Vector2d(-3.0, -0.8)));
+  EXPECT_DOUBLE_EQ(f.goals[1].crossbarHeight, 0.9);
+  EXPECT_DOUBLE_EQ(f.goals[1].depth, 0.5);
+  ASSERT_EQ(f.poles.size(), 2u);
+  EXPECT_EQ(f.poles[0].bands, (std::vector<std::string>{"yellow", "blue", "yellow"}));
+  EXPECT_DOUBLE_EQ(f.poles[0].height(), 0.6);
+  EXPECT_EQ(f.marks.size(), 3u);
+  EXPECT_DOUBLE_EQ(f.carpetHalfLength(), 3.7);
+}
+
+TEST(FieldFile, KidSize2024) {
+  const auto f = fovea::loadField("configs/fields/kidsize-2024.yaml");
+  EXPECT_EQ(f.lines.size(), 17u);  // plus two penalty areas
+  EXPECT_TRUE(f.goals[1].leftPost.isApprox(Eigen::Vector2d(4.5, 1.35)));
+  EXPECT_EQ(f.goals[0].colour, "white");
+  EXPECT_TRUE(f.poles.empty());
+  EXPECT_DOUBLE_EQ(f.marks[1].position.x(), 3.0);
+}
+
+TEST(FieldFile, ErrorsNameTheLocationAndTheRightValue) {
+  auto load = [](const fs::path& p) { return fovea::loadField(p); };
+  EXPECT_EQ(errorOf(load, writeFile("f1.yaml", fieldWith("length: 6.0 ", "length: -6  "))),
+            "F:6:9: 'length' must be a number in (0, 50] m, got '-6'");
+  EXPECT_EQ(errorOf(load, writeFile("f2.yaml", fieldWith("lineWidth:", "lineWidht:"))),
+            "F:8:1: unknown key 'lineWidht' (did you mean 'lineWidth'?)");
+  EXPECT_EQ(errorOf(load, writeFile("f3.yaml", fieldWith("    colour: yellow", "    colour: yelow"))),
+            "F:34:13: 'goals.opponent.colour' names colour 'yelow', which 'colours' does not define (did you mean 'yellow'?)");
+  EXPECT_EQ(errorOf(load, writeFile("f4.yaml", fieldWith("  - {position: [0.0, 2.4]", "  - {position: [0.0, x]"))),
+            "F:43:22: 'poles[0].position[1]' must be a number m, got 'x'");
+  EXPECT_EQ(errorOf(load, writeFile("f5.yaml", fieldWith("  ball: [255, 120, 0]", "  ball: [255, 120]"))),
+            "F:20:9: 'colours.ball' must be a list of 3 numbers, got a list");
+  EXPECT_EQ(errorOf(load, writeFile("f6.yaml", "name: [")), "F:1:1: malformed YAML: end of sequence flow not found");
+  EXPECT_EQ(errorOf(load, fs::path("configs/fields/none.yaml")), "F: no such file");
+}
+
+TEST(RobotFile, Dd2010) {
+  const auto r = fovea::loadRobot("robots/dd2010.yaml");
+  EXPECT_EQ(r.name, "DD2010");
+  EXPECT_NEAR(r.head.panMax, 2.356194490192345, 1e-12);
+  EXPECT_DOUBLE_EQ(r.head.maxSpeed, 6.0);
+  EXPECT_DOUBLE_EQ(r.head.maxAcceleration, 14.0);
+  EXPECT_EQ(r.camera.width, 640);
+  EXPECT_DOUBLE_EQ(r.angularUncertainty.standingTilt, 0.02);
+  EXPECT_DOUBLE_EQ(r.angularUncertainty.walkingTilt, 0.04);
+  const auto m = fovea::loadRobot("robots/modern-kidsize.yaml");
+  EXPECT_NEAR(m.camera.horizontalFov, 80.0 * 3.14159265358979 / 180.0, 1e-9);
+}
+
+TEST(RobotFile, ErrorsNameTheLocationAndTheRightValue) {
+  auto load = [](const fs::path& p) { return fovea::loadRobot(p); };
+  auto robotWith = [](const std::string& from, const std::string& to) {
+    std::string text = readText("robots/dd2010.yaml");
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(errorOf(load, writeFile("r1.yaml", robotWith("  width: 640", "  width: 64.5"))),
+            "F:31:10: 'camera.width' must be a whole number in [16, 8192], got '64.5'");
+  EXPECT_EQ(errorOf(load, writeFile("r2.yaml", robotWith("  tiltMax: 1.2217 ", "  tiltMax: -0.6   "))),
+            "F:17:12: 'head.tiltMax' must be a number in (-0.5236, 1.6] rad, got '-0.6'");
+  EXPECT_EQ(errorOf(load, writeFile("r3.yaml", robotWith("  maxSpeed: 6.0", "  maxSped: 6.0"))),
+            "F:18:3: unknown key 'head.maxSped' (did you mean 'maxSpeed'?)");
+  EXPECT_EQ(errorOf(load, writeFile("r4.yaml", robotWith("  neckOffset: [0.0, 0.0, 0.50]", "  neckOffset: [0.0, 0.0, 0.70]"))),
+            "F:11:15: 'head.neckOffset' must put the neck above the ground and below 'body.height' (0.600000 m)");
+}
+
+TEST(ScenarioFile, Fig2) {
+  const auto s = fovea::loadScenario("configs/scenarios/fig2.yaml");
+  ASSERT_EQ(s.robots.size(), 6u);
+  EXPECT_EQ(s.robots[0].name, "self");
+  EXPECT_EQ(s.robots[0].controller, fovea::Controller::cognition);
+  EXPECT_FALSE(s.robots[0].opponent);
+  EXPECT_DOUBLE_EQ(s.robots[0].start.theta, 0.0);  // facing the yellow goal at +x
+  EXPECT_FALSE(s.robots[1].opponent);
+  EXPECT_LT(s.robots[1].start.x, -2.0);            // the teammate near the blue goal
+  int opponents = 0;
+  for (const auto& r : s.robots) opponents += r.opponent ? 1 : 0;
+  EXPECT_EQ(opponents, 4);
+  EXPECT_EQ(s.robots[5].controller, fovea::Controller::scripted);
+  EXPECT_EQ(s.robots[5].waypoints.size(), 2u);
+  // The ball lies to the left front of the robot.
+  const Eigen::Vector2d ball = s.robots[0].start.inverse() * s.ball.position;
+  EXPECT_GT(ball.x(), 0.0);
+  EXPECT_GT(ball.y(), 0.0);
+  EXPECT_EQ(s.fieldFile, fs::path("configs/fields/kidsize-2011.yaml"));
+  EXPECT_EQ(s.robots[0].robotFile, fs::path("robots/dd2010.yaml"));
+  ASSERT_EQ(s.gameController.size(), 1u);
+  EXPECT_EQ(s.gameController[0].state, "playing");
+}
+
+TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
+  auto load = [](const fs::path& p) { return fovea::loadScenario(p); };
+  auto scenario = [&](const std::string& name, const std::string& robots) {
+    const fs::path file = fs::temp_directory_path() / "fovea-sim-test" / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << "field: " << fs::absolute("configs/fields/kidsize-2011.yaml").string() << "\n"
+                        << "robot: " << fs::absolute("robots/dd2010.yaml").string() << "\n"
+                        << "ball: {position: [0, 0]}\n"
+                        << "robots:\n" << robots;
+    return file;
+  };
+  EXPECT_EQ(errorOf(load, scenario("s1.yaml", "  - {name: a, team: own, controller: cognitoin, pose: [0, 0, 0]}\n")),
+            "F:5:38: 'robots[0].controller' must be one of cognition, scripted, static, got 'cognitoin' "
+            "(did you mean 'cognition'?)");
+  EXPECT_EQ(errorOf(load, scenario("s2.yaml", "  - {name: a, team: own, controller: scripted, pose: [0, 0, 0]}\n")),
+            "F:5:38: robot 'a' is scripted but has no 'waypoints'");
+  EXPECT_EQ(errorOf(load, scenario("s3.yaml", "  - {name: a, team: own, controller: static, pose: [0, 0, 0]}\n")),
+            "F:5:3: no robot has 'controller: cognition'; at least one must run the pipeline");
+  EXPECT_EQ(errorOf(load, scenario("s4.yaml", "  - {name: a, team: ours, controller: cognition, pose: [0, 0, 0]}\n")),
+            "F:5:21: 'robots[0].team' must be one of own, opponent, got 'ours'");
+  EXPECT_EQ(errorOf(load, scenario("s5.yaml", "  - {name: a, team: own, controller: cognition, pose: [0, 0]}\n")),
+            "F:5:55: 'robots[0].pose' must be a list of 3 numbers, got a list");
+  EXPECT_EQ(errorOf(load, writeFile("s6.yaml", "field: nowhere.yaml\n")),
+            "F:1:8: 'field': no such file " + (fs::temp_directory_path() / "fovea-sim-test" / "nowhere.yaml").string() +
+                " (paths are relative to the scenario file)");
+}

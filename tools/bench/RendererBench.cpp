@@ -1,0 +1,27 @@
+#include <random>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+
+#include "SimulatedWorld.h"
+
+// One 640 x 480 camera frame of the paper's Fig. 2 scene from the own robot, with the robot
+// file's pixel noise, as the platform loop renders it every cycle. The head sweeps so that the
+// view (and the objects in it) changes from frame to frame.
+static void rendererFig2(benchmark::State& state) {
+  auto world = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
+  const std::size_t self = world->cognitionRobots().front();
+  const fovea::Renderer& renderer = world->renderer(self);
+  const fovea::RenderScene scene = world->dynamicScene(self);
+  std::mt19937_64 rng(1);
+  cv::Mat image;
+  int frame = 0;
+  for (auto _ : state) {
+    const double pan = 0.8 * std::sin(0.05 * frame++);
+    world->setHeadAngles(self, pan, 0.35);
+    renderer.render(world->cameraPose(self), scene, {0.0, 0.0}, image, rng);
+    benchmark::DoNotOptimize(image.data);
+  }
+  state.counters["px/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * image.total(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(rendererFig2)->Name("Renderer/640x480")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
