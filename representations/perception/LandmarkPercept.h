@@ -18,9 +18,9 @@ struct LandmarkObservation {
   double distance = 0.0;  ///< m, ground distance of the foot point from the robot's origin
   /// m^2, covariance of `position` (radial and lateral terms of the camera's angular uncertainty).
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
-  /// True if the foot was seen on the ground inside the image; false if the object leaves the
-  /// image at the bottom, in which case position and distance are a lower bound and only the
-  /// bearing is reliable.
+  /// True if the foot was seen on the ground inside the image. False if the object leaves the
+  /// image at the bottom: then distance comes from the apparent width and the known diameter,
+  /// with a correspondingly wider covariance, and the bearing is the reliable part.
   bool footVisible = false;
   Eigen::Vector2d imageFoot = Eigen::Vector2d::Zero();  ///< px, (column, row) of the lowest point seen
   double imageWidth = 0.0;  ///< px, width of the object at its lowest seen row
