@@ -18,7 +18,9 @@ function(fovea_add_module name)
     set(FOVEA_PLUGIN_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
   endif()
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${FOVEA_PLUGIN_OUTPUT_DIR}
-                                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+                                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                           # installed in lib/fovea/plugins, two levels below libfovea
+                                           INSTALL_RPATH "$ORIGIN/../..")
   if(DEFINED FOVEA_PLUGIN_INSTALL_DIR)
     install(TARGETS ${name} LIBRARY DESTINATION ${FOVEA_PLUGIN_INSTALL_DIR})
   endif()

@@ -5,7 +5,12 @@
 #include <iostream>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "Cli.h"
+#include "SimulationRun.h"
+#include "SimulatorPlatform.h"
+#include "representations/platform/CameraImage.h"
 
 namespace fovea::cli {
 
@@ -30,7 +35,21 @@ void progress(std::uint64_t done, std::uint64_t total) {
 
 }  // namespace
 
-PlatformSpec platformFor(const PipelineConfig&) { return {}; }
+PlatformSpec platformFor(const PipelineConfig& config) {
+  return scenarioOf(config).empty() ? PlatformSpec{} : simulatorPlatformSpec();
+}
+
+namespace {
+
+void writeSnapshot(const std::filesystem::path& dir, std::uint64_t cycle, Pipeline& pipeline) {
+  const auto& image = pipeline.blackboard().get<CameraImage>();
+  if (image.image.empty()) return;
+  char name[64];
+  std::snprintf(name, sizeof name, "camera_%06llu.png", static_cast<unsigned long long>(cycle));
+  cv::imwrite((dir / name).string(), image.image);
+}
+
+}  // namespace
 
 void addRunCommand(CLI::App& app) {
   struct Options {
@@ -38,35 +57,60 @@ void addRunCommand(CLI::App& app) {
     std::uint64_t cycles = 0;
     std::uint64_t seed = 1;
     std::string out;
+    std::string scenario;
+    std::string field;
+    std::string snapshots;
+    std::uint64_t snapshotEvery = 30;
     bool realtime = false;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("run", "Run a pipeline and write DIR/summary.json");
+  auto* cmd = app.add_subcommand("run", "Run a pipeline (on the simulator if it names a scenario) and write DIR/summary.json");
   cmd->add_option("config", o->config, "pipeline file (YAML)")->required();
   cmd->add_option("--cycles", o->cycles, "number of cycles (default: one simulated minute)");
-  cmd->add_option("--seed", o->seed, "random seed of the simulation");
+  cmd->add_option("--seed", o->seed, "random seed of the simulation")->capture_default_str();
   cmd->add_option("--out", o->out, "directory for summary.json");
+  cmd->add_option("--scenario", o->scenario, "scenario file, instead of the configuration's");
+  cmd->add_option("--field", o->field, "field file, instead of the scenario's");
+  cmd->add_option("--snapshots", o->snapshots, "directory for camera images of the first robot");
+  cmd->add_option("--snapshot-every", o->snapshotEvery, "cycles between snapshots")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
   cmd->callback([o] {
     const auto config = loadConfig(o->config, pipelineSchema());
     auto registry = makeRegistry(&config);
-    Pipeline pipeline(config, *registry, platformFor(config));
-    pipeline.setRealtime(o->realtime);
     const std::uint64_t cycles = o->cycles ? o->cycles : static_cast<std::uint64_t>(std::lround(60.0 / config.cycleTime));
     const bool terminal = ::isatty(STDOUT_FILENO) != 0;
+    if (!o->snapshots.empty()) std::filesystem::create_directories(o->snapshots);
+
+    std::unique_ptr<SimulationRun> simulation;
+    std::unique_ptr<Pipeline> standalone;
+    if (!scenarioOf(config, o->scenario).empty()) {
+      simulation = std::make_unique<SimulationRun>(config, *registry, o->seed, o->scenario, o->field);
+    } else {
+      standalone = std::make_unique<Pipeline>(config, *registry, PlatformSpec{});
+    }
+    Pipeline& main = simulation ? simulation->pipeline(0) : *standalone;
+    main.setRealtime(o->realtime);
     for (std::uint64_t i = 0; i < cycles; ++i) {
-      pipeline.runCycle();
+      if (simulation) {
+        simulation->runCycle();
+        if (!o->snapshots.empty() && i % o->snapshotEvery == 0) writeSnapshot(o->snapshots, i, main);
+      } else {
+        standalone->runCycle();
+      }
       if (terminal && (i % 30 == 29 || i + 1 == cycles)) progress(i + 1, cycles);
     }
-    nlohmann::json summary = timingJson(pipeline);
-    summary["metrics"] = metricsOf(pipeline);
-    printTimingTable(pipeline, std::cout);
+    nlohmann::json summary = timingJson(main);
+    summary["metrics"] = metricsOf(main);
+    if (simulation) summary["robot"] = simulation->robotName(0);
+    printTimingTable(main, std::cout);
+    if (!summary["metrics"].empty()) std::cout << "metrics: " << summary["metrics"].dump() << "\n";
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
       const auto file = std::filesystem::path(o->out) / "summary.json";
       std::ofstream(file) << summary.dump(2) << "\n";
       std::cout << "summary: " << file.string() << "\n";
     }
+    if (!o->snapshots.empty()) std::cout << "snapshots: " << o->snapshots << "\n";
   });
 }
 

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "SimulatedWorld.h"
+#include "fovea/Config.h"
+#include "fovea/Pipeline.h"
+#include "fovea/Registry.h"
+
+namespace fovea::cli {
+
+/// The platform loop on the embedded simulator: one pipeline per robot of the scenario whose
+/// controller is cognition, all from the same configuration. Per cycle: the world writes each
+/// robot's inputs, its pipeline runs, its head and walk requests go back to the world, and the
+/// world advances by the configured cycle time.
+class SimulationRun {
+ public:
+  /// `scenario` and `field`, if not empty, override the configuration's.
+  SimulationRun(const PipelineConfig& config, const Registry& registry, std::uint64_t seed,
+                const std::filesystem::path& scenario = {}, const std::filesystem::path& field = {});
+
+  void runCycle();
+
+  SimulatedWorld& world() { return *world_; }
+  std::size_t robotCount() const { return pipelines_.size(); }
+  Pipeline& pipeline(std::size_t i) { return *pipelines_.at(i); }
+  std::size_t worldIndex(std::size_t i) const { return robots_.at(i); }
+  const std::string& robotName(std::size_t i) const { return world_->robotSetup(robots_.at(i)).name; }
+
+ private:
+  std::unique_ptr<SimulatedWorld> world_;
+  std::vector<std::size_t> robots_;  ///< world indices of the cognition robots
+  std::vector<std::unique_ptr<Pipeline>> pipelines_;
+  double cycleTime_;
+};
+
+/// The scenario a configuration runs, or empty when it runs without a platform.
+std::filesystem::path scenarioOf(const PipelineConfig& config, const std::filesystem::path& override = {});
+
+}  // namespace fovea::cli
