@@ -92,7 +92,8 @@ struct OccupancyLayer {
   /// read). An expired cell is reset first, so old evidence never resurfaces.
   void observe(std::size_t i, double now, float occupiedEvidence, float freeEvidence, float logOddsIncrement) {
     OccupancyCell& c = cells[i];
-    if (observed(i) && !known(i, now)) c = OccupancyCell{};
+    // Expired (r = 0) without computing r: a comparison instead of a division on the hot path.
+    if (reliabilityTimeout > 0.0 && now - static_cast<double>(c.lastObserved) >= reliabilityTimeout) c = OccupancyCell{};
     c.occupied += occupiedEvidence;
     c.free += freeEvidence;
     const float total = c.free + c.occupied;

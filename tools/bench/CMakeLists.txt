@@ -1,5 +1,7 @@
 # One Google Benchmark program for every benchmark: build/bin/fovea-bench.
 find_package(benchmark REQUIRED)
+# OctoMap: the peer of the mapping benchmarks (MappingBench.cpp).
+find_package(octomap REQUIRED)
 
 # Twenty trivial plugins for the scheduler benchmark, outside the real plugin directory.
 set(FOVEA_BENCH_PLUGINS ${CMAKE_BINARY_DIR}/bench-plugins)
@@ -17,3 +19,6 @@ add_dependencies(fovea-bench ${bench_plugins})
 target_link_libraries(fovea-bench PRIVATE fovea::fovea fovea_sim benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(fovea-bench PRIVATE FOVEA_BENCH_PLUGIN_DIR="${FOVEA_BENCH_PLUGINS}")
 target_compile_options(fovea-bench PRIVATE ${FOVEA_WARNINGS})
+target_include_directories(fovea-bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(fovea-bench PRIVATE ${OCTOMAP_LIBRARIES})
+add_dependencies(fovea-bench VisionObstacleMapper StaticObstacleMapper ObstacleMapFusion)

@@ -35,7 +35,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "fovea/Module.h"
@@ -139,8 +138,11 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         continue;
       }
       if (s.endsOnObstacle) {
-        const Eigen::Matrix2d robotCovariance = 0.5 * (s.endCovariance + s.endCovariance.transpose());
-        const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(robotCovariance, Eigen::EigenvaluesOnly).eigenvalues()(1);
+        // Largest eigenvalue of the symmetrised 2x2 covariance, in closed form.
+        const double a = s.endCovariance(0, 0);
+        const double c = s.endCovariance(1, 1);
+        const double b = 0.5 * (s.endCovariance(0, 1) + s.endCovariance(1, 0));
+        const double largest = 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
         if (!(largest <= maxVariance)) {
           ++layer.rejectedObservations;
           continue;

@@ -67,6 +67,7 @@ void GaussianStamp::visit(const GridGeometry& grid, Visitor&& visit) const {
   const double b = information_(0, 1);
   const double c = information_(1, 1);
   const double k2 = sigmas_ * sigmas_;
+  const double ratioStep = std::exp(-a * cell * cell);
   for (int row = rowFirst; row <= rowLast; ++row) {
     // Within the row, d^2(dx) = a dx^2 + 2 b dx dy + c dy^2 <= k^2 is an interval of dx.
     const double dy = o.y() + (row + 0.5) * cell - mean_.y();
@@ -78,9 +79,17 @@ void GaussianStamp::visit(const GridGeometry& grid, Visitor&& visit) const {
     const int colFirst = std::max(0, firstIndex((xLow - o.x()) / cell - 0.5));
     const int colLast = std::min(grid.columns() - 1, lastIndex((xHigh - o.x()) / cell - 0.5));
     if (row == meanCell.y() && meanCell.x() >= colFirst && meanCell.x() <= colLast) meanVisited = true;
+    if (colFirst > colLast) continue;
+    // Along a row the weight is a Gaussian in dx, so consecutive weights have the ratio
+    // g_k = exp(-(a (2 dx_k h + h^2) + 2 b dy h) / 2), and g_{k+1} = g_k * exp(-a h^2): two
+    // exponentials per row instead of one per cell.
+    const double dx = o.x() + (colFirst + 0.5) * cell - mean_.x();
+    double w = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx * dy + c * dy * dy));
+    double ratio = std::exp(-0.5 * (a * (2.0 * dx * cell + cell * cell) + 2.0 * b * dy * cell));
     for (int column = colFirst; column <= colLast; ++column) {
-      const double w = weight(grid.centreOf({column, row}));
       visit(column, row, w, normalisation_ * w * area);
+      w *= ratio;
+      ratio *= ratioStep;
     }
   }
   if (!meanVisited) {
