@@ -14,7 +14,9 @@ struct WalkRequest {
   double vx = 0.0;          ///< m/s forward (mode velocity)
   double vy = 0.0;          ///< m/s to the left (mode velocity)
   double vtheta = 0.0;      ///< rad/s anticlockwise (mode velocity)
-  fovea::Pose2 target;      ///< m, m, rad: pose relative to the robot's current pose (mode target)
+  /// m, m, rad: pose relative to the robot's pose when the request is applied (mode target);
+  /// a module re-sends it every cycle from its current estimate, so it shrinks as the robot arrives.
+  fovea::Pose2 target;
 
   template <class Archive>
   void serialize(Archive& ar) {

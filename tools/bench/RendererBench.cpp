@@ -1,3 +1,5 @@
+#include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -9,7 +11,12 @@
 // file's pixel noise, as the platform loop renders it every cycle. The head sweeps so that the
 // view (and the objects in it) changes from frame to frame.
 static void rendererFig2(benchmark::State& state) {
-  auto world = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
+  const char* scenario = "configs/scenarios/fig2.yaml";
+  if (!std::filesystem::exists(scenario)) {
+    state.SkipWithError("run fovea-bench from the repository root: configs/scenarios/fig2.yaml not found");
+    return;
+  }
+  auto world = fovea::SimulatedWorld::fromFiles(scenario, 1);
   const std::size_t self = world->cognitionRobots().front();
   const fovea::Renderer& renderer = world->renderer(self);
   const fovea::RenderScene scene = world->dynamicScene(self);
