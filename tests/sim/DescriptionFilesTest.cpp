@@ -3,6 +3,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "FieldLoader.h"
 #include "RobotLoader.h"
@@ -13,9 +14,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A directory of this process's own, so that concurrent test runs do not share files.
+fs::path scratchDir() { return fs::temp_directory_path() / ("fovea-sim-test-" + std::to_string(::getpid())); }
+
 /// Writes `text` to a fresh file in the test's temporary directory and returns its path.
 fs::path writeFile(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "fovea-sim-test";
+  const fs::path dir = scratchDir();
   fs::create_directories(dir);
   const fs::path file = dir / name;
   std::ofstream(file) << text;
@@ -98,6 +102,7 @@ TEST(FieldFile, ErrorsNameTheLocationAndTheRightValue) {
             "F:20:9: 'colours.ball' must be a list of 3 numbers, got a list");
   EXPECT_EQ(errorOf(load, writeFile("f6.yaml", "name: [")), "F:1:1: malformed YAML: end of sequence flow not found");
   EXPECT_EQ(errorOf(load, fs::path("configs/fields/none.yaml")), "F: no such file");
+  fs::remove_all(scratchDir());
 }
 
 TEST(RobotFile, Dd2010) {
@@ -129,6 +134,7 @@ TEST(RobotFile, ErrorsNameTheLocationAndTheRightValue) {
             "F:18:3: unknown key 'head.maxSped' (did you mean 'maxSpeed'?)");
   EXPECT_EQ(errorOf(load, writeFile("r4.yaml", robotWith("  neckOffset: [0.0, 0.0, 0.50]", "  neckOffset: [0.0, 0.0, 0.70]"))),
             "F:11:15: 'head.neckOffset' must put the neck above the ground and below 'body.height' (0.600000 m)");
+  fs::remove_all(scratchDir());
 }
 
 TEST(ScenarioFile, Fig2) {
@@ -158,7 +164,7 @@ TEST(ScenarioFile, Fig2) {
 TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
   auto load = [](const fs::path& p) { return fovea::loadScenario(p); };
   auto scenario = [&](const std::string& name, const std::string& robots) {
-    const fs::path file = fs::temp_directory_path() / "fovea-sim-test" / name;
+    const fs::path file = scratchDir() / name;
     fs::create_directories(file.parent_path());
     std::ofstream(file) << "field: " << fs::absolute("configs/fields/kidsize-2011.yaml").string() << "\n"
                         << "robot: " << fs::absolute("robots/dd2010.yaml").string() << "\n"
@@ -178,6 +184,7 @@ TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
   EXPECT_EQ(errorOf(load, scenario("s5.yaml", "  - {name: a, team: own, controller: cognition, pose: [0, 0]}\n")),
             "F:5:55: 'robots[0].pose' must be a list of 3 numbers, got a list");
   EXPECT_EQ(errorOf(load, writeFile("s6.yaml", "field: nowhere.yaml\n")),
-            "F:1:8: 'field': no such file " + (fs::temp_directory_path() / "fovea-sim-test" / "nowhere.yaml").string() +
+            "F:1:8: 'field': no such file " + (scratchDir() / "nowhere.yaml").string() +
                 " (paths are relative to the scenario file)");
+  fs::remove_all(scratchDir());
 }
