@@ -44,5 +44,6 @@ void printTimingTable(const Pipeline& pipeline, std::ostream& out);
 void addModulesCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addInspectCommand(CLI::App& app);
 
 }  // namespace fovea::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   fovea::cli::addModulesCommand(app);
   fovea::cli::addCheckCommand(app);
   fovea::cli::addRunCommand(app);
+  fovea::cli::addInspectCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

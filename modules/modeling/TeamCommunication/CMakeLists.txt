@@ -18,4 +18,3 @@ install(TARGETS fovea_teamcomm_codec LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
 
 fovea_add_module(TeamCommunication SOURCES TeamCommunication.cpp LIBS fovea_teamcomm_codec)
 # Installed plugins live in lib/fovea/plugins; the codec library two levels up, in lib/.
-set_target_properties(TeamCommunication PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
