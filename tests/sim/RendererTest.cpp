@@ -160,3 +160,23 @@ TEST(Renderer, PixelNoiseHasTheConfiguredSpreadAndBlurSmearsEdges) {
   EXPECT_LT(smeared.r, line.r - 50);  // white mixed with green
   EXPECT_GT(smeared.g, 100);
 }
+
+TEST(Renderer, CurrentFieldWithWhiteGoalsAndTheModernRobot) {
+  fovea::Scenario s;
+  fovea::ScenarioRobot self;
+  self.name = "self";
+  self.controller = fovea::Controller::cognition;
+  self.start = fovea::Pose2(1.0, 0.0, 0.0);
+  s.robots = {self};
+  s.ball.position = {0.0, 2.0};
+  auto robot = fovea::loadRobot("robots/modern-kidsize.yaml");
+  robot.camera.pixelNoise = 0.0;
+  fovea::SimulatedWorld world(s, fovea::loadField("configs/fields/kidsize-2024.yaml"), {robot}, 1);
+  world.setHeadAngles(0, 0.0, 0.2);
+  const cv::Mat image = cleanImage(world);
+  const auto& f = world.field();
+  EXPECT_TRUE(same(pixelAt(image, pixelOf(world, {4.5, 1.35, 0.6})), f.colour("white")));  // left post
+  EXPECT_TRUE(same(pixelAt(image, pixelOf(world, {2.5, 0.0, 0.0})), f.colour("line")));    // penalty area front line
+  EXPECT_TRUE(same(pixelAt(image, pixelOf(world, {3.0, 0.0, 0.0})), f.colour("line")));    // penalty mark
+  EXPECT_TRUE(same(pixelAt(image, pixelOf(world, {2.2, 0.5, 0.0})), f.colour("carpet")));
+}

@@ -233,3 +233,32 @@ TEST(Determinism, SameSeedSameImagesDifferentSeedDifferentNoise) {
   EXPECT_EQ(a.second, b.second);
   EXPECT_NE(a.first, c.first);
 }
+
+TEST(World, SeveralCognitionRobotsSeeEachOtherButNotThemselves) {
+  fovea::ScenarioRobot other;
+  other.name = "other";
+  other.opponent = true;
+  other.controller = fovea::Controller::cognition;
+  other.start = fovea::Pose2(1.0, 0.0, M_PI);
+  auto world = makeTestWorld({other});
+  ASSERT_EQ(world->cognitionRobots(), (std::vector<std::size_t>{0, 1}));
+  fovea::Blackboard a, b;
+  world->fillInputs(0, a);
+  world->fillInputs(1, b);
+  const FieldColour black = world->field().colour("robot");
+  for (std::size_t i : {0u, 1u}) {
+    const std::size_t seen = 1 - i;
+    const cv::Mat& image = (i == 0 ? a : b).get<CameraImage>().image;
+    const Eigen::Vector2d xy = world->robotPose(seen).translation();
+    const auto pixel = world->camera(i).project(world->cameraPose(i), Eigen::Vector3d(xy.x(), xy.y(), 0.3));
+    ASSERT_TRUE(pixel && world->camera(i).inImage(*pixel));
+    const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(pixel->y()), static_cast<int>(pixel->x()));
+    // Pixel noise of a few levels around the robots' black.
+    EXPECT_NEAR(c[2], black.r, 20);
+    EXPECT_NEAR(c[1], black.g, 20);
+    EXPECT_NEAR(c[0], black.b, 20);
+    const auto& truth = (i == 0 ? a : b).get<GroundTruth>();
+    ASSERT_EQ(truth.robots.size(), 1u);
+    EXPECT_FALSE(truth.robots[0].teammate);
+  }
+}
