@@ -13,7 +13,8 @@
 // occupied; yellow and blue belong to goals and poles; orange to the ball; anything else is
 // unknown. A scanline ends
 //  - on an obstacle at the first run of minObstacleRun occupied samples: its end is the foot, the
-//    lowest black pixel found by walking pixel by pixel from the last free sample;
+//    lowest black pixel found by walking pixel by pixel from the last free sample (a column that
+//    meets the obstacle's steep side instead of its foot ends free at its last carpet sample);
 //  - free at the foot of a goal post or pole (minLandmarkRun yellow or blue samples): the space
 //    behind it is hidden, and static obstacles have their own map;
 //  - free where the carpet ends (maxUnknownRun unknown samples: floor, hall) or at the horizon.
@@ -269,8 +270,11 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
           ++blackSamples_;
           if (occRun++ == 0) occFirst = v;
           if (occRun >= params.minObstacleRun) {
-            obstacle = true;
             footRow = refineEdge(u, lastFree, occFirst, [](ColorClass k) { return k == ColorClass::black; });
+            // A column that meets the obstacle's side rather than its foot (the silhouette
+            // is steep there) sees black further down in its neighbours: the scan then ends
+            // free at the last carpet sample, which is truthful, instead of a foot far behind.
+            obstacle = !blackBelow(u, footRow);
             break;
           }
           continue;
@@ -315,6 +319,15 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
       out.push_back(s);
     }
   }
+
+  bool blackBelow(int u, int footRow) const {
+    const int v = footRow + kSideProbeRows;
+    if (v >= camera_->height()) return false;
+    return (u >= kSideProbeColumns && classAt(u - kSideProbeColumns, v) == ColorClass::black) ||
+           (u + kSideProbeColumns < camera_->width() && classAt(u + kSideProbeColumns, v) == ColorClass::black);
+  }
+  static constexpr int kSideProbeColumns = 2;  // px; a foot edge steeper than 5 rows per 2 columns is a side
+  static constexpr int kSideProbeRows = 5;     // px
 
   // Lowest row of the object between the last free sample below it (or none) and the first
   // object sample: walks pixel by pixel, so the foot does not depend on the sampling step.

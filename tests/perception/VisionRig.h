@@ -1,0 +1,110 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "FieldLoader.h"
+#include "RobotLoader.h"
+#include "Scenario.h"
+#include "SimulatedWorld.h"
+#include "fovea/Pipeline.h"
+#include "fovea/Registry.h"
+#include "representations/perception/BallPercept.h"
+#include "representations/perception/CameraMatrix.h"
+#include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/ObstaclePercept.h"
+#include "representations/perception/VisionDebugImage.h"
+#include "representations/platform/CameraImage.h"
+#include "representations/platform/CameraInfo.h"
+#include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/GroundTruth.h"
+#include "representations/platform/InertialData.h"
+#include "representations/platform/JointAngles.h"
+#include "representations/platform/OdometryData.h"
+#include "representations/platform/RobotDescription.h"
+
+/// The simulator's world on the 2011 field with one cognition robot ("self", DD2010) and a
+/// pipeline of CameraMatrixProvider and ScanlineVision fed by it, as the platform would.
+/// Run from the repository root (robot and field files are loaded by relative path).
+class VisionRig {
+ public:
+  struct Setup {
+    fovea::Pose2 robot{0.0, 0.0, 0.0};  ///< field frame
+    Eigen::Vector2d ball{10.0, 10.0};   ///< field frame; the default is off the carpet, out of view
+    std::vector<fovea::ScenarioObstacle> obstacles;
+    bool noisy = true;  ///< the robot file's pixel noise and blur
+    std::uint64_t seed = 1;
+    std::map<std::string, YAML::Node> visionParameters;
+  };
+
+  static const fovea::Registry& registry() {
+    static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
+    return reg;
+  }
+
+  explicit VisionRig(const Setup& setup) {
+    fovea::Scenario s;
+    fovea::ScenarioRobot self;
+    self.name = "self";
+    self.controller = fovea::Controller::cognition;
+    self.start = setup.robot;
+    s.robots.push_back(self);
+    s.obstacles = setup.obstacles;
+    s.ball.position = setup.ball;
+    auto robot = fovea::loadRobot("robots/dd2010.yaml");
+    if (!setup.noisy) {
+      robot.camera.pixelNoise = 0.0;
+      robot.camera.exposureTime = 0.0;
+    }
+    world_ = std::make_unique<fovea::SimulatedWorld>(s, fovea::loadField("configs/fields/kidsize-2011.yaml"),
+                                                     std::vector<RobotDescription>{robot}, setup.seed);
+    fovea::PipelineConfig config;
+    config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
+    config.providers["ObstaclePercept"] = {YAML::Node("ScanlineVision"), {}};
+    for (const auto& [name, value] : setup.visionParameters) config.parameters["ScanlineVision"][name] = {value, {}};
+    fovea::PlatformSpec platform;
+    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
+                         {"CameraImage", &fovea::typeOps<CameraImage>()},
+                         {"CameraInfo", &fovea::typeOps<CameraInfo>()},
+                         {"JointAngles", &fovea::typeOps<JointAngles>()},
+                         {"InertialData", &fovea::typeOps<InertialData>()},
+                         {"OdometryData", &fovea::typeOps<OdometryData>()},
+                         {"FieldDimensions", &fovea::typeOps<FieldDimensions>()},
+                         {"RobotDescription", &fovea::typeOps<RobotDescription>()},
+                         {"GroundTruth", &fovea::typeOps<GroundTruth>()}};
+    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
+  }
+
+  fovea::SimulatedWorld& world() { return *world_; }
+  fovea::Pipeline& pipeline() { return *pipeline_; }
+  fovea::Blackboard& blackboard() { return pipeline_->blackboard(); }
+
+  void setHead(double pan, double tilt) { world_->setHeadAngles(0, pan, tilt); }
+  /// Renders and fills the platform inputs, then runs the cycle.
+  void frame() {
+    world_->fillInputs(0, blackboard());
+    pipeline_->runCycle();
+  }
+  /// Runs the cycle on the inputs as they are (after a test changed them).
+  void rerun() { pipeline_->runCycle(); }
+
+  const ObstaclePercept& obstacles() { return blackboard().get<ObstaclePercept>(); }
+  const BallPercept& ball() { return blackboard().get<BallPercept>(); }
+  const LandmarkPercept& landmarks() { return blackboard().get<LandmarkPercept>(); }
+  const CameraMatrix& cameraMatrix() { return blackboard().get<CameraMatrix>(); }
+
+  /// A field point in this robot's frame.
+  Eigen::Vector2d toRobot(const Eigen::Vector2d& field) const { return world_->robotPose(0).inverse() * field; }
+
+ private:
+  std::unique_ptr<fovea::SimulatedWorld> world_;
+  std::unique_ptr<fovea::Pipeline> pipeline_;
+};
+
+/// Head tilt, rad, that puts a ground point at distance d, m, in the image centre for DD2010.
+inline double tiltToLookAt(double d) { return std::atan2(0.55, d); }
