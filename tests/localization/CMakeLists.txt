@@ -1,6 +1,6 @@
 # SelfLocator and BallLocator in closed loop on the simulator (rendered images, real vision).
-fovea_add_test(localization_tests SOURCES SelfLocatorTest.cpp LIBS fovea_sim)
-add_dependencies(localization_tests CameraMatrixProvider ScanlineVision SelfLocator)
+fovea_add_test(localization_tests SOURCES SelfLocatorTest.cpp BallLocatorTest.cpp LIBS fovea_sim)
+add_dependencies(localization_tests CameraMatrixProvider ScanlineVision SelfLocator BallLocator)
 
 # Tracking, kidnap recovery and global localization with maturing on and off:
 # build/bin/fovea-localization-report.
