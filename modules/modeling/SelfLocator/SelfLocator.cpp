@@ -32,7 +32,9 @@
 // does, and the pool keeps nothing.
 //
 // Estimate. Low-variance resampling (when the effective sample size falls below
-// resampleThreshold * N) copies the ancestry id with the particle. The ancestry id with the largest
+// resampleThreshold * N) copies the ancestry id with the particle; repeated copies of one sample
+// are jittered by resampleJitter / resampleHeadingJitter so that a cluster can widen to its
+// posterior. The ancestry id with the largest
 // total weight is the cluster the pose is taken from: its weighted mean (circular mean for theta)
 // and 3x3 covariance (theta deviations wrapped around the mean), with the eigen decomposition of
 // the position block. Validity is the cluster's share of the weight times how recently the set
@@ -88,6 +90,8 @@ struct SelfLocatorParameters {
   double rotationNoise = 0.004;            ///< rad per cycle
   double maxOdometryStep = 0.5;            ///< m per cycle
   double resampleThreshold = 0.5;
+  double resampleJitter = 0.02;         ///< m
+  double resampleHeadingJitter = 0.01;  ///< rad
   std::vector<double> startPose;                         ///< x m, y m, theta rad; empty: unknown
   std::vector<double> startDeviation = {0.2, 0.2, 0.2};  ///< m, m, rad
   double observationTimeout = 5.0;                       ///< s
@@ -160,6 +164,8 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     d.parameter("rotationNoise", &Params::rotationNoise, "heading noise floor per cycle").withUnit("rad").range(0.0, 0.5);
     d.parameter("maxOdometryStep", &Params::maxOdometryStep, "odometry change per cycle above which it is not applied").withUnit("m").range(0.01, 10.0);
     d.parameter("resampleThreshold", &Params::resampleThreshold, "effective sample size share below which the set is resampled").range(0.0, 1.0);
+    d.parameter("resampleJitter", &Params::resampleJitter, "position noise added to each repeated copy of a sample").withUnit("m").range(0.0, 1.0);
+    d.parameter("resampleHeadingJitter", &Params::resampleHeadingJitter, "heading noise added to each repeated copy of a sample").withUnit("rad").range(0.0, 1.0);
     d.parameter("startPose", &Params::startPose, "known start pose [x, y, theta] (m, m, rad); empty: global localization");
     d.parameter("startDeviation", &Params::startDeviation, "standard deviations [x, y, theta] (m, m, rad) around startPose");
     d.parameter("observationTimeout", &Params::observationTimeout, "time without supporting observations at which validity reaches 0").withUnit("s").range(0.1, 600.0);
@@ -489,10 +495,19 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     double pointer = std::uniform_real_distribution<double>(0.0, step)(rng_);
     double cumulative = particles_[0].weight;
     std::size_t i = 0;
+    std::size_t previous = particles_.size();
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       while (pointer > cumulative && i + 1 < particles_.size()) cumulative += particles_[++i].weight;
       next.push_back(particles_[i]);
-      next.back().weight = step;
+      Particle& p = next.back();
+      p.weight = step;
+      if (i == previous) {
+        // A second copy of the same sample adds nothing unless it moves a little: without this
+        // jitter a cluster grown from one injected sample stays as narrow as the motion noise.
+        p.pose = fovea::Pose2(p.pose.x + gauss(params.resampleJitter), p.pose.y + gauss(params.resampleJitter),
+                              fovea::normalizeAngle(p.pose.theta + gauss(params.resampleHeadingJitter)));
+      }
+      previous = i;
       pointer += step;
     }
     particles_ = std::move(next);
