@@ -123,6 +123,18 @@ const fs::path& Registry::fileOf(std::string_view name) const {
   return p->file;
 }
 
+const TypeOps* Registry::findType(std::string_view typeName) const {
+  for (const auto& p : plugins_) {
+    for (const auto* list : {&p.info->requires_, &p.info->uses, &p.info->provides}) {
+      for (const auto& d : *list)
+        if (d.type->name == typeName) return d.type;
+    }
+    for (const auto& d : p.info->requiresNamedBy)
+      if (d.type->name == typeName) return d.type;
+  }
+  return nullptr;
+}
+
 std::shared_ptr<ModuleBase> Registry::create(std::string_view name) const {
   const Plugin* p = plugin(name);
   if (!p) throw std::out_of_range("unknown module '" + std::string(name) + "'" + didYouMean(name, names()));

@@ -41,9 +41,19 @@ nlohmann::json moduleJson(const ModuleInfo& info);
 nlohmann::json timingJson(const Pipeline& pipeline);
 void printTimingTable(const Pipeline& pipeline, std::ostream& out);
 
+/// The JSON form of the pipeline's EvaluationMetrics, or {} when no module provides it.
+nlohmann::json metricsOf(const Pipeline& pipeline);
+/// The names a run records with --log: the configuration's `log:` list, else the platform's inputs.
+std::vector<std::string> loggedRepresentations(const PipelineConfig& config, const Pipeline& pipeline, const PlatformSpec& platform);
+void progress(std::uint64_t done, std::uint64_t total);
+
 void addModulesCommand(CLI::App& app);
+void addReplayCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
+/// The `experiment` command (created on first use) and its obstacle-accuracy and ghosts experiments.
+CLI::App* experimentCommand(CLI::App& app);
+void addExperimentCommand(CLI::App& app);
 
 }  // namespace fovea::cli

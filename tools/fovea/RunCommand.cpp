@@ -9,12 +9,12 @@
 
 #include "Cli.h"
 #include "SimulationRun.h"
+#include "fovea/Log.h"
+#include "fovea/Text.h"
 #include "SimulatorPlatform.h"
 #include "representations/platform/CameraImage.h"
 
 namespace fovea::cli {
-
-namespace {
 
 /// The metrics of a run: the JSON form of the EvaluationMetrics representation, if any module
 /// provides it (the framework's own type operations print it; the run command knows no fields).
@@ -26,14 +26,31 @@ nlohmann::json metricsOf(const Pipeline& pipeline) {
   return nlohmann::json::parse(text.str()).at("EvaluationMetrics");
 }
 
+std::vector<std::string> loggedRepresentations(const PipelineConfig& config, const Pipeline& pipeline, const PlatformSpec& platform) {
+  std::vector<std::string> names;
+  if (config.has("log")) {
+    const Located& value = config.settings.at("log");
+    if (!value.node.IsSequence()) throw ConfigError(value.where, "'log' must be a list of representation names");
+    for (const auto& n : value.node) {
+      const std::string name = n.as<std::string>();
+      if (!pipeline.blackboard().find(name)) {
+        throw ConfigError(locationOf(n, value.where.file), "cannot log '" + name + "': no such representation" +
+                                                               didYouMean(name, pipeline.blackboard().names()));
+      }
+      names.push_back(name);
+    }
+  } else {
+    for (const auto& d : platform.provides) names.push_back(d.name);
+  }
+  return names;
+}
+
 void progress(std::uint64_t done, std::uint64_t total) {
   const int width = 40;
   const int filled = static_cast<int>(width * done / std::max<std::uint64_t>(total, 1));
   std::cout << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total << std::flush;
   if (done == total) std::cout << "\n";
 }
-
-}  // namespace
 
 PlatformSpec platformFor(const PipelineConfig& config) {
   return scenarioOf(config).empty() ? PlatformSpec{} : simulatorPlatformSpec();
@@ -61,6 +78,7 @@ void addRunCommand(CLI::App& app) {
     std::string field;
     std::string snapshots;
     std::uint64_t snapshotEvery = 30;
+    std::string log;
     bool realtime = false;
   };
   auto o = std::make_shared<Options>();
@@ -73,6 +91,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--field", o->field, "field file, instead of the scenario's");
   cmd->add_option("--snapshots", o->snapshots, "directory for camera images of the first robot");
   cmd->add_option("--snapshot-every", o->snapshotEvery, "cycles between snapshots")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--log", o->log, "record the configuration's `log:` representations (default: the platform's inputs) of the first robot");
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
   cmd->callback([o] {
     const auto config = loadConfig(o->config, pipelineSchema());
@@ -90,6 +109,12 @@ void addRunCommand(CLI::App& app) {
     }
     Pipeline& main = simulation ? simulation->pipeline(0) : *standalone;
     main.setRealtime(o->realtime);
+    std::unique_ptr<LogWriter> log;
+    std::vector<std::string> logged;
+    if (!o->log.empty()) {
+      logged = loggedRepresentations(config, main, simulation ? simulatorPlatformSpec() : PlatformSpec{});
+      log = std::make_unique<LogWriter>(o->log);
+    }
     for (std::uint64_t i = 0; i < cycles; ++i) {
       if (simulation) {
         simulation->runCycle();
@@ -97,8 +122,10 @@ void addRunCommand(CLI::App& app) {
       } else {
         standalone->runCycle();
       }
+      if (log) log->write(i, main.blackboard(), logged);
       if (terminal && (i % 30 == 29 || i + 1 == cycles)) progress(i + 1, cycles);
     }
+    if (log) std::cout << "log: " << o->log << " (" << cycles << " cycles of " << join(logged, ", ") << ")\n";
     nlohmann::json summary = timingJson(main);
     summary["metrics"] = metricsOf(main);
     if (simulation) summary["robot"] = simulation->robotName(0);

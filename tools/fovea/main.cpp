@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   fovea::cli::addCheckCommand(app);
   fovea::cli::addRunCommand(app);
   fovea::cli::addInspectCommand(app);
+  fovea::cli::addExperimentCommand(app);
+  fovea::cli::addReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

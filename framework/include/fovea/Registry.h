@@ -49,6 +49,10 @@ class Registry {
   const std::filesystem::path& fileOf(std::string_view name) const;
   const std::vector<PluginFailure>& failures() const { return failures_; }
 
+  /// The type operations of a representation type that some loaded module reads or writes, or
+  /// nullptr (used to restore logged representations without knowing any of them).
+  const TypeOps* findType(std::string_view typeName) const;
+
   /// A new instance of the module; it keeps its plugin library loaded.
   std::shared_ptr<ModuleBase> create(std::string_view name) const;
 
