@@ -1,16 +1,11 @@
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "GameControllerPacket.h"
 #include "GameControllerReturnPacket.h"
 #include "fovea/Module.h"
+#include "fovea/net/UdpSocket.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
 #include "representations/modeling/RobotPose.h"
@@ -44,28 +39,10 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
         .range(0.1, 60.0);
   }
 
-  ~GameControllerReceiver() override {
-    if (socket_ >= 0) ::close(socket_);
-  }
-
  protected:
   void initialize() override {
-    sockaddr_in local{};
-    local.sin_family = AF_INET;
-    local.sin_port = htons(static_cast<std::uint16_t>(params.port));
-    if (::inet_pton(AF_INET, params.bindAddress.c_str(), &local.sin_addr) != 1) {
-      throw std::invalid_argument("bindAddress '" + params.bindAddress + "' is not an IPv4 address");
-    }
-    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    if (socket_ < 0) throw std::invalid_argument(std::string("cannot open a UDP socket: ") + std::strerror(errno));
     // Several robots of one simulation listen to the same broadcasts on one host.
-    const int on = 1;
-    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
-    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
-    if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
-      throw std::invalid_argument("cannot bind UDP " + params.bindAddress + ":" + std::to_string(params.port) + ": " +
-                                  std::strerror(errno));
-    }
+    socket_ = std::make_unique<fovea::UdpSocket>(fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, params.port), false);
     state_.teamNumber = params.teamNumber;
   }
 
@@ -89,11 +66,10 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
   void receive(double now) {
     std::uint8_t buffer[kBufferSize];
     for (int i = 0; i < kMaxDatagramsPerCycle; ++i) {
-      sockaddr_in from{};
-      socklen_t fromLength = sizeof from;
-      const ssize_t n = ::recvfrom(socket_, buffer, sizeof buffer, MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &fromLength);
-      if (n < 0) return;  // EAGAIN: drained; other errors are transient for UDP
-      const std::size_t size = static_cast<std::size_t>(n);
+      fovea::UdpEndpoint from;
+      const auto n = socket_->receive(buffer, sizeof buffer, &from);
+      if (!n) return;
+      const std::size_t size = *n;
       const std::span<const std::uint8_t> bytes(buffer, std::min(size, kBufferSize));
       if (size > kBufferSize) {
         reject("GameController packet has " + std::to_string(size) + " bytes, expected 198");
@@ -108,7 +84,7 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
         ++state_.packetsReceived;
         state_.timeOfLastPacket = now;
         gameController_ = from;
-        gameController_.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
+        gameController_.address.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
       }
     }
   }
@@ -167,13 +143,12 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
     r.ball = {static_cast<float>(ball.relativePosition.x() * 1000.0), static_cast<float>(ball.relativePosition.y() * 1000.0)};
     const auto bytes = buildGameControllerReturnPacket(r);
     // A lost return packet is harmless; the next one follows within returnInterval.
-    ::sendto(socket_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&gameController_),
-             sizeof gameController_);
+    socket_->send(gameController_, bytes.data(), bytes.size());
   }
 
-  int socket_ = -1;
+  std::unique_ptr<fovea::UdpSocket> socket_;
   GameState state_;
-  sockaddr_in gameController_{};
+  fovea::UdpEndpoint gameController_;
   double lastReturn_ = -1.0;
 };
 

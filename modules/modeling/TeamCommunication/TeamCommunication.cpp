@@ -1,17 +1,12 @@
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "TeamMessage.h"
 #include "fovea/Module.h"
+#include "fovea/net/UdpSocket.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
 #include "representations/modeling/RobotPose.h"
@@ -48,10 +43,6 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
         .range(0.1, 60.0);
   }
 
-  ~TeamCommunication() override {
-    if (socket_ >= 0) ::close(socket_);
-  }
-
  protected:
   void initialize() override {
     if (params.teamColour == "blue") {
@@ -62,19 +53,9 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
       throw std::invalid_argument("teamColour '" + params.teamColour + "' is not one of unknown, blue, red");
     }
     const int port = params.port != 0 ? params.port : 10000 + params.teamNumber;
-    sockaddr_in local = address("bindAddress", params.bindAddress, port);
-    destination_ = address("destinationAddress", params.destinationAddress, port);
-    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    if (socket_ < 0) throw std::invalid_argument(std::string("cannot open a UDP socket: ") + std::strerror(errno));
+    destination_ = fovea::UdpEndpoint::parse("destinationAddress", params.destinationAddress, port);
     // All robots of a simulation share one host and one port; broadcasts reach every socket.
-    const int on = 1;
-    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
-    ::setsockopt(socket_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
-    ::setsockopt(socket_, SOL_SOCKET, SO_BROADCAST, &on, sizeof on);
-    if (::bind(socket_, reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
-      throw std::invalid_argument("cannot bind UDP " + params.bindAddress + ":" + std::to_string(port) + ": " +
-                                  std::strerror(errno));
-    }
+    socket_ = std::make_unique<fovea::UdpSocket>(fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, port), true);
   }
 
   void update() override {
@@ -98,27 +79,17 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
   static constexpr int kMaxDatagramsPerCycle = 256;
   static constexpr int kMaxPlayerNumber = 20;  ///< the GameController's players per team
 
-  static sockaddr_in address(const std::string& what, const std::string& text, int port) {
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(static_cast<std::uint16_t>(port));
-    if (::inet_pton(AF_INET, text.c_str(), &a.sin_addr) != 1) {
-      throw std::invalid_argument(what + " '" + text + "' is not an IPv4 address");
-    }
-    return a;
-  }
-
   void receive(double now) {
     // One byte more than allowed, so that MSG_TRUNC's true length tells an oversized datagram.
     std::uint8_t buffer[TeamMessage::kMaxSize + 1];
     for (int i = 0; i < kMaxDatagramsPerCycle; ++i) {
-      const ssize_t n = ::recv(socket_, buffer, sizeof buffer, MSG_TRUNC);
-      if (n < 0) return;  // EAGAIN: drained; other errors are transient for UDP
-      if (static_cast<std::size_t>(n) > TeamMessage::kMaxSize) {
+      const auto n = socket_->receive(buffer, sizeof buffer);
+      if (!n) return;
+      if (*n > TeamMessage::kMaxSize) {
         ++counters_.droppedOversized;
         continue;
       }
-      auto result = decodeTeamMessage(std::span<const std::uint8_t>(buffer, static_cast<std::size_t>(n)));
+      auto result = decodeTeamMessage(std::span<const std::uint8_t>(buffer, *n));
       if (std::holds_alternative<std::string>(result)) {
         ++counters_.droppedMalformed;
         continue;
@@ -174,14 +145,11 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     }
     const auto bytes = encodeTeamMessage(m);
     // A lost message is harmless; the next one follows within sendInterval.
-    if (::sendto(socket_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&destination_),
-                 sizeof destination_) == static_cast<ssize_t>(bytes.size())) {
-      ++counters_.packetsSent;
-    }
+    if (socket_->send(destination_, bytes.data(), bytes.size())) ++counters_.packetsSent;
   }
 
-  int socket_ = -1;
-  sockaddr_in destination_{};
+  std::unique_ptr<fovea::UdpSocket> socket_;
+  fovea::UdpEndpoint destination_;
   TeamMessage::Team colour_ = TeamMessage::Team::unknown;
   TeammateData counters_;  ///< counters only; the teammates are kept by number in teammates_
   std::map<int, TeammateData::Teammate> teammates_;
