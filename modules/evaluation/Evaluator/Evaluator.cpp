@@ -1,0 +1,390 @@
+// Scores cognition against the simulator's ground truth (REFERENCE.md "Evaluation metrics",
+// docs/evaluation.md). The only module area allowed to require GroundTruth.
+//
+// Every metric averages over the cycles after the first `warmup` seconds; what happens during
+// the warm-up still counts as history (a cell seen at 9 s is "seen within the last 10 s" at 12 s).
+// A metric is computed only if the model it scores has a provider (hasProvider on a USES input).
+//  - ballValidity: % of cycles with BallModel.valid and |position - true ball| <= ballTolerance;
+//    ballValidityRaw: % of cycles with BallModel.valid.
+//  - fieldObserved: per cycle, % of the playing field's coverage cells (cellSize grid over
+//    length x width) whose centre lay inside the true camera's ground field of view, unoccluded,
+//    within the last fieldWindow seconds; averaged over cycles.
+//  - frontObserved: the same with frontWindow seconds over the coverage cells (of the carpet) whose
+//    centre lies at a bearing within +-frontBearing and 0.2-1.5 m (frontMinDistance,
+//    frontMaxDistance) from the TRUE robot pose of the cycle.
+//    Field of view: CameraModel(CameraInfo).fieldOfViewPolygon(GroundTruth.cameraPose,
+//    maxViewDistance), rasterised per cell row (even-odd rule on the cell centres). Occlusion: a
+//    cell is hidden if the 2D segment from the camera's foot point to the cell centre enters the
+//    circle of a GroundTruth robot or obstacle where the line of sight (falling linearly from the
+//    camera height to 0 at the cell) is still below the cylinder's height, or if the centre lies
+//    inside such a circle (the ground there is under the obstacle).
+//  - localization: position RMSE, heading RMSE (wrapped difference) and the share (0-1) of cycles
+//    with position error > lostThreshold, of RobotPose against GroundTruth.robotPose.
+//  - map: per cycle, ObstacleList centroids are matched one-to-one to the true obstacles (other
+//    robots, obstacle poles, and the field's goal posts and landmark poles, which the static layer
+//    maps) greedily by increasing distance within matchRadius. precision = matches / reported and
+//    recall = matches / true, both pooled over cycles; positionError = mean matched distance.
+//  - obstacleErrors (Table I): every sampleInterval seconds, for "grid" (ObstacleList centroids)
+//    and "sector" (SectorObstacleModel obstacles: their field positions when the model had a valid
+//    RobotPose, else their relative positions through the true robot pose), the distance of every
+//    reported position to its true obstacle: the nearest true object (as for the map); with
+//    errorTarget naming a GroundTruth object, only positions whose nearest true object is that
+//    one are sampled (others belong to other objects). Population std, mean and count.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fovea/Module.h"
+#include "fovea/math/Angle.h"
+#include "fovea/math/CameraModel.h"
+#include "fovea/math/Grid.h"
+#include "fovea/math/Pose2.h"
+#include "representations/evaluation/EvaluationMetrics.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/modeling/SectorObstacleModel.h"
+#include "representations/platform/CameraInfo.h"
+#include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/GroundTruth.h"
+
+struct EvaluatorParameters {
+  double warmup = 10.0;            ///< s
+  double ballTolerance = 0.5;      ///< m
+  double cellSize = 0.1;           ///< m
+  double fieldWindow = 10.0;       ///< s
+  double frontWindow = 3.0;        ///< s
+  double frontBearing = std::numbers::pi / 4.0;  ///< rad
+  double frontMinDistance = 0.2;   ///< m
+  double frontMaxDistance = 1.5;   ///< m
+  double maxViewDistance = 12.0;   ///< m
+  double lostThreshold = 0.5;      ///< m
+  double matchRadius = 0.3;        ///< m
+  double sampleInterval = 0.5;     ///< s
+  std::string errorTarget;         ///< GroundTruth object name, or empty: the nearest
+};
+
+namespace {
+
+/// Sums of error samples, turned into population statistics on demand.
+struct Accumulator {
+  double sum = 0.0;
+  double sumSquares = 0.0;
+  std::uint64_t count = 0;
+
+  void add(double v) {
+    sum += v;
+    sumSquares += v * v;
+    ++count;
+  }
+  ErrorStatistics statistics() const {
+    ErrorStatistics s;
+    s.count = count;
+    if (count == 0) return s;
+    s.mean = sum / static_cast<double>(count);
+    s.std = std::sqrt(std::max(0.0, sumSquares / static_cast<double>(count) - s.mean * s.mean));
+    return s;
+  }
+};
+
+struct TrueObject {
+  std::string name;
+  Eigen::Vector2d position;
+};
+
+double percent(std::uint64_t part, std::uint64_t whole) {
+  return whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+}  // namespace
+
+class Evaluator : public fovea::Module<EvaluatorParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<GroundTruth>().require<FrameInfo>().require<FieldDimensions>().require<CameraInfo>();
+    d.use<RobotPose>().use<BallModel>().use<ObstacleList>().use<SectorObstacleModel>();
+    d.provide<EvaluationMetrics>();
+    d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored").withUnit("s").range(0.0, 3600.0);
+    d.parameter("ballTolerance", &Params::ballTolerance, "largest ball model error that counts as valid").withUnit("m").range(0.0, 10.0);
+    d.parameter("cellSize", &Params::cellSize, "coverage grid resolution").withUnit("m").range(0.01, 1.0);
+    d.parameter("fieldWindow", &Params::fieldWindow, "a field cell counts as observed this long").withUnit("s").range(0.0, 3600.0);
+    d.parameter("frontWindow", &Params::frontWindow, "a front cell counts as observed this long").withUnit("s").range(0.0, 3600.0);
+    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front").withUnit("rad").range(0.0, 3.15);
+    d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front").withUnit("m").range(0.0, 10.0);
+    d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front").withUnit("m").range(0.0, 10.0);
+    d.parameter("maxViewDistance", &Params::maxViewDistance, "the field of view is clipped to this distance from the camera")
+        .withUnit("m")
+        .range(0.1, 100.0);
+    d.parameter("lostThreshold", &Params::lostThreshold, "position error above which the robot counts as lost").withUnit("m").range(0.0, 100.0);
+    d.parameter("matchRadius", &Params::matchRadius, "largest distance of a reported to a true obstacle that matches").withUnit("m").range(0.0, 10.0);
+    d.parameter("sampleInterval", &Params::sampleInterval, "time between obstacle position error samples").withUnit("s").range(0.001, 3600.0);
+    d.parameter("errorTarget", &Params::errorTarget,
+                "GroundTruth robot or obstacle the position errors are measured to; empty: each position's nearest true object");
+  }
+
+  void initialize() override {
+    if (params.frontMinDistance > params.frontMaxDistance) {
+      throw std::invalid_argument("frontMinDistance exceeds frontMaxDistance: the robot's front would be empty");
+    }
+  }
+
+  void update() override {
+    const GroundTruth& truth = input<GroundTruth>();
+    const FieldDimensions& field = input<FieldDimensions>();
+    const double now = input<FrameInfo>().time;
+    prepare(field);
+    observe(truth, input<CameraInfo>(), now);
+    if (now < params.warmup) return;
+
+    EvaluationMetrics& m = output<EvaluationMetrics>();
+    ++cycles_;
+    m.cycles = cycles_;
+    scoreCoverage(truth, now, m);
+    if ((m.hasBall = hasProvider("BallModel"))) scoreBall(truth, m);
+    if ((m.hasLocalization = hasProvider("RobotPose"))) scoreLocalization(truth, m);
+    const std::vector<TrueObject> objects = trueObjects(truth, field);
+    if ((m.hasMap = hasProvider("ObstacleList"))) scoreMap(objects, m);
+    if (now >= nextSample_) {
+      // Fixed 500 ms steps from the first scored cycle; a gap in time restarts the steps.
+      nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now ? nextSample_ + params.sampleInterval
+                                                                                            : now + params.sampleInterval;
+      sampleErrors(truth, objects, m);
+    }
+  }
+
+ private:
+  // The coverage grid covers the carpet; `inField_` marks the playing field's cells.
+  void prepare(const FieldDimensions& field) {
+    const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
+    const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
+    if (grid == grid_) return;
+    grid_ = grid;
+    lastSeen_.assign(grid.cellCount(), -std::numeric_limits<double>::infinity());
+    inField_.assign(grid.cellCount(), 0);
+    fieldCells_ = 0;
+    for (std::size_t i = 0; i < grid.cellCount(); ++i) {
+      const Eigen::Vector2d c = grid.centreOf(grid.cellAt(i));
+      if (std::abs(c.x()) <= 0.5 * field.length && std::abs(c.y()) <= 0.5 * field.width) {
+        inField_[i] = 1;
+        ++fieldCells_;
+      }
+    }
+  }
+
+  // Marks the cells whose centres the true camera sees now.
+  void observe(const GroundTruth& truth, const CameraInfo& info, double now) {
+    const fovea::CameraModel camera(info.width, info.height, info.horizontalFov);
+    const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
+    if (polygon.size() < 3) return;
+    const Eigen::Vector2d eye = truth.cameraPose.translation.head<2>();
+    const double eyeHeight = truth.cameraPose.translation.z();
+    occluders_.clear();
+    for (const auto* list : {&truth.robots, &truth.obstacles})
+      for (const GroundTruthObject& o : *list) occluders_.push_back(o);
+
+    double minY = polygon.front().y();
+    double maxY = minY;
+    for (const auto& p : polygon) {
+      minY = std::min(minY, p.y());
+      maxY = std::max(maxY, p.y());
+    }
+    const int firstRow = std::max(0, grid_.cellOf({0.0, minY}).y());
+    const int lastRow = std::min(grid_.rows() - 1, grid_.cellOf({0.0, maxY}).y());
+    for (int row = firstRow; row <= lastRow; ++row) {
+      const double y = grid_.centreOf({0, row}).y();
+      crossings_.clear();
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        const Eigen::Vector2d& a = polygon[k];
+        const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
+        if ((a.y() <= y) == (b.y() <= y)) continue;  // half-open rule: each crossing counted once
+        crossings_.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+      }
+      std::sort(crossings_.begin(), crossings_.end());
+      for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
+        // Cells whose centre x lies in [from, to].
+        const double origin = grid_.origin().x();
+        const double size = grid_.cellSize();
+        const int from = std::max(0, static_cast<int>(std::ceil((crossings_[k] - origin) / size - 0.5)));
+        const int to = std::min(grid_.columns() - 1, static_cast<int>(std::floor((crossings_[k + 1] - origin) / size - 0.5)));
+        for (int column = from; column <= to; ++column) {
+          const Eigen::Vector2d centre = grid_.centreOf({column, row});
+          if (!occluded(eye, eyeHeight, centre)) lastSeen_[grid_.index(column, row)] = now;
+        }
+      }
+    }
+  }
+
+  bool occluded(const Eigen::Vector2d& eye, double eyeHeight, const Eigen::Vector2d& cell) const {
+    const Eigen::Vector2d ray = cell - eye;
+    const double length2 = ray.squaredNorm();
+    for (const GroundTruthObject& o : occluders_) {
+      const Eigen::Vector2d toCentre = o.position - eye;
+      if ((cell - o.position).squaredNorm() <= o.radius * o.radius) return true;
+      if (length2 <= 0.0) continue;
+      // Entry parameter t of the segment eye + t * ray into the circle.
+      const double along = toCentre.dot(ray) / length2;
+      const double distance2 = (toCentre - along * ray).squaredNorm();
+      const double r2 = o.radius * o.radius;
+      if (distance2 >= r2) continue;
+      const double halfChord = std::sqrt((r2 - distance2) / length2);
+      if (along + halfChord <= 0.0) continue;  // the circle lies behind the eye
+      // Clamped at 0 when the eye stands inside the circle: blocked from the start.
+      const double t = std::max(0.0, along - halfChord);
+      if (t >= 1.0) continue;  // the circle begins beyond the cell
+      if (eyeHeight * (1.0 - t) < o.height) return true;
+    }
+    return false;
+  }
+
+  void scoreCoverage(const GroundTruth& truth, double now, EvaluationMetrics& m) {
+    std::uint64_t fieldSeen = 0;
+    for (std::size_t i = 0; i < lastSeen_.size(); ++i) {
+      if (inField_[i] && now - lastSeen_[i] <= params.fieldWindow) ++fieldSeen;
+    }
+    fieldShareSum_ += percent(fieldSeen, fieldCells_);
+
+    const fovea::Pose2& robot = truth.robotPose;
+    const fovea::Pose2 toRobot = robot.inverse();
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(params.frontMaxDistance);
+    const fovea::CellIndex low = grid_.clamp(grid_.cellOf(robot.translation() - reach));
+    const fovea::CellIndex high = grid_.clamp(grid_.cellOf(robot.translation() + reach));
+    std::uint64_t front = 0;
+    std::uint64_t frontSeen = 0;
+    for (int row = low.y(); row <= high.y(); ++row) {
+      for (int column = low.x(); column <= high.x(); ++column) {
+        const Eigen::Vector2d local = toRobot * grid_.centreOf({column, row});
+        const double distance = local.norm();
+        if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
+        if (std::abs(std::atan2(local.y(), local.x())) > params.frontBearing) continue;
+        ++front;
+        if (now - lastSeen_[grid_.index(column, row)] <= params.frontWindow) ++frontSeen;
+      }
+    }
+    frontShareSum_ += percent(frontSeen, front);
+    m.fieldObserved = fieldShareSum_ / static_cast<double>(cycles_);
+    m.frontObserved = frontShareSum_ / static_cast<double>(cycles_);
+  }
+
+  void scoreBall(const GroundTruth& truth, EvaluationMetrics& m) {
+    const BallModel& ball = input<BallModel>();
+    if (ball.valid) {
+      ++ballValid_;
+      if ((ball.position - truth.ballPosition).norm() <= params.ballTolerance) ++ballCorrect_;
+    }
+    m.ballValidity = percent(ballCorrect_, cycles_);
+    m.ballValidityRaw = percent(ballValid_, cycles_);
+  }
+
+  void scoreLocalization(const GroundTruth& truth, EvaluationMetrics& m) {
+    const RobotPose& pose = input<RobotPose>();
+    const double position = std::hypot(pose.x - truth.robotPose.x, pose.y - truth.robotPose.y);
+    const double heading = fovea::angleDifference(pose.theta, truth.robotPose.theta);
+    positionSquares_ += position * position;
+    headingSquares_ += heading * heading;
+    if (!(position <= params.lostThreshold)) ++lost_;
+    const auto n = static_cast<double>(cycles_);
+    m.localization.positionRmse = std::sqrt(positionSquares_ / n);
+    m.localization.headingRmse = std::sqrt(headingSquares_ / n);
+    m.localization.lostShare = static_cast<double>(lost_) / n;
+  }
+
+  std::vector<TrueObject> trueObjects(const GroundTruth& truth, const FieldDimensions& field) const {
+    std::vector<TrueObject> objects;
+    for (const auto* list : {&truth.robots, &truth.obstacles})
+      for (const GroundTruthObject& o : *list) objects.push_back({o.name, o.position});
+    for (const FieldGoal& g : field.goals) {
+      objects.push_back({"post", g.leftPost});
+      objects.push_back({"post", g.rightPost});
+    }
+    for (const FieldPole& p : field.poles) objects.push_back({"pole", p.position});
+    return objects;
+  }
+
+  void scoreMap(const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
+    const std::vector<Obstacle>& reported = input<ObstacleList>().obstacles;
+    pairs_.clear();
+    for (std::size_t r = 0; r < reported.size(); ++r) {
+      for (std::size_t t = 0; t < objects.size(); ++t) {
+        const double d = (reported[r].centroid - objects[t].position).norm();
+        if (d <= params.matchRadius) pairs_.push_back({d, r, t});
+      }
+    }
+    std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
+      return a.distance != b.distance ? a.distance < b.distance : (a.reported != b.reported ? a.reported < b.reported : a.truth < b.truth);
+    });
+    usedReported_.assign(reported.size(), 0);
+    usedTrue_.assign(objects.size(), 0);
+    for (const Pair& p : pairs_) {
+      if (usedReported_[p.reported] || usedTrue_[p.truth]) continue;
+      usedReported_[p.reported] = usedTrue_[p.truth] = 1;
+      ++matches_;
+      matchedDistance_ += p.distance;
+    }
+    reportedTotal_ += reported.size();
+    trueTotal_ += objects.size();
+    m.map.precision = reportedTotal_ ? static_cast<double>(matches_) / static_cast<double>(reportedTotal_) : 1.0;
+    m.map.recall = trueTotal_ ? static_cast<double>(matches_) / static_cast<double>(trueTotal_) : 1.0;
+    m.map.positionError = matches_ ? matchedDistance_ / static_cast<double>(matches_) : 0.0;
+  }
+
+  void sampleErrors(const GroundTruth& truth, const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
+    auto sample = [&](Accumulator& errors, const Eigen::Vector2d& position) {
+      if (objects.empty()) return;
+      std::size_t nearest = 0;
+      for (std::size_t t = 1; t < objects.size(); ++t) {
+        if ((objects[t].position - position).squaredNorm() < (objects[nearest].position - position).squaredNorm()) nearest = t;
+      }
+      if (!params.errorTarget.empty() && objects[nearest].name != params.errorTarget) return;
+      errors.add((objects[nearest].position - position).norm());
+    };
+    if (hasProvider("ObstacleList")) {
+      for (const Obstacle& o : input<ObstacleList>().obstacles) sample(gridErrors_, o.centroid);
+      m.obstacleErrors.models["grid"] = gridErrors_.statistics();
+    }
+    if (hasProvider("SectorObstacleModel")) {
+      const SectorObstacleModel& sectors = input<SectorObstacleModel>();
+      for (const SectorObstacle& o : sectors.obstacles) sample(sectorErrors_, sectors.fieldValid ? o.field : truth.robotPose * o.relative);
+      m.obstacleErrors.models["sector"] = sectorErrors_.statistics();
+    }
+  }
+
+  struct Pair {
+    double distance;
+    std::size_t reported;
+    std::size_t truth;
+  };
+
+  fovea::GridGeometry grid_;
+  std::vector<double> lastSeen_;  ///< s, per coverage cell; -inf: never
+  std::vector<std::uint8_t> inField_;
+  std::uint64_t fieldCells_ = 0;
+  std::vector<GroundTruthObject> occluders_;
+  std::vector<double> crossings_;
+  std::uint64_t cycles_ = 0;
+  double fieldShareSum_ = 0.0;
+  double frontShareSum_ = 0.0;
+  std::uint64_t ballValid_ = 0;
+  std::uint64_t ballCorrect_ = 0;
+  double positionSquares_ = 0.0;
+  double headingSquares_ = 0.0;
+  std::uint64_t lost_ = 0;
+  std::vector<Pair> pairs_;
+  std::vector<std::uint8_t> usedReported_;
+  std::vector<std::uint8_t> usedTrue_;
+  std::uint64_t matches_ = 0;
+  double matchedDistance_ = 0.0;
+  std::uint64_t reportedTotal_ = 0;
+  std::uint64_t trueTotal_ = 0;
+  double nextSample_ = -std::numeric_limits<double>::infinity();
+  Accumulator gridErrors_;
+  Accumulator sectorErrors_;
+};
+
+FOVEA_MODULE(Evaluator, "Scores ball, coverage, localization and obstacle models against the simulator's ground truth")
