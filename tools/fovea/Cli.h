@@ -46,6 +46,7 @@ nlohmann::json metricsOf(const Pipeline& pipeline);
 /// The names a run records with --log: the configuration's `log:` list, else the platform's inputs.
 std::vector<std::string> loggedRepresentations(const PipelineConfig& config, const Pipeline& pipeline, const PlatformSpec& platform);
 void progress(std::uint64_t done, std::uint64_t total);
+std::uint64_t residentBytes();
 
 void addModulesCommand(CLI::App& app);
 void addReplayCommand(CLI::App& app);
@@ -55,5 +56,7 @@ void addInspectCommand(CLI::App& app);
 /// The `experiment` command (created on first use) and its obstacle-accuracy and ghosts experiments.
 CLI::App* experimentCommand(CLI::App& app);
 void addExperimentCommand(CLI::App& app);
+/// `experiment gaze-coverage` and `experiment timing` (GazeExperiments.cpp).
+void addGazeExperiments(CLI::App& app);
 
 }  // namespace fovea::cli

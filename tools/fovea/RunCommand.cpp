@@ -45,6 +45,15 @@ std::vector<std::string> loggedRepresentations(const PipelineConfig& config, con
   return names;
 }
 
+/// Resident set size of this process in bytes (Linux), 0 where unknown.
+std::uint64_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  std::uint64_t resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
 void progress(std::uint64_t done, std::uint64_t total) {
   const int width = 40;
   const int filled = static_cast<int>(width * done / std::max<std::uint64_t>(total, 1));
@@ -115,7 +124,11 @@ void addRunCommand(CLI::App& app) {
       logged = loggedRepresentations(config, main, simulation ? simulatorPlatformSpec() : PlatformSpec{});
       log = std::make_unique<LogWriter>(o->log);
     }
+    // Memory after a tenth of the run (maps, buffers and caches have reached their size) and at the
+    // end: their difference is the growth a soak run checks.
+    std::uint64_t rssWarm = 0;
     for (std::uint64_t i = 0; i < cycles; ++i) {
+      if (i == cycles / 10) rssWarm = residentBytes();
       if (simulation) {
         simulation->runCycle();
         if (!o->snapshots.empty() && i % o->snapshotEvery == 0) writeSnapshot(o->snapshots, i, main);
@@ -128,6 +141,7 @@ void addRunCommand(CLI::App& app) {
     if (log) std::cout << "log: " << o->log << " (" << cycles << " cycles of " << join(logged, ", ") << ")\n";
     nlohmann::json summary = timingJson(main);
     summary["metrics"] = metricsOf(main);
+    summary["memory"] = {{"rssAfterTenth", rssWarm}, {"rssEnd", residentBytes()}};
     if (simulation) summary["robot"] = simulation->robotName(0);
     printTimingTable(main, std::cout);
     if (!summary["metrics"].empty()) std::cout << "metrics: " << summary["metrics"].dump() << "\n";
