@@ -140,7 +140,7 @@ std::string millimetres(double metres) {
 }
 
 struct AccuracyOptions {
-  std::uint64_t seeds = 2;
+  std::uint64_t seeds = 5;
   std::string out;
   bool json = false;
   std::vector<double> distances = {1.0, 2.0, 3.0};
@@ -160,7 +160,15 @@ void runObstacleAccuracy(const AccuracyOptions& o) {
   const std::string target = "obstacle" + std::to_string(loadField(base.fieldFile).obstacles.size());
 
   nlohmann::json experiments = nlohmann::json::array();
-  for (const double distance : o.distances) {
+  // Per distance, the RobotPose error of the runs (printed beside the table, not in results.json).
+  struct Rmse {
+    double squares = 0.0;
+    std::uint64_t cycles = 0;
+    double rmse() const { return cycles ? std::sqrt(squares / static_cast<double>(cycles)) : 0.0; }
+  };
+  std::vector<Rmse> localization(o.distances.size());
+  for (std::size_t k = 0; k < o.distances.size(); ++k) {
+    const double distance = o.distances[k];
     Pool grid;
     Pool sector;
     for (std::uint64_t seed = 1; seed <= o.seeds; ++seed) {
@@ -174,7 +182,10 @@ void runObstacleAccuracy(const AccuracyOptions& o) {
       head.tilt = tiltTowards(run.world(), run.robot(), distance);
       const auto cycles = static_cast<std::uint64_t>(std::lround(o.duration / config.cycleTime));
       for (std::uint64_t i = 0; i < cycles; ++i) run.cycle(head, walkInPlace(run.time()), config.cycleTime);
-      const auto& models = run.blackboard().get<EvaluationMetrics>().obstacleErrors.models;
+      const EvaluationMetrics& metrics = run.blackboard().get<EvaluationMetrics>();
+      const auto& models = metrics.obstacleErrors.models;
+      localization[k].squares += metrics.localization.positionRmse * metrics.localization.positionRmse * static_cast<double>(metrics.cycles);
+      localization[k].cycles += metrics.cycles;
       if (auto it = models.find("grid"); it != models.end()) grid.add(it->second);
       if (auto it = models.find("sector"); it != models.end()) sector.add(it->second);
     }
@@ -189,19 +200,22 @@ void runObstacleAccuracy(const AccuracyOptions& o) {
               << poseName(pose) << ", " << o.seeds << " seed(s) x " << o.duration << " s per distance\n";
     std::cout << std::left << std::setw(10) << "distance" << std::setw(8) << "model" << std::right << std::setw(12)
               << "std [mm]" << std::setw(12) << "mean [mm]" << std::setw(8) << "count" << std::setw(16) << "paper std [mm]"
-              << "\n";
+              << std::setw(16) << "pose RMSE [mm]" << "\n";
     for (std::size_t k = 0; k < experiments.size(); ++k) {
       const auto& e = experiments[k];
       for (const char* model : {"sector", "grid"}) {
         const auto& s = e[model];
-        const bool paper = k < 3 && std::abs(e["distance"].get<double>() - static_cast<double>(k + 1)) < 1e-9;
-        const double paperStd = std::string(model) == "grid" ? kPaperGrid[std::min<std::size_t>(k, 2)] : kPaperSector[std::min<std::size_t>(k, 2)];
+        // The paper's experiments 1-3 stand at 1, 2 and 3 m.
+        const double distance = e["distance"].get<double>();
+        const bool paper = distance == 1.0 || distance == 2.0 || distance == 3.0;
+        const auto index = paper ? static_cast<std::size_t>(distance) - 1 : 0;
+        const double paperStd = std::string(model) == "grid" ? kPaperGrid[index] : kPaperSector[index];
         std::ostringstream d;
         d << e["distance"].get<double>() << " m";
         std::cout << std::left << std::setw(10) << d.str() << std::setw(8) << model << std::right << std::setw(12)
                   << millimetres(s["std"]) << std::setw(12) << millimetres(s["mean"]) << std::setw(8)
                   << s["count"].get<std::uint64_t>() << std::setw(16) << (paper ? millimetres(paperStd) : std::string("-"))
-                  << "\n";
+                  << std::setw(16) << millimetres(localization[k].rmse()) << "\n";
       }
     }
   }
@@ -281,7 +295,7 @@ GhostFigures measureGhosts(const PipelineConfig& config, const Registry& registr
       CellState& c = cells[i];
       if (away) {
         if (c.knownAt >= 0.0 && !layer.known(i, t)) {
-          const double age = t - c.knownAt;
+          const double age = t - layer.cells[i].lastObserved;  // a glance while turning away renews a cell
           resetSum += age;
           f.resetMax = std::max(f.resetMax, age);
           ++resets;
@@ -367,7 +381,7 @@ void runGhosts(const GhostOptions& o) {
     std::cout << "Vision layer dynamics: a pole crossing the view 1.5 m ahead at 0.2 m/s, then the head turned away for "
               << kAwayPhase << " s; pose " << poseName(pose) << ", seed " << o.seed << "\n";
     std::cout << std::left << std::setw(16) << "variant" << std::right << std::setw(8) << "ghosts" << std::setw(12)
-              << "mean [s]" << std::setw(10) << "max [s]" << std::setw(8) << "stuck" << std::setw(8) << "known" << std::setw(14)
+              << "mean [s]" << std::setw(10) << "max [s]" << std::setw(8) << "stuck" << std::setw(8) << "known" << std::setw(16)
               << "reset mean [s]" << std::setw(12) << "reset max" << std::setw(8) << "never" << "\n";
     for (const Variant& v : variants) {
       const auto& r = results["variants"][v.name];
@@ -375,7 +389,7 @@ void runGhosts(const GhostOptions& o) {
                 << r["ghostCells"].get<std::uint64_t>() << std::setw(12) << r["ghostLifetime"]["mean"].get<double>()
                 << std::setw(10) << r["ghostLifetime"]["max"].get<double>() << std::setw(8)
                 << r["stillOccupied"].get<std::uint64_t>() << std::setw(8) << r["knownCells"].get<std::uint64_t>()
-                << std::setw(14) << r["resetTime"]["mean"].get<double>() << std::setw(12) << r["resetTime"]["max"].get<double>()
+                << std::setw(16) << r["resetTime"]["mean"].get<double>() << std::setw(12) << r["resetTime"]["max"].get<double>()
                 << std::setw(8) << r["neverReset"].get<std::uint64_t>() << "\n";
     }
     std::cout << "ghosts: cells occupied (p > 0.7) after the pole left them while they were seen again; mean/max: how long\n"
