@@ -1,0 +1,23 @@
+# The paper's full pipeline (docs/gaze.md, shared/DESIGN.md "Data flow"): perception, localization,
+# ball filter, team communication, the layered occupancy grid, the entropy map and active gaze
+# control, on the Fig. 2 scene. Overlays swap the head behaviour: look-at-ball.yaml, scan-pattern.yaml.
+scenario: scenarios/fig2.yaml
+cycleTime: 0.033
+providers:
+  CameraMatrix: CameraMatrixProvider
+  ObstaclePercept: ScanlineVision
+  RobotPose: SelfLocator
+  BallModel: BallLocator
+  TeammateData: TeamCommunication
+  VisionObstacleLayer: VisionObstacleMapper
+  StaticObstacleLayer: StaticObstacleMapper
+  TeammateObstacleLayer: TeammateObstacleMapper
+  ObstacleMap: ObstacleMapFusion
+  RobotRole: RoleProvider
+  EntropyMap: EntropyMapProvider
+  HeadMotionRequest: ActiveGazeControl
+  HeadJointRequest: HeadMotionController
+  EvaluationMetrics: Evaluator
+parameters:
+  ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer] }
+  RoleProvider: { initialRole: striker }

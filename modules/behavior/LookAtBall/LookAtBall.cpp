@@ -1,0 +1,65 @@
+// The classic head behaviour the paper compares against (Table II): keep the ball in the image
+// centre while the ball model is valid; otherwise sweep the head from side to side at searchTilt
+// to find it again. A baseline provider of HeadMotionRequest (configs/look-at-ball.yaml).
+
+#include <cmath>
+
+#include "fovea/Module.h"
+#include "representations/behavior/HeadMotionRequest.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/platform/JointAngles.h"
+#include "representations/platform/RobotDescription.h"
+
+struct LookAtBallParameters {
+  double searchPanAmplitude = 2.0;  ///< rad
+  double searchPanSpeed = 1.5;      ///< rad/s
+  double searchTilt = 0.35;         ///< rad
+  double turnTolerance = 0.05;      ///< rad
+};
+
+class LookAtBall : public fovea::Module<LookAtBallParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require<BallModel>().require<JointAngles>().require<RobotDescription>();
+    d.provide<HeadMotionRequest>();
+    d.parameter("searchPanAmplitude", &Params::searchPanAmplitude, "pan to either side while searching (limited to the joint range)")
+        .withUnit("rad")
+        .range(0.0, 3.2);
+    d.parameter("searchPanSpeed", &Params::searchPanSpeed, "pan speed while searching").withUnit("rad/s").range(0.01, 20.0);
+    d.parameter("searchTilt", &Params::searchTilt, "tilt while searching (positive looks down)").withUnit("rad").range(-1.6, 1.6);
+    d.parameter("turnTolerance", &Params::turnTolerance, "pan error at which a sweep turns around").withUnit("rad").range(0.001, 1.0);
+  }
+
+  void update() override {
+    const BallModel& ball = input<BallModel>();
+    HeadMotionRequest& out = output<HeadMotionRequest>();
+    if (ball.valid && ball.relativePosition.allFinite()) {
+      out.mode = HeadMotionRequest::Mode::gazePoint;
+      out.gazePoint = ball.relativePosition;
+      out.maxSpeed = 0.0;
+      searching_ = false;
+      return;
+    }
+    const RobotDescription::Head& head = input<RobotDescription>().head;
+    const double pan = input<JointAngles>().headPan;
+    const double left = std::min(params.searchPanAmplitude, head.panMax);
+    const double right = std::max(-params.searchPanAmplitude, head.panMin);
+    if (!searching_) {
+      // Sweep first towards the side the head already points to (where the ball was last).
+      direction_ = std::isfinite(pan) && pan < 0.0 ? -1.0 : 1.0;
+      searching_ = true;
+    }
+    const double target = direction_ > 0.0 ? left : right;
+    if (std::isfinite(pan) && std::abs(pan - target) < params.turnTolerance) direction_ = -direction_;
+    out.mode = HeadMotionRequest::Mode::panTilt;
+    out.pan = direction_ > 0.0 ? left : right;
+    out.tilt = params.searchTilt;
+    out.maxSpeed = params.searchPanSpeed;
+  }
+
+ private:
+  bool searching_ = false;
+  double direction_ = 1.0;
+};
+
+FOVEA_MODULE(LookAtBall, "Baseline head behaviour: look at the ball while the ball model is valid, else sweep to search for it")

@@ -1,0 +1,506 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "SimulatedWorld.h"
+#include "fovea/Pipeline.h"
+#include "fovea/Registry.h"
+#include "fovea/math/Angle.h"
+#include "fovea/math/CameraModel.h"
+#include "representations/behavior/EntropyMap.h"
+#include "representations/behavior/GazeCandidates.h"
+#include "representations/behavior/HeadKinematics.h"
+#include "representations/behavior/HeadMotionRequest.h"
+#include "representations/behavior/RobotRole.h"
+#include "representations/modeling/BallModel.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/platform/CameraInfo.h"
+#include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/HeadJointRequest.h"
+#include "representations/platform/JointAngles.h"
+#include "representations/platform/RobotDescription.h"
+#include "representations/platform/WalkRequest.h"
+
+namespace {
+
+const fovea::Registry& registry() {
+  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
+  return reg;
+}
+
+template <class T>
+fovea::Dependency dependency(const std::string& name) {
+  return {name, &fovea::typeOps<T>()};
+}
+
+using Parameters = std::map<std::string, std::map<std::string, YAML::Node>>;
+
+/// A pipeline over the given providers; the test writes everything else as the platform would.
+class Harness {
+ public:
+  Harness(const std::map<std::string, std::string>& providers, const std::vector<fovea::Dependency>& platformProvides,
+          const Parameters& parameters = {}) {
+    fovea::PipelineConfig config;
+    config.file = "t";
+    for (const auto& [representation, module] : providers) config.providers[representation] = {YAML::Node(module), {}};
+    for (const auto& [module, values] : parameters)
+      for (const auto& [name, value] : values) config.parameters[module][name] = {value, {}};
+    fovea::PlatformSpec platform;
+    platform.provides = platformProvides;
+    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
+  }
+  fovea::Blackboard& bb() { return pipeline_->blackboard(); }
+  template <class T>
+  T& get() {
+    return bb().get<T>();
+  }
+  void step(double time) {
+    get<FrameInfo>().time = time;
+    pipeline_->runCycle();
+  }
+
+ private:
+  std::unique_ptr<fovea::Pipeline> pipeline_;
+};
+
+/// A 9 x 6 m field's carpet (1 m border) at 5 cm, every cell at probability p.
+ObstacleMap uniformMap(float p) {
+  ObstacleMap m;
+  m.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  m.probability.assign(m.geometry.cellCount(), p);
+  m.known.assign(m.geometry.cellCount(), p == 0.5f ? 0 : 1);
+  return m;
+}
+
+RobotPose certainPose(double x = 0.0, double y = 0.0, double theta = 0.0) {
+  RobotPose pose;
+  pose.x = x;
+  pose.y = y;
+  pose.theta = theta;
+  pose.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
+  pose.positionEigenvalues = {1e-4, 1e-4};
+  pose.valid = true;
+  return pose;
+}
+
+std::vector<fovea::Dependency> entropyInputs() {
+  return {dependency<ObstacleMap>("ObstacleMap"),       dependency<RobotPose>("RobotPose"),
+          dependency<FieldDimensions>("FieldDimensions"), dependency<RobotDescription>("RobotDescription"),
+          dependency<JointAngles>("JointAngles"),       dependency<FrameInfo>("FrameInfo"),
+          dependency<CameraInfo>("CameraInfo")};
+}
+
+TEST(Entropy, EquationTwo) {
+  EXPECT_DOUBLE_EQ(shannonEntropy(0.5), 1.0);
+  EXPECT_DOUBLE_EQ(shannonEntropy(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(shannonEntropy(1.0), 0.0);
+  EXPECT_NEAR(shannonEntropy(0.25), shannonEntropy(0.75), 1e-12);
+  EXPECT_NEAR(shannonEntropy(0.25), 0.8112781244591328, 1e-12);
+  EXPECT_DOUBLE_EQ(shannonEntropy(std::nan("")), 0.0);
+}
+
+TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  ObstacleMap map = uniformMap(0.5f);
+  const fovea::CellIndex free(10, 10), occupied(20, 10), quarter(30, 10), corrupt(40, 10);
+  map.probability[map.geometry.index(free)] = 0.0f;
+  map.probability[map.geometry.index(occupied)] = 1.0f;
+  map.probability[map.geometry.index(quarter)] = 0.25f;
+  map.probability[map.geometry.index(corrupt)] = std::nanf("");
+  h.get<ObstacleMap>() = map;
+  h.get<RobotPose>() = certainPose();
+  h.step(0.0);
+  const EntropyMap& e = h.get<EntropyMap>();
+  ASSERT_EQ(e.entropy.size(), map.geometry.cellCount());
+  EXPECT_EQ(e.role, "striker");
+  EXPECT_NEAR(e.entropyAt({100, 100}), 1.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(free), 0.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(occupied), 0.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(quarter), 0.8113, 0.005);
+  EXPECT_NEAR(e.entropyAt(corrupt), 1.0, 1e-6);  // unknown, not NaN
+  EXPECT_TRUE(e.sources.empty());  // no landmarks on this field, no ball provider
+}
+
+TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  h.get<ObstacleMap>() = uniformMap(0.0f);
+  FieldDimensions field;
+  FieldPole ahead, aside;
+  ahead.position = {3.0, 0.0};
+  aside.position = {0.0, 2.5};
+  field.poles = {ahead, aside};
+  h.get<FieldDimensions>() = field;
+  RobotPose pose = certainPose();
+  // 0.4 m sigma along x, 0.05 m along y, a well-known heading.
+  pose.covariance = Eigen::Vector3d(0.16, 0.0025, 1e-4).asDiagonal();
+  pose.positionEigenvalues = {0.16, 0.0025};
+  pose.positionEigenvectors = Eigen::Matrix2d::Identity();
+  h.get<RobotPose>() = pose;
+  h.step(0.0);
+  const EntropyMap& e = h.get<EntropyMap>();
+  ASSERT_EQ(e.sources.size(), 2u);
+  EXPECT_GT(e.sources[0].weight, 3.0 * e.sources[1].weight);
+  const fovea::CellIndex aheadCell = e.geometry.cellOf(ahead.position);
+  const fovea::CellIndex asideCell = e.geometry.cellOf(aside.position);
+  EXPECT_GT(e.entropyAt(aheadCell), 3.0 * e.entropyAt(asideCell));
+  EXPECT_GT(e.entropyAt(asideCell), 0.0);
+
+  // The same covariance turned by 90 degrees reverses the order.
+  pose.positionEigenvectors << 0.0, 1.0, 1.0, 0.0;
+  h.get<RobotPose>() = pose;
+  h.step(0.033);
+  EXPECT_LT(h.get<EntropyMap>().sources[0].weight, h.get<EntropyMap>().sources[1].weight);
+}
+
+TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
+  std::vector<fovea::Dependency> inputs = entropyInputs();
+  inputs.push_back(dependency<BallModel>("BallModel"));
+  inputs.push_back(dependency<RobotRole>("RobotRole"));
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, inputs);
+  h.get<ObstacleMap>() = uniformMap(0.0f);
+  h.get<RobotPose>() = certainPose();
+  BallModel ball;
+  ball.everSeen = true;
+  ball.valid = true;
+  ball.position = {1.0, 0.5};
+  ball.covariance = Eigen::Vector4d(0.01, 0.01, 0.1, 0.1).asDiagonal();
+  ball.timeSinceLastSeen = 0.0;
+  h.get<BallModel>() = ball;
+  h.step(0.0);
+  const double fresh = h.get<EntropyMap>().sources.at(0).weight;
+  ball.timeSinceLastSeen = 1.0;
+  h.get<BallModel>() = ball;
+  h.step(0.033);
+  const double older = h.get<EntropyMap>().sources.at(0).weight;
+  EXPECT_GT(older, 2.0 * fresh);
+  EXPECT_GT(h.get<EntropyMap>().entropyAt(h.get<EntropyMap>().geometry.cellOf(ball.position)), 0.9 * older);
+
+  h.get<RobotRole>().role = RobotRole::Role::goalie;
+  h.step(0.066);
+  EXPECT_EQ(h.get<EntropyMap>().role, "goalie");
+  EXPECT_NEAR(h.get<EntropyMap>().sources.at(0).weight, 1.5 * older, 1e-9);  // default factors 1.5 vs 1.0
+  EXPECT_NEAR(h.get<EntropyMap>().occupancyFactor, 0.6, 1e-12);
+
+  ball.everSeen = false;
+  h.get<BallModel>() = ball;
+  h.step(0.1);
+  EXPECT_TRUE(h.get<EntropyMap>().sources.empty());
+}
+
+TEST(EntropyMapProvider, RejectsIncompleteRoleFactors) {
+  Parameters p;
+  YAML::Node factors;
+  factors["goalie"] = std::vector<double>{1.0, 1.0, 1.0};
+  p["EntropyMapProvider"]["roleFactors"] = factors;
+  EXPECT_THROW(Harness({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p), std::exception);
+}
+
+TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) {
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  h.get<ObstacleMap>() = uniformMap(0.5f);
+  h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
+  h.get<JointAngles>().headPan = 0.0;
+  h.get<JointAngles>().headTilt = std::atan2(0.55, 1.5);
+  h.step(0.0);
+  const auto& list = h.get<GazeCandidates>().candidates;
+  ASSERT_EQ(list.size(), 8u);
+  const GazeCandidate& best = list.front();
+  EXPECT_NEAR(best.relative.norm(), 1.5, 0.15);
+  EXPECT_NEAR(std::atan2(best.relative.y(), best.relative.x()), 0.0, 0.1);
+  EXPECT_NEAR(best.entropy, 1.0, 1e-6);
+  EXPECT_NEAR(best.score, best.weight * best.entropy, 1e-12);
+
+  // With the head turned left the best candidate moves to the left.
+  h.get<JointAngles>().headPan = 1.2;
+  h.step(0.033);
+  const GazeCandidate& left = h.get<GazeCandidates>().candidates.front();
+  EXPECT_GT(std::atan2(left.relative.y(), left.relative.x()), 0.5);
+}
+
+TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {
+  Parameters p;
+  p["EntropyMapProvider"]["candidates"] = YAML::Node(6);
+  p["EntropyMapProvider"]["suppressionDistance"] = YAML::Node(0.8);
+  p["EntropyMapProvider"]["maxDistance"] = YAML::Node(3.0);
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);
+  ObstacleMap map = uniformMap(0.0f);
+  // Unknown patches: a ring of small blobs, some closer to each other than the suppression distance.
+  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(1.3, 0.2), Eigen::Vector2d(2.0, 1.5),
+                                       Eigen::Vector2d(-1.0, 1.0), Eigen::Vector2d(0.5, -2.0), Eigen::Vector2d(4.0, 0.0)}) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const fovea::CellIndex c = map.geometry.cellOf(centre) + fovea::CellIndex(dx, dy);
+        map.probability[map.geometry.index(c)] = 0.5f;
+      }
+  }
+  h.get<ObstacleMap>() = map;
+  h.get<RobotPose>() = certainPose();
+  h.step(0.0);
+  const auto& list = h.get<GazeCandidates>().candidates;
+  ASSERT_GE(list.size(), 4u);
+  ASSERT_LE(list.size(), 6u);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    EXPECT_LE(list[i].relative.norm(), 3.0 + 1e-9);
+    EXPECT_GE(list[i].relative.norm(), 0.3 - 1e-9);
+    if (i > 0) {
+      EXPECT_GE(list[i - 1].score, list[i].score);
+    }
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE((list[i].position - list[j].position).norm(), 0.8);
+  }
+  // The blob at 4 m is beyond maxDistance; the patches at (1, 0) and (1.3, 0.2) give one candidate.
+  for (const auto& c : list) EXPECT_GT((c.position - Eigen::Vector2d(4.0, 0.0)).norm(), 0.5);
+  int nearPair = 0;
+  for (const auto& c : list) nearPair += (c.position - Eigen::Vector2d(1.15, 0.1)).norm() < 0.4;
+  EXPECT_EQ(nearPair, 1);
+}
+
+EntropyMap halfKnownMap(bool leftUnknown) {
+  EntropyMap e;
+  e.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  e.entropy.assign(e.geometry.cellCount(), 0.0f);
+  for (int row = 0; row < e.geometry.rows(); ++row)
+    for (int column = 0; column < e.geometry.columns(); ++column)
+      if ((e.geometry.centreOf({column, row}).y() > 0.0) == leftUnknown) e.entropy[e.geometry.index(column, row)] = 1.0f;
+  return e;
+}
+
+TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
+  Harness h({{"HeadMotionRequest", "ActiveGazeControl"}},
+            {dependency<GazeCandidates>("GazeCandidates"), dependency<EntropyMap>("EntropyMap"),
+             dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
+             dependency<CameraInfo>("CameraInfo"), dependency<FrameInfo>("FrameInfo")});
+  h.get<RobotPose>() = certainPose();
+  // Two candidates of equal score, mirror images of each other; only the FOVE can tell them apart.
+  GazeCandidates& candidates = h.get<GazeCandidates>();
+  for (const double y : {1.2, -1.2}) {
+    GazeCandidate c;
+    c.position = {1.5, y};
+    c.relative = c.position;
+    c.entropy = 1.0;
+    c.weight = 0.5;
+    c.score = 0.5;
+    candidates.candidates.push_back(c);
+  }
+  h.get<EntropyMap>() = halfKnownMap(false);  // the right (y < 0) is unknown
+  h.step(0.0);
+  ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
+  EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9);
+
+  h.get<EntropyMap>() = halfKnownMap(true);
+  h.step(0.1);
+  EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9) << "kept before minHoldTime";
+  h.step(0.4);
+  EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), 1.2, 1e-9);
+
+  // The target is kept in the field frame: when the robot turns, the robot-frame gaze point turns back.
+  RobotPose turned = certainPose(0.0, 0.0, std::numbers::pi / 2.0);
+  h.get<RobotPose>() = turned;
+  h.step(0.5);
+  EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.x(), 1.2, 1e-9);
+  EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.5, 1e-9);
+}
+
+TEST(ActiveGazeControl, WithoutCandidatesLooksAhead) {
+  Harness h({{"HeadMotionRequest", "ActiveGazeControl"}},
+            {dependency<GazeCandidates>("GazeCandidates"), dependency<EntropyMap>("EntropyMap"),
+             dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
+             dependency<CameraInfo>("CameraInfo"), dependency<FrameInfo>("FrameInfo")});
+  h.step(0.0);
+  EXPECT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::panTilt);
+  EXPECT_DOUBLE_EQ(h.get<HeadMotionRequest>().pan, 0.0);
+}
+
+TEST(HeadKinematics, LookAtRoundTripsThroughTheSimulatorsCameraChain) {
+  RobotDescription robot;
+  robot.head.neckOffset = {0.01, 0.0, 0.5};
+  robot.head.cameraOffset = {0.03, 0.0, 0.05};
+  robot.head.cameraPitch = 0.1;
+  const fovea::CameraModel camera(640, 480, 1.1345);
+  for (const Eigen::Vector2d& target : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.4, 0.3), Eigen::Vector2d(3.0, -2.0),
+                                       Eigen::Vector2d(-0.5, 1.5), Eigen::Vector2d(4.5, 0.2)}) {
+    for (const double sway : {0.0, 0.04}) {
+      const HeadAngles a = lookAt(robot.head, Eigen::Vector3d(target.x(), target.y(), 0.0), sway, -sway / 2.0);
+      const fovea::Pose3 sim = fovea::SimulatedWorld::cameraPose(robot, fovea::Pose2(), sway, -sway / 2.0, a.pan, a.tilt);
+      const fovea::Pose3 own = cameraInRobot(robot.head, sway, -sway / 2.0, a.pan, a.tilt);
+      EXPECT_TRUE(sim.rotation.isApprox(own.rotation, 1e-12));
+      EXPECT_TRUE(sim.translation.isApprox(own.translation, 1e-12));
+      const auto ground = camera.groundPoint(sim, {camera.cx(), camera.cy()});
+      ASSERT_TRUE(ground.has_value());
+      EXPECT_NEAR((*ground - target).norm(), 0.0, 1e-3) << target.transpose() << " sway " << sway;
+    }
+  }
+}
+
+std::vector<fovea::Dependency> headInputs() {
+  return {dependency<HeadMotionRequest>("HeadMotionRequest"), dependency<RobotDescription>("RobotDescription"),
+          dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")};
+}
+
+TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
+  Harness h({{"HeadJointRequest", "HeadMotionController"}}, headInputs());
+  RobotDescription& robot = h.get<RobotDescription>();
+  robot.head.maxSpeed = 6.0;
+  robot.head.maxAcceleration = 14.0;
+  h.get<FrameInfo>().cycleTime = 0.033;
+  HeadMotionRequest& request = h.get<HeadMotionRequest>();
+  request.mode = HeadMotionRequest::Mode::panTilt;
+  request.pan = 2.0;
+  request.tilt = 0.3;
+  double previousPan = 0.0, previousSpeed = 0.0;
+  double maxSpeed = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    h.step(0.033 * i);
+    const HeadJointRequest& out = h.get<HeadJointRequest>();
+    const double speed = (out.pan - previousPan) / 0.033;
+    EXPECT_LE(std::abs(speed), 6.0 + 1e-9);
+    EXPECT_LE(std::abs(speed - previousSpeed), 14.0 * 0.033 + 1e-9);
+    maxSpeed = std::max(maxSpeed, std::abs(speed));
+    previousPan = out.pan;
+    previousSpeed = speed;
+    h.get<JointAngles>().headPan = out.pan;  // an ideal servo
+    h.get<JointAngles>().headTilt = out.tilt;
+  }
+  EXPECT_NEAR(h.get<HeadJointRequest>().pan, 2.0, 1e-9);
+  EXPECT_NEAR(h.get<HeadJointRequest>().tilt, 0.3, 1e-9);
+  EXPECT_GT(maxSpeed, 5.0);
+
+  // A request beyond the joint range ends at the limit and never passes it.
+  request.pan = 5.0;
+  for (int i = 60; i < 90; ++i) {
+    h.step(0.033 * i);
+    EXPECT_LE(h.get<HeadJointRequest>().pan, robot.head.panMax);
+    h.get<JointAngles>().headPan = h.get<HeadJointRequest>().pan;
+  }
+  EXPECT_DOUBLE_EQ(h.get<HeadJointRequest>().pan, robot.head.panMax);
+
+  // A gaze point: the command converges on the inverse kinematics' angles.
+  request.mode = HeadMotionRequest::Mode::gazePoint;
+  request.gazePoint = {1.0, -1.0};
+  for (int i = 90; i < 180; ++i) {
+    h.step(0.033 * i);
+    h.get<JointAngles>().headPan = h.get<HeadJointRequest>().pan;
+    h.get<JointAngles>().headTilt = h.get<HeadJointRequest>().tilt;
+  }
+  const HeadAngles expected = lookAt(robot.head, Eigen::Vector3d(1.0, -1.0, 0.0));
+  EXPECT_NEAR(h.get<HeadJointRequest>().pan, expected.pan, 1e-9);
+  EXPECT_NEAR(h.get<HeadJointRequest>().tilt, expected.tilt, 1e-9);
+  EXPECT_NEAR(expected.pan, -std::numbers::pi / 4.0, 0.01);
+}
+
+TEST(LookAtBall, PointsAtTheBallAndSweepsWhenItIsLost) {
+  Harness h({{"HeadMotionRequest", "LookAtBall"}},
+            {dependency<BallModel>("BallModel"), dependency<JointAngles>("JointAngles"),
+             dependency<RobotDescription>("RobotDescription"), dependency<FrameInfo>("FrameInfo")});
+  BallModel& ball = h.get<BallModel>();
+  ball.valid = true;
+  ball.everSeen = true;
+  ball.relativePosition = {2.0, 0.7};
+  h.step(0.0);
+  ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
+  EXPECT_EQ(h.get<HeadMotionRequest>().gazePoint, Eigen::Vector2d(2.0, 0.7));
+
+  ball.valid = false;
+  double pan = 0.3;
+  std::vector<double> targets;
+  for (int i = 0; i < 200; ++i) {
+    h.get<JointAngles>().headPan = pan;
+    h.step(0.033 * (i + 1));
+    const HeadMotionRequest& r = h.get<HeadMotionRequest>();
+    ASSERT_EQ(r.mode, HeadMotionRequest::Mode::panTilt);
+    if (targets.empty() || targets.back() != r.pan) targets.push_back(r.pan);
+    pan += std::clamp(r.pan - pan, -1.5 * 0.033, 1.5 * 0.033);  // a servo at the search speed
+  }
+  ASSERT_GE(targets.size(), 3u);
+  EXPECT_DOUBLE_EQ(targets[0], 2.0);  // first towards the side the head points to
+  EXPECT_DOUBLE_EQ(targets[1], -2.0);
+  EXPECT_DOUBLE_EQ(targets[2], 2.0);
+}
+
+TEST(ScanPattern, VisitsThePointsInOrder) {
+  Parameters p;
+  p["ScanPattern"]["pan"] = std::vector<double>{0.5, -0.5};
+  p["ScanPattern"]["tilt"] = std::vector<double>{0.2, 0.6};
+  p["ScanPattern"]["dwellTime"] = YAML::Node(0.1);
+  Harness h({{"HeadMotionRequest", "ScanPattern"}}, {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, p);
+  std::vector<std::pair<double, double>> visited;
+  for (int i = 0; i < 100; ++i) {
+    h.step(0.033 * i);
+    const HeadMotionRequest& r = h.get<HeadMotionRequest>();
+    if (visited.empty() || visited.back().first != r.pan) visited.emplace_back(r.pan, r.tilt);
+    h.get<JointAngles>().headPan = r.pan;  // jumps there at once
+    h.get<JointAngles>().headTilt = r.tilt;
+  }
+  ASSERT_GE(visited.size(), 4u);
+  EXPECT_EQ(visited[0], std::make_pair(0.5, 0.2));
+  EXPECT_EQ(visited[1], std::make_pair(-0.5, 0.6));
+  EXPECT_EQ(visited[2], std::make_pair(0.5, 0.2));
+
+  Parameters bad;
+  bad["ScanPattern"]["tilt"] = std::vector<double>{0.2};
+  EXPECT_THROW(Harness({{"HeadMotionRequest", "ScanPattern"}},
+                       {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, bad),
+               std::exception);
+}
+
+TEST(RoleProvider, SwitchesFromGoalieToStrikerAtTheConfiguredTime) {
+  Parameters p;
+  p["RoleProvider"]["initialRole"] = YAML::Node("goalie");
+  p["RoleProvider"]["switchTime"] = YAML::Node(160.0);
+  p["RoleProvider"]["laterRole"] = YAML::Node("striker");
+  Harness h({{"RobotRole", "RoleProvider"}}, {dependency<FrameInfo>("FrameInfo")}, p);
+  h.step(0.0);
+  EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::goalie);
+  h.step(159.9);
+  EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::goalie);
+  h.step(160.0);
+  EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::striker);
+  EXPECT_DOUBLE_EQ(h.get<RobotRole>().since, 160.0);
+
+  Parameters bad;
+  bad["RoleProvider"]["initialRole"] = YAML::Node("keeper");
+  EXPECT_THROW(Harness({{"RobotRole", "RoleProvider"}}, {dependency<FrameInfo>("FrameInfo")}, bad), std::exception);
+}
+
+TEST(RoleProvider, TheRoleReachesTheEntropyMap) {
+  Parameters p;
+  p["RoleProvider"]["initialRole"] = YAML::Node("goalie");
+  p["RoleProvider"]["switchTime"] = YAML::Node(1.0);
+  Harness h({{"RobotRole", "RoleProvider"}, {"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);
+  h.get<ObstacleMap>() = uniformMap(0.5f);
+  h.get<RobotPose>() = certainPose();
+  // EntropyMapProvider USES RobotRole (a role provider is optional), so a new role shows a cycle later.
+  h.step(0.5);
+  h.step(0.533);
+  EXPECT_EQ(h.get<EntropyMap>().role, "goalie");
+  EXPECT_NEAR(h.get<EntropyMap>().entropyAt({5, 5}), 0.6, 1e-6);
+  h.step(1.5);
+  h.step(1.533);
+  EXPECT_EQ(h.get<EntropyMap>().role, "striker");
+  EXPECT_NEAR(h.get<EntropyMap>().entropyAt({5, 5}), 1.0, 1e-6);
+}
+
+TEST(TrajectoryWalker, WalksTowardsTheWaypointsInTurn) {
+  Parameters p;
+  p["TrajectoryWalker"]["x"] = std::vector<double>{1.0, 1.0};
+  p["TrajectoryWalker"]["y"] = std::vector<double>{0.0, 1.0};
+  Harness h({{"WalkRequest", "TrajectoryWalker"}}, {dependency<RobotPose>("RobotPose"), dependency<FrameInfo>("FrameInfo")}, p);
+  h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
+  h.step(0.0);
+  const WalkRequest& w = h.get<WalkRequest>();
+  EXPECT_EQ(w.mode, WalkRequest::Mode::velocity);
+  EXPECT_GT(w.vx, 0.15);
+  EXPECT_NEAR(w.vy, 0.0, 1e-9);
+  h.get<RobotPose>() = certainPose(0.95, 0.0, 0.0);  // first waypoint reached
+  h.step(0.033);
+  EXPECT_GT(h.get<WalkRequest>().vy, 0.15);
+  EXPECT_GT(h.get<WalkRequest>().vtheta, 1.0);  // turns to face the way to the second
+}
+
+}  // namespace
