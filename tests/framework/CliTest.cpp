@@ -69,6 +69,13 @@ TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
             config("cycle.yaml") + ": cyclic dependency: CycleA.A -> CycleB.B -> CycleA.A\n");
 }
 
+TEST(Cli, CheckLoadsTheScenarioToo) {
+  const Result r = runFovea("check " + config("bad-scenario.yaml"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind(config("broken-scenario.txt") + ":3:", 0), 0u) << r.err;
+}
+
 TEST(Cli, CheckReportsPluginLoadFailure) {
   const Result r = runFovea("check " + config("base.yaml"), testPlugins().string() + ":" + testPlugins("broken").string());
   EXPECT_EQ(r.status, 1);

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "SimulationRun.h"
 #include "fovea/Text.h"
 
 namespace fovea::cli {
@@ -78,6 +79,9 @@ void addCheckCommand(CLI::App& app) {
     const auto config = loadConfig(*file, pipelineSchema());
     auto registry = makeRegistry(&config);
     Pipeline pipeline(config, *registry, platformFor(config));
+    // The scenario, field and robot files are inputs too: load them as a run would.
+    const auto scenario = scenarioOf(config);
+    if (!scenario.empty()) SimulatedWorld::fromFiles(scenario, 1, config.has("field") ? config.path("field") : std::filesystem::path());
     std::cout << *file << ": ok, " << pipeline.order().size() << " modules, cycle time " << config.cycleTime * 1e3 << " ms\n";
     int i = 0;
     for (const auto& name : pipeline.order()) std::cout << "  " << ++i << ". " << name << "\n";
