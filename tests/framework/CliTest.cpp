@@ -72,8 +72,7 @@ TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
 TEST(Cli, CheckLoadsTheScenarioToo) {
   const Result r = runFovea("check " + config("bad-scenario.yaml"));
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind(config("broken-scenario.txt") + ":3:", 0), 0u) << r.err;
+  EXPECT_EQ(r.err, config("broken-scenario.txt") + ":1:1: missing key 'field'\n");
 }
 
 TEST(Cli, CheckReportsPluginLoadFailure) {
