@@ -1,7 +1,13 @@
 file(GLOB FOVEA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The figures are a library of their own so that tests/figures can draw without the program.
+list(REMOVE_ITEM FOVEA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/Figures.cpp)
+add_library(fovea_figures STATIC Figures.cpp)
+target_link_libraries(fovea_figures PUBLIC fovea::fovea fovea::opencv)
+target_include_directories(fovea_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fovea_figures PRIVATE ${FOVEA_WARNINGS})
 add_executable(fovea ${FOVEA_CLI_SOURCES})
 # The packet codecs live with the modules that speak the protocols; `fovea inspect` reuses them.
-target_link_libraries(fovea PRIVATE fovea::fovea fovea_sim fovea_teamcomm_codec fovea_gamecontroller_codec
+target_link_libraries(fovea PRIVATE fovea::fovea fovea_sim fovea_figures fovea_teamcomm_codec fovea_gamecontroller_codec
                                     CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(fovea PRIVATE ${FOVEA_WARNINGS})
 install(TARGETS fovea RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

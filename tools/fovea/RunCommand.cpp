@@ -5,14 +5,12 @@
 #include <iostream>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "Cli.h"
+#include "Figures.h"
 #include "SimulationRun.h"
 #include "fovea/Log.h"
 #include "fovea/Text.h"
 #include "SimulatorPlatform.h"
-#include "representations/platform/CameraImage.h"
 
 namespace fovea::cli {
 
@@ -65,18 +63,6 @@ PlatformSpec platformFor(const PipelineConfig& config) {
   return scenarioOf(config).empty() ? PlatformSpec{} : simulatorPlatformSpec();
 }
 
-namespace {
-
-void writeSnapshot(const std::filesystem::path& dir, std::uint64_t cycle, Pipeline& pipeline) {
-  const auto& image = pipeline.blackboard().get<CameraImage>();
-  if (image.image.empty()) return;
-  char name[64];
-  std::snprintf(name, sizeof name, "camera_%06llu.png", static_cast<unsigned long long>(cycle));
-  cv::imwrite((dir / name).string(), image.image);
-}
-
-}  // namespace
-
 void addRunCommand(CLI::App& app) {
   struct Options {
     std::string config;
@@ -98,7 +84,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "directory for summary.json");
   cmd->add_option("--scenario", o->scenario, "scenario file, instead of the configuration's");
   cmd->add_option("--field", o->field, "field file, instead of the scenario's");
-  cmd->add_option("--snapshots", o->snapshots, "directory for camera images of the first robot");
+  cmd->add_option("--snapshots", o->snapshots, "directory for the figures of the first robot (docs/figures.md)");
   cmd->add_option("--snapshot-every", o->snapshotEvery, "cycles between snapshots")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--log", o->log, "record the configuration's `log:` representations (default: the platform's inputs) of the first robot");
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
@@ -107,7 +93,6 @@ void addRunCommand(CLI::App& app) {
     auto registry = makeRegistry(&config);
     const std::uint64_t cycles = o->cycles ? o->cycles : static_cast<std::uint64_t>(std::lround(60.0 / config.cycleTime));
     const bool terminal = ::isatty(STDOUT_FILENO) != 0;
-    if (!o->snapshots.empty()) std::filesystem::create_directories(o->snapshots);
 
     std::unique_ptr<SimulationRun> simulation;
     std::unique_ptr<Pipeline> standalone;
@@ -118,6 +103,8 @@ void addRunCommand(CLI::App& app) {
     }
     Pipeline& main = simulation ? simulation->pipeline(0) : *standalone;
     main.setRealtime(o->realtime);
+    std::unique_ptr<RunFigures> figures;
+    if (!o->snapshots.empty()) figures = std::make_unique<RunFigures>(o->snapshots, 1.0 / (config.cycleTime * o->snapshotEvery));
     std::unique_ptr<LogWriter> log;
     std::vector<std::string> logged;
     if (!o->log.empty()) {
@@ -131,7 +118,7 @@ void addRunCommand(CLI::App& app) {
       if (i == cycles / 10) rssWarm = residentBytes();
       if (simulation) {
         simulation->runCycle();
-        if (!o->snapshots.empty() && i % o->snapshotEvery == 0) writeSnapshot(o->snapshots, i, main);
+        if (figures && i % o->snapshotEvery == 0) figures->snapshot(i, main);
       } else {
         standalone->runCycle();
       }
@@ -151,7 +138,7 @@ void addRunCommand(CLI::App& app) {
       std::ofstream(file) << summary.dump(2) << "\n";
       std::cout << "summary: " << file.string() << "\n";
     }
-    if (!o->snapshots.empty()) std::cout << "snapshots: " << o->snapshots << "\n";
+    if (figures) std::cout << figures->finish() << "\n";
   });
 }
 

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "fovea/Pipeline.h"
+#include "fovea/math/CameraModel.h"
+#include "fovea/math/Pose2.h"
+#include "fovea/math/Pose3.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/OccupancyLayer.h"
+#include "representations/platform/FieldDimensions.h"
+
+namespace fovea::cli {
+
+/// A top view of a rectangle of the field frame: metres to pixels, x to the right, y up (image
+/// rows grow downwards, so row 0 is the largest y).
+class FieldView {
+ public:
+  /// The rectangle from `min` to `max`, m, at `pixelsPerMetre`.
+  FieldView(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double pixelsPerMetre);
+  /// The whole carpet (field plus border strip).
+  static FieldView wholeField(const FieldDimensions& field, double pixelsPerMetre);
+
+  int width() const { return width_; }    ///< px
+  int height() const { return height_; }  ///< px
+  double scale() const { return scale_; }  ///< px per m
+  cv::Point pixel(const Eigen::Vector2d& field) const;
+  /// Sub-pixel position, for OpenCV's fixed-point drawing.
+  cv::Point2d pixelExact(const Eigen::Vector2d& field) const;
+  /// The field-frame point at the centre of pixel (column, row), m.
+  Eigen::Vector2d fieldAt(int column, int row) const;
+  int pixels(double metres) const;  ///< a length in whole pixels, at least 1
+
+  /// A BGR image of the view filled with `colour`.
+  cv::Mat canvas(const cv::Scalar& colour) const;
+  /// Carpet (floor beyond it), field lines, centre circle, marks, goals in their colours and the
+  /// landmark poles with their bands. `lineColour` draws the lines (white on the carpet; a
+  /// colour on occupancy maps, where white means free).
+  void drawField(cv::Mat& image, const FieldDimensions& field, bool carpet, const cv::Scalar& lineColour) const;
+  /// An arrow from the pose along its heading, `length` m long.
+  void drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length = 0.35, int thickness = 2) const;
+  /// The `sigmas`-sigma ellipse of a 2D Gaussian; nothing if the covariance is not finite.
+  void drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance, double sigmas,
+                   const cv::Scalar& colour, int thickness = 1) const;
+  void drawPolygon(cv::Mat& image, const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& colour, int thickness = 2) const;
+
+ private:
+  Eigen::Vector2d min_;
+  double scale_;
+  int width_;
+  int height_;
+};
+
+/// One line of a legend: a colour swatch and what it means.
+struct LegendEntry {
+  std::string text;
+  cv::Scalar colour;
+};
+
+/// `view` with a title bar above and the legend below (entries wrapped to the image width).
+cv::Mat framed(const cv::Mat& view, const std::string& title, const std::vector<LegendEntry>& legend);
+
+/// Grey-scale occupancy like the paper's Fig. 4: p = 0 (free) white, p = 0.5 (unknown) mid-grey
+/// 128, p = 1 (occupied) black; pixels outside the grid are unknown.
+cv::Mat occupancyImage(const OccupancyLayer& layer, double now, const FieldView& view);
+cv::Mat occupancyImage(const ObstacleMap& map, const FieldView& view);
+
+/// The camera pose in the field frame from a robot pose and the camera in the robot frame.
+Pose3 cameraInField(const Pose2& robot, const Pose3& cameraInRobot);
+/// The camera's ground field of view (clipped at `maxDistance` m from its foot point) as a red
+/// polygon and the optical axis' ground point as a red dot (none above the horizon).
+void drawFieldOfView(cv::Mat& image, const FieldView& view, const CameraModel& camera, const Pose3& cameraInField,
+                     double maxDistance);
+
+/// Writes the figures of a `fovea run --snapshots DIR` for the first robot's pipeline (file names
+/// in docs/figures.md): per snapshot the camera image, ScanlineVision's debug image, the Fig. 3 (c)
+/// sensor-model view, the Fig. 4 mosaic and the field's top view, which is also a frame of
+/// DIR/run.avi (MJPG). Each figure is drawn only from representations the pipeline provides; the
+/// simulator's GroundTruth adds the true poses and obstacles.
+class RunFigures {
+ public:
+  /// `framesPerSecond` of the animation (1 / (snapshot interval in s) plays it in real time).
+  RunFigures(std::filesystem::path dir, double framesPerSecond);
+  ~RunFigures();
+  RunFigures(const RunFigures&) = delete;
+  RunFigures& operator=(const RunFigures&) = delete;
+
+  void snapshot(std::uint64_t cycle, const Pipeline& pipeline);
+  /// Writes the four Fig. 4 panels of the last snapshot and closes the video. Returns a line for
+  /// the run's output saying what was written.
+  std::string finish();
+
+ private:
+  std::filesystem::path dir_;
+  double framesPerSecond_;
+  struct Video;
+  std::unique_ptr<Video> video_;
+  std::vector<std::pair<std::string, cv::Mat>> lastPanels_;  ///< file name, image
+  std::uint64_t snapshots_ = 0;
+};
+
+}  // namespace fovea::cli
