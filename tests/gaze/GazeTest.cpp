@@ -207,12 +207,12 @@ TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) 
   h.get<ObstacleMap>() = uniformMap(0.5f);
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
   h.get<JointAngles>().headPan = 0.0;
-  h.get<JointAngles>().headTilt = std::atan2(0.55, 1.0);
+  h.get<JointAngles>().headTilt = std::atan2(0.55, 0.8);
   h.step(0.0);
   const auto& list = h.get<GazeCandidates>().candidates;
   ASSERT_EQ(list.size(), 8u);
   const GazeCandidate& best = list.front();
-  EXPECT_NEAR(best.relative.norm(), 1.0, 0.15);  // preferredDistance
+  EXPECT_NEAR(best.relative.norm(), 0.8, 0.15);  // preferredDistance
   EXPECT_NEAR(std::atan2(best.relative.y(), best.relative.x()), 0.0, 0.1);
   EXPECT_NEAR(best.entropy, 1.0, 1e-6);
   EXPECT_NEAR(best.score, best.weight * best.entropy, 1e-12);
@@ -221,7 +221,7 @@ TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) 
   h.get<JointAngles>().headPan = 1.2;
   h.step(0.033);
   const GazeCandidate& left = h.get<GazeCandidates>().candidates.front();
-  EXPECT_GT(std::atan2(left.relative.y(), left.relative.x()), 0.5);
+  EXPECT_GT(std::atan2(left.relative.y(), left.relative.x()), 0.25);  // optimum of the two triangles: 0.35 rad
 }
 
 TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {

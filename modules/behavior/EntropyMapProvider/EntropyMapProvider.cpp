@@ -79,9 +79,9 @@ struct EntropyMapProviderParameters {
   double candidateSpacing = 0.1;
   double minDistance = 0.3;
   double maxDistance = 4.5;
-  double preferredDistance = 1.0;
-  double distanceHalfWidth = 3.0;
-  double bearingHalfWidth = 2.5;
+  double preferredDistance = 0.8;
+  double distanceHalfWidth = 2.0;
+  double bearingHalfWidth = 1.5;
   double tiltChangeHalfWidth = 1.0;
   double panChangeHalfWidth = 2.0;
   double weightFloor = 0.05;
