@@ -15,3 +15,6 @@ providers:
 parameters:
   # The maps need a few seconds to converge and the localization to settle.
   Evaluator: { warmup: 5.0, sampleInterval: 0.5 }
+  # The robot is placed at its start position, as before a kick-off: localization tracks from
+  # there (the paper maps "with known poses", taking the localization's estimate for granted).
+  SelfLocator: { startPose: [-1.5, 0.0, 0.0] }
