@@ -7,6 +7,7 @@
 
 #include "Cli.h"
 #include "Figures.h"
+#include "GazeFigures.h"
 #include "SimulationRun.h"
 #include "fovea/Log.h"
 #include "fovea/Text.h"
@@ -118,7 +119,10 @@ void addRunCommand(CLI::App& app) {
       if (i == cycles / 10) rssWarm = residentBytes();
       if (simulation) {
         simulation->runCycle();
-        if (figures && i % o->snapshotEvery == 0) figures->snapshot(i, main);
+        if (figures && i % o->snapshotEvery == 0) {
+          figures->snapshot(i, main);
+          writeGazeFigures(main, o->snapshots, "gaze_" + std::to_string(i));
+        }
       } else {
         standalone->runCycle();
       }
