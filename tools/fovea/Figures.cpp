@@ -31,12 +31,12 @@ namespace {
 // Colours (BGR). Red is the camera's view as in the paper's Fig. 3 (c), blue the estimated pose.
 const cv::Scalar kFieldOfView(40, 40, 230);
 const cv::Scalar kEstimate(255, 90, 0);
-const cv::Scalar kTruth(255, 0, 255);
+const cv::Scalar kTruth(255, 255, 255);
 const cv::Scalar kTrueObstacle(0, 140, 255);
-const cv::Scalar kMapObstacle(0, 230, 255);
+const cv::Scalar kMapObstacle(255, 0, 255);
 const cv::Scalar kTeammate(255, 255, 0);
 const cv::Scalar kFreeRay(255, 230, 170);
-const cv::Scalar kEndpoint(0, 230, 255);
+const cv::Scalar kEndpoint(255, 0, 255);
 const cv::Scalar kBall(0, 120, 255);
 const cv::Scalar kBallEstimate(255, 255, 255);
 const cv::Scalar kRobotBody(20, 20, 20);
@@ -169,16 +169,15 @@ cv::Mat sensorView(const Scene& scene) {
   if (scene.truth) drawTrueObjects(image, view, *scene.truth, true);
 
   std::vector<LegendEntry> legend = {{"robot pose", kEstimate}};
-  if (scene.cameraMatrix && scene.cameraMatrix->valid) {
-    drawFieldOfView(image, view, scene.camera, cameraInField(robot, scene.cameraMatrix->cameraInRobot), kViewDistance);
-    legend.push_back({"field of view / optical axis on the ground", kFieldOfView});
-  }
   if (scene.percept) {
     const Eigen::Matrix2d rotation = robot.rotation();
     int hits = 0;
+    // Half transparent: hundreds of scanlines would otherwise hide the field lines beneath them.
+    cv::Mat rays = image.clone();
     for (const ObstacleScanline& s : scene.percept->scanlines) {
-      cv::line(image, view.pixel(robot * s.groundStart), view.pixel(robot * s.groundEnd), kFreeRay, 1, cv::LINE_AA);
+      cv::line(rays, view.pixel(robot * s.groundStart), view.pixel(robot * s.groundEnd), kFreeRay, 1, cv::LINE_AA);
     }
+    cv::addWeighted(rays, 0.6, image, 0.4, 0.0, image);
     for (const ObstacleScanline& s : scene.percept->scanlines) {
       if (!s.endsOnObstacle) continue;
       ++hits;
@@ -188,6 +187,10 @@ cv::Mat sensorView(const Scene& scene) {
     }
     legend.push_back({"free scanline (" + std::to_string(scene.percept->scanlines.size()) + ")", kFreeRay});
     legend.push_back({"obstacle point, 2-sigma (" + std::to_string(hits) + ")", kEndpoint});
+  }
+  if (scene.cameraMatrix && scene.cameraMatrix->valid) {
+    drawFieldOfView(image, view, scene.camera, cameraInField(robot, scene.cameraMatrix->cameraInRobot), kViewDistance);
+    legend.push_back({"field of view / optical axis on the ground", kFieldOfView});
   }
   if (scene.truth) legend.push_back({"true robots", kTrueObstacle});
   view.drawPose(image, robot, kEstimate, 0.35, 3);
@@ -212,7 +215,7 @@ cv::Mat mapPanel(cv::Mat grey, const FieldView& view, const Scene& scene, const 
 
 cv::Mat unavailablePanel(const FieldView& view, const Scene& scene, const std::string& title, const std::string& name) {
   cv::Mat grey = view.canvas(cv::Scalar(128, 128, 128));
-  cv::putText(grey, "no provider for " + name, {20, view.height() / 2}, kFont, 0.7, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+  cv::putText(grey, "no provider for " + name, {view.pixels(0.8), view.pixels(0.45)}, kFont, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return mapPanel(grey, view, scene, title);
 }
 
@@ -232,7 +235,10 @@ cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycl
     for (const GroundTruthObject& r : truth.robots) view.drawPose(image, Pose2(r.position, r.theta), r.teammate ? kTeammate : kTrueObstacle, 0.2, 2);
     legend.push_back({"opponents/obstacles", kTrueObstacle});
     legend.push_back({"teammates", kTeammate});
-    cv::circle(image, view.pixel(truth.ballPosition), std::max(4, view.pixels(truth.ballRadius)), kBall, cv::FILLED, cv::LINE_AA);
+    // Drawn larger than its 6.5 cm so that it shows at the scale of the field.
+    const int ballRadius = std::max(6, view.pixels(truth.ballRadius));
+    cv::circle(image, view.pixel(truth.ballPosition), ballRadius + 1, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
+    cv::circle(image, view.pixel(truth.ballPosition), ballRadius, kBall, cv::FILLED, cv::LINE_AA);
     legend.push_back({"true ball", kBall});
   }
   if (scene.obstacles) {
@@ -259,7 +265,7 @@ cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycl
   if (scene.pose) legend.push_back({"estimated pose, 2-sigma", kEstimate});
   if (scene.truth) legend.push_back({"true pose", kTruth});
 
-  std::string title = scene.robot + " top view, t = " + fixed(scene.time, 2) + " s (cycle " + std::to_string(cycle) + ")";
+  std::string title = "Top view of " + scene.robot + ", t = " + fixed(scene.time, 2) + " s (cycle " + std::to_string(cycle) + ")";
   if (scene.pose && scene.truth) {
     const double error = (scene.estimatedPose()->translation() - scene.truth->robotPose.translation()).norm();
     title += ", pose error " + fixed(error, 2) + " m";
@@ -314,34 +320,44 @@ void FieldView::drawField(cv::Mat& image, const FieldDimensions& field, bool car
     cv::line(image, pixel(mark.position - dx), pixel(mark.position + dx), lineColour, lineWidth, cv::LINE_AA);
     cv::line(image, pixel(mark.position - dy), pixel(mark.position + dy), lineColour, lineWidth, cv::LINE_AA);
   }
+  // On the carpet goals and poles are solid; on a map only outlined, so that the static layer's
+  // occupied cells beneath them stay visible.
+  const int solid = carpet ? cv::FILLED : 1;
   for (const FieldGoal& goal : field.goals) {
     const cv::Scalar colour = bgr(field.colour(goal.colour));
     // The frame behind the goal line: away from the field centre.
     const double outward = goal.leftPost.x() >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector2d back(outward * goal.depth, 0.0);
     const std::vector<Eigen::Vector2d> frame = {goal.leftPost, goal.leftPost + back, goal.rightPost + back, goal.rightPost};
-    for (std::size_t i = 0; i + 1 < frame.size(); ++i) cv::line(image, pixel(frame[i]), pixel(frame[i + 1]), colour, 2, cv::LINE_AA);
-    cv::line(image, pixel(goal.leftPost), pixel(goal.rightPost), colour, std::max(2, pixels(0.5 * goal.postDiameter)), cv::LINE_AA);
+    const int thickness = carpet ? 2 : 1;
+    for (std::size_t i = 0; i + 1 < frame.size(); ++i) cv::line(image, pixel(frame[i]), pixel(frame[i + 1]), colour, thickness, cv::LINE_AA);
+    if (carpet) cv::line(image, pixel(goal.leftPost), pixel(goal.rightPost), colour, std::max(2, pixels(0.5 * goal.postDiameter)), cv::LINE_AA);
     for (const Eigen::Vector2d& post : {goal.leftPost, goal.rightPost}) {
-      cv::circle(image, pixel(post), pixels(0.5 * goal.postDiameter) + 1, colour, cv::FILLED, cv::LINE_AA);
+      cv::circle(image, pixel(post), pixels(0.5 * goal.postDiameter) + 2, colour, solid, cv::LINE_AA);
     }
   }
   for (const FieldPole& pole : field.poles) {
-    // Bands as rings from the outside (bottom band) in, so that every band shows from above.
     const int radius = pixels(0.5 * pole.diameter) + 2;
-    for (std::size_t i = 0; i < pole.bands.size(); ++i) {
-      const int r = std::max(2, static_cast<int>(radius * (pole.bands.size() - i) / pole.bands.size()));
-      cv::circle(image, pixel(pole.position), r, bgr(field.colour(pole.bands[i])), cv::FILLED, cv::LINE_AA);
+    if (carpet) {
+      // Bands as rings from the outside (bottom band) in, so that every band shows from above.
+      for (std::size_t i = 0; i < pole.bands.size(); ++i) {
+        const int r = std::max(2, static_cast<int>(radius * (pole.bands.size() - i) / pole.bands.size()));
+        cv::circle(image, pixel(pole.position), r, bgr(field.colour(pole.bands[i])), cv::FILLED, cv::LINE_AA);
+      }
     }
-    cv::circle(image, pixel(pole.position), radius, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::circle(image, pixel(pole.position), radius, carpet ? cv::Scalar(0, 0, 0) : lineColour, 1, cv::LINE_AA);
   }
-  for (const FieldObstacle& o : field.obstacles) cv::circle(image, pixel(o.position), pixels(o.radius), kRobotBody, cv::FILLED, cv::LINE_AA);
+  for (const FieldObstacle& o : field.obstacles) cv::circle(image, pixel(o.position), pixels(o.radius), carpet ? kRobotBody : lineColour, solid, cv::LINE_AA);
 }
 
 void FieldView::drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length, int thickness) const {
   const cv::Point from = pixel(pose.translation());
+  const cv::Point to = pixel(pose * Eigen::Vector2d(length, 0.0));
+  // A dark outline keeps light arrows apart from the white field lines.
+  cv::circle(image, from, thickness + 3, cv::Scalar(0, 0, 0), cv::FILLED, cv::LINE_AA);
+  cv::arrowedLine(image, from, to, cv::Scalar(0, 0, 0), thickness + 2, cv::LINE_AA, 0, 0.3);
   cv::circle(image, from, thickness + 2, colour, cv::FILLED, cv::LINE_AA);
-  cv::arrowedLine(image, from, pixel(pose * Eigen::Vector2d(length, 0.0)), colour, thickness, cv::LINE_AA, 0, 0.3);
+  cv::arrowedLine(image, from, to, colour, thickness, cv::LINE_AA, 0, 0.3);
 }
 
 void FieldView::drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance, double sigmas,

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs `fovea run CONFIG --snapshots DIR` for `cycles` cycles, a snapshot every 30; returns DIR.
+fs::path runWithSnapshots(const std::string& config, int cycles, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("fovea-figures-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string command = std::string(FOVEA_EXECUTABLE) + " run " + config + " --cycles " + std::to_string(cycles) +
+                              " --snapshot-every 30 --snapshots " + dir.string() + " > " + dir.string() + ".log 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  fs::remove(dir.string() + ".log");
+  return dir;
+}
+
+cv::Mat readPng(const fs::path& file) {
+  const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+  EXPECT_FALSE(image.empty()) << file;
+  return image;
+}
+
+TEST(RunSnapshots, FullPipelineWritesEveryFigureAndTheAnimation) {
+  const fs::path dir = runWithSnapshots("tests/figures/figures.yaml", 61, "full");
+  for (const char* cycle : {"000000", "000030", "000060"}) {
+    for (const char* stem : {"camera", "vision", "sensor", "fig4", "top"}) {
+      const fs::path file = dir / (std::string(stem) + "_" + cycle + ".png");
+      EXPECT_TRUE(fs::exists(file)) << file;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "top_000090.png"));
+  for (const char* panel : {"fig4_a_vision.png", "fig4_b_static.png", "fig4_c_teammate.png", "fig4_d_fused.png"}) {
+    EXPECT_TRUE(fs::exists(dir / panel)) << panel;
+  }
+
+  const cv::Mat camera = readPng(dir / "camera_000060.png");
+  const cv::Mat vision = readPng(dir / "vision_000060.png");
+  EXPECT_EQ(camera.size(), vision.size());
+  // The mosaic is the four panels, two by two.
+  const cv::Mat panel = readPng(dir / "fig4_a_vision.png");
+  const cv::Mat mosaic = readPng(dir / "fig4_000060.png");
+  EXPECT_EQ(mosaic.cols, 2 * panel.cols);
+  EXPECT_EQ(mosaic.rows, 2 * panel.rows);
+  // The static layer knows the goal posts: some black (occupied) pixels.
+  cv::Mat grey;
+  cv::cvtColor(readPng(dir / "fig4_b_static.png"), grey, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(grey == 0), 0);
+
+  const cv::Mat top = readPng(dir / "top_000060.png");
+  cv::VideoCapture video((dir / "run.avi").string());
+  ASSERT_TRUE(video.isOpened()) << "no readable run.avi";
+  EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_COUNT)), 3);
+  cv::Mat frame;
+  ASSERT_TRUE(video.read(frame));
+  EXPECT_EQ(frame.size(), top.size());
+  fs::remove_all(dir);
+}
+
+TEST(RunSnapshots, AreDeterministic) {
+  const fs::path first = runWithSnapshots("tests/figures/figures.yaml", 31, "first");
+  const fs::path second = runWithSnapshots("tests/figures/figures.yaml", 31, "second");
+  for (const char* file : {"sensor_000030.png", "fig4_000030.png", "top_000030.png"}) {
+    const cv::Mat a = readPng(first / file);
+    const cv::Mat b = readPng(second / file);
+    ASSERT_EQ(a.size(), b.size()) << file;
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << file;
+  }
+  fs::remove_all(first);
+  fs::remove_all(second);
+}
+
+TEST(RunSnapshots, PipelineWithoutMapsGetsCameraAndTopViewsOnly) {
+  const fs::path dir = runWithSnapshots("tests/figures/camera-only.yaml", 31, "camera");
+  EXPECT_TRUE(fs::exists(dir / "camera_000030.png"));
+  EXPECT_TRUE(fs::exists(dir / "top_000030.png"));
+  EXPECT_TRUE(fs::exists(dir / "sensor_000030.png"));  // true pose and camera matrix suffice
+  EXPECT_FALSE(fs::exists(dir / "vision_000030.png"));
+  EXPECT_FALSE(fs::exists(dir / "fig4_000030.png"));
+  EXPECT_FALSE(fs::exists(dir / "fig4_a_vision.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
