@@ -1,10 +1,13 @@
 #pragma once
 
+#include <algorithm>
+
 #include <string>
 
 #include <Eigen/Core>
 
 #include "fovea/Representation.h"
+#include "fovea/math/HeadKinematics.h"
 
 /// Everything about the robot model, loaded from robots/*.yaml. Robot frame: origin on the
 /// ground between the feet, x forward, y left, z up. Kinematic chain to the camera: the torso
@@ -31,6 +34,13 @@ struct RobotDescription {
     double tiltMax = 1.2;                 ///< rad
     double maxSpeed = 6.0;                ///< rad/s per joint
     double maxAcceleration = 14.0;        ///< rad/s^2 per joint
+
+    /// The kinematic chain of this head, for fovea::cameraInRobot and fovea::lookAt.
+    fovea::HeadChain chain() const { return {neckOffset, cameraOffset, cameraPitch}; }
+    /// The angles limited to the joint range.
+    fovea::HeadAngles clamp(fovea::HeadAngles a) const {
+      return {std::clamp(a.pan, panMin, panMax), std::clamp(a.tilt, tiltMin, tiltMax)};
+    }
 
     template <class Archive>
     void serialize(Archive& ar) {

@@ -14,7 +14,7 @@
 #include "fovea/math/CameraModel.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
-#include "representations/behavior/HeadKinematics.h"
+#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
@@ -326,9 +326,9 @@ TEST(HeadKinematics, LookAtRoundTripsThroughTheSimulatorsCameraChain) {
   for (const Eigen::Vector2d& target : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.4, 0.3), Eigen::Vector2d(3.0, -2.0),
                                        Eigen::Vector2d(-0.5, 1.5), Eigen::Vector2d(4.5, 0.2)}) {
     for (const double sway : {0.0, 0.04}) {
-      const HeadAngles a = lookAt(robot.head, Eigen::Vector3d(target.x(), target.y(), 0.0), sway, -sway / 2.0);
+      const fovea::HeadAngles a = fovea::lookAt(robot.head.chain(), Eigen::Vector3d(target.x(), target.y(), 0.0), sway, -sway / 2.0);
       const fovea::Pose3 sim = fovea::SimulatedWorld::cameraPose(robot, fovea::Pose2(), sway, -sway / 2.0, a.pan, a.tilt);
-      const fovea::Pose3 own = cameraInRobot(robot.head, sway, -sway / 2.0, a.pan, a.tilt);
+      const fovea::Pose3 own = fovea::cameraInRobot(robot.head.chain(), sway, -sway / 2.0, a.pan, a.tilt);
       EXPECT_TRUE(sim.rotation.isApprox(own.rotation, 1e-12));
       EXPECT_TRUE(sim.translation.isApprox(own.translation, 1e-12));
       const auto ground = camera.groundPoint(sim, {camera.cx(), camera.cy()});
@@ -388,7 +388,7 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
     h.get<JointAngles>().headPan = h.get<HeadJointRequest>().pan;
     h.get<JointAngles>().headTilt = h.get<HeadJointRequest>().tilt;
   }
-  const HeadAngles expected = lookAt(robot.head, Eigen::Vector3d(1.0, -1.0, 0.0));
+  const fovea::HeadAngles expected = fovea::lookAt(robot.head.chain(), Eigen::Vector3d(1.0, -1.0, 0.0));
   EXPECT_NEAR(h.get<HeadJointRequest>().pan, expected.pan, 1e-9);
   EXPECT_NEAR(h.get<HeadJointRequest>().tilt, expected.tilt, 1e-9);
   EXPECT_NEAR(expected.pan, -std::numbers::pi / 4.0, 0.01);

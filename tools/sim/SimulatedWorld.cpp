@@ -9,6 +9,7 @@
 #include "FieldLoader.h"
 #include "RobotLoader.h"
 #include "fovea/math/Angle.h"
+#include "fovea/math/HeadKinematics.h"
 #include "fovea/math/Rotation.h"
 #include "representations/platform/CameraImage.h"
 #include "representations/platform/CameraInfo.h"
@@ -124,9 +125,8 @@ Eigen::Vector2d SimulatedWorld::headVelocity(std::size_t robot) const {
 
 Pose3 SimulatedWorld::cameraPose(const RobotDescription& d, const Pose2& pose, double roll, double pitch, double pan,
                                  double tilt) {
-  const Pose3 torso(rotationFromRollPitchYaw(roll, pitch, pose.theta), Eigen::Vector3d(pose.x, pose.y, 0.0));
-  const Pose3 head = torso.translated(d.head.neckOffset).rotated(rotationZ(pan) * rotationY(tilt));
-  return head.translated(d.head.cameraOffset).rotated(rotationY(d.head.cameraPitch));
+  // Rz(theta) * (Ry(pitch) Rx(roll)) is the torso's attitude in the field frame.
+  return Pose3(rotationZ(pose.theta), Eigen::Vector3d(pose.x, pose.y, 0.0)) * cameraInRobot(d.head.chain(), roll, pitch, pan, tilt);
 }
 
 Pose3 SimulatedWorld::cameraPose(std::size_t robot) const {

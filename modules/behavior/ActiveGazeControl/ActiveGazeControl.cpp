@@ -1,7 +1,7 @@
 // Chooses the gaze point by the field-of-view entropy (FOVE, paper equation (7); docs/gaze.md).
 //
 // For each candidate of GazeCandidates (and the current target): the head angles that put the
-// candidate on the optical axis (HeadKinematics' inverse chain, limited to the joint range, torso
+// candidate on the optical axis (fovea/math/HeadKinematics: the inverse chain, limited to the joint range, torso
 // upright), the camera's ground footprint for those angles (CameraModel::fieldOfViewPolygon,
 // clipped at maxViewDistance), the Gaussian of a uniform distribution over that polygon (exact
 // area moments: mean and covariance of the polygon), and
@@ -32,7 +32,7 @@
 #include "fovea/math/Rotation.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
-#include "representations/behavior/HeadKinematics.h"
+#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/platform/CameraInfo.h"
@@ -119,9 +119,9 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   double fove(const fovea::CameraModel& camera, const fovea::Pose2& robot, const Eigen::Vector2d& gaze) const {
     const RobotDescription::Head& head = input<RobotDescription>().head;
     const Eigen::Vector2d relative = robot.inverse() * gaze;
-    const HeadAngles angles = clampToLimits(head, lookAt(head, Eigen::Vector3d(relative.x(), relative.y(), 0.0)));
+    const fovea::HeadAngles angles = head.clamp(fovea::lookAt(head.chain(), Eigen::Vector3d(relative.x(), relative.y(), 0.0)));
     const fovea::Pose3 robotInField(fovea::rotationZ(robot.theta), Eigen::Vector3d(robot.x, robot.y, 0.0));
-    const fovea::Pose3 cameraInField = robotInField * cameraInRobot(head, 0.0, 0.0, angles.pan, angles.tilt);
+    const fovea::Pose3 cameraInField = robotInField * fovea::cameraInRobot(head.chain(), 0.0, 0.0, angles.pan, angles.tilt);
     const auto polygon = camera.fieldOfViewPolygon(cameraInField, params.maxViewDistance, params.samplesPerEdge);
     if (polygon.size() < 3) return 0.0;
 

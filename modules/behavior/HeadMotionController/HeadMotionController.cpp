@@ -1,6 +1,6 @@
 // Head joint commands from a HeadMotionRequest (docs/gaze.md).
 //
-// A gaze point becomes pan and tilt by the inverse camera chain (HeadKinematics: the chain of
+// A gaze point becomes pan and tilt by the inverse camera chain (fovea/math/HeadKinematics: the chain of
 // CameraMatrixProvider and the simulator, torso upright: the sway is a few degrees and averages
 // out over a step), limited to the joint range. The command then follows a time-optimal profile
 // towards that target under maxSpeed (the request's, the parameter's and the robot's, whichever is
@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "fovea/Module.h"
-#include "representations/behavior/HeadKinematics.h"
+#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/HeadJointRequest.h"
@@ -49,13 +49,13 @@ class HeadMotionController : public fovea::Module<HeadMotionControllerParameters
     const FrameInfo& frame = input<FrameInfo>();
     HeadJointRequest& out = output<HeadJointRequest>();
 
-    HeadAngles target{request.pan, request.tilt};
+    fovea::HeadAngles target{request.pan, request.tilt};
     if (request.mode == HeadMotionRequest::Mode::gazePoint) {
-      target = lookAt(head, Eigen::Vector3d(request.gazePoint.x(), request.gazePoint.y(), 0.0));
+      target = fovea::lookAt(head.chain(), Eigen::Vector3d(request.gazePoint.x(), request.gazePoint.y(), 0.0));
     }
     const bool finiteJoints = std::isfinite(joints.headPan) && std::isfinite(joints.headTilt);
-    if (!std::isfinite(target.pan) || !std::isfinite(target.tilt)) target = finiteJoints ? HeadAngles{joints.headPan, joints.headTilt} : HeadAngles{};
-    target = clampToLimits(head, target);
+    if (!std::isfinite(target.pan) || !std::isfinite(target.tilt)) target = finiteJoints ? fovea::HeadAngles{joints.headPan, joints.headTilt} : fovea::HeadAngles{};
+    target = head.clamp(target);
 
     double speed = std::min(params.maxSpeed, head.maxSpeed);
     if (request.maxSpeed > 0.0 && std::isfinite(request.maxSpeed)) speed = std::min(speed, request.maxSpeed);
@@ -73,7 +73,7 @@ class HeadMotionController : public fovea::Module<HeadMotionControllerParameters
     }
     step(pan_, target.pan, speed, acceleration, dt);
     step(tilt_, target.tilt, speed, acceleration, dt);
-    const HeadAngles command = clampToLimits(head, {pan_.angle, tilt_.angle});
+    const fovea::HeadAngles command = head.clamp({pan_.angle, tilt_.angle});
     out.pan = command.pan;
     out.tilt = command.tilt;
     out.maxSpeed = speed;

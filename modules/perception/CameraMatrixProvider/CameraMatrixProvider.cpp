@@ -20,6 +20,7 @@
 #include <limits>
 
 #include "fovea/Module.h"
+#include "fovea/math/HeadKinematics.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/Rotation.h"
 #include "representations/perception/CameraMatrix.h"
@@ -67,11 +68,7 @@ class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters
                         std::isfinite(imu.pitch) && head.neckOffset.allFinite() && head.cameraOffset.allFinite() &&
                         std::isfinite(head.cameraPitch);
     if (finite) {
-      const fovea::Pose3 torso(fovea::rotationFromRollPitchYaw(imu.roll, imu.pitch, 0.0), Eigen::Vector3d::Zero());
-      out.cameraInRobot = torso.translated(head.neckOffset)
-                              .rotated(fovea::rotationZ(joints.headPan) * fovea::rotationY(joints.headTilt))
-                              .translated(head.cameraOffset)
-                              .rotated(fovea::rotationY(head.cameraPitch));
+      out.cameraInRobot = fovea::cameraInRobot(head.chain(), imu.roll, imu.pitch, joints.headPan, joints.headTilt);
     }
     out.valid = finite && std::abs(imu.roll) <= params.maxTorsoTilt && std::abs(imu.pitch) <= params.maxTorsoTilt &&
                 out.cameraInRobot.translation.z() > 0.0;
