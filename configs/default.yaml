@@ -21,3 +21,6 @@ providers:
 parameters:
   ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer] }
   RoleProvider: { initialRole: striker }
+  # The simulated robots share this host: team messages go to the loopback broadcast address,
+  # never onto a real network. On a robot, use its interface's broadcast address.
+  TeamCommunication: { bindAddress: 127.255.255.255, destinationAddress: 127.255.255.255, teamNumber: 1 }

@@ -5,8 +5,26 @@ description: Paper Fig. 2 example scene
 field: ../fields/kidsize-2011.yaml
 robot: ../../robots/dd2010.yaml
 robots:
-  - {name: self, role: striker, team: own, controller: cognition, pose: [-0.5, 0.0, 0.0]}
-  - {name: keeper, role: goalie, team: own, controller: static, pose: [-2.6, 0.2, 0.0]}
+  # The own team's three robots each run their own pipeline and talk over team communication;
+  # `parameters` are this robot's own module parameters over the pipeline file's.
+  - name: self
+    role: striker
+    team: own
+    controller: cognition
+    pose: [-0.5, 0.0, 0.0]
+    parameters: {TeamCommunication: {playerNumber: 2}}
+  - name: keeper
+    role: goalie
+    team: own
+    controller: cognition
+    pose: [-2.6, 0.2, 0.0]
+    parameters: {TeamCommunication: {playerNumber: 1}, RoleProvider: {initialRole: goalie}}
+  - name: defender
+    role: defender
+    team: own
+    controller: cognition
+    pose: [-1.6, -1.2, 0.5]
+    parameters: {TeamCommunication: {playerNumber: 3}, RoleProvider: {initialRole: defender}}
   - {name: opponent1, role: striker, team: opponent, controller: static, pose: [0.6, 0.5, 3.1416]}
   - {name: opponent2, role: defender, team: opponent, controller: static, pose: [0.9, -0.7, 3.1416]}
   - {name: opponent3, role: defender, team: opponent, controller: static, pose: [-0.4, -1.1, 1.5708]}

@@ -75,6 +75,12 @@ TEST(Cli, CheckLoadsTheScenarioToo) {
   EXPECT_EQ(r.err, config("broken-scenario.txt") + ":1:1: missing key 'field'\n");
 }
 
+TEST(Cli, ScenarioRobotParametersAreChecked) {
+  const Result r = runFovea("run " + config("robot-parameters.yaml") + " --cycles 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, config("robot-parameters-scenario.txt") + ":10:35: parameter 'Producer.step' value 500 is out of range [0, 100]\n");
+}
+
 TEST(Cli, CheckReportsPluginLoadFailure) {
   const Result r = runFovea("check " + config("base.yaml"), testPlugins().string() + ":" + testPlugins("broken").string());
   EXPECT_EQ(r.status, 1);

@@ -22,7 +22,18 @@ SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& regis
   if (robots_.empty()) throw ConfigError(scenarioFile.string() + ": no robot has controller 'cognition'");
   const PlatformSpec platform = simulatorPlatformSpec();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    pipelines_.push_back(std::make_unique<Pipeline>(config, registry, platform));
+    // The robot's own parameters from the scenario win over the configuration's; the pipeline
+    // checks them like any other (unknown module or parameter, type, range).
+    PipelineConfig own = config;
+    const ScenarioRobot& setup = world_->robotSetup(robots_[i]);
+    const std::string file = world_->scenario().file.string();
+    for (const auto& module : setup.parameters) {
+      const std::string name = module.first.as<std::string>();
+      if (!module.second.IsMap()) throw ConfigError(locationOf(module.second, file), "parameters of '" + name + "' must be a map");
+      own.parameterModules[name] = locationOf(module.first, file);
+      for (const auto& p : module.second) own.parameters[name][p.first.as<std::string>()] = {p.second, locationOf(p.first, file)};
+    }
+    pipelines_.push_back(std::make_unique<Pipeline>(own, registry, platform));
   }
 }
 

@@ -46,7 +46,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
 
   std::set<std::string> names;
   bool anyCognition = false;
-  for (const auto& e : r.list("robots", {"name", "role", "team", "pose", "controller", "waypoints", "loop", "robot"})) {
+  for (const auto& e : r.list("robots", {"name", "role", "team", "pose", "controller", "waypoints", "loop", "robot", "parameters"})) {
     ScenarioRobot robot;
     robot.name = e.text("name");
     if (!names.insert(robot.name).second) {
@@ -71,6 +71,14 @@ Scenario loadScenario(const std::filesystem::path& path) {
                                                   controller + "'; waypoints need 'controller: scripted'");
     }
     robot.robotFile = e.has("robot") ? resolveFile(e, "robot", path) : s.robotFile;
+    if (e.has("parameters")) {
+      robot.parameters = e.node("parameters");
+      if (!robot.parameters.IsMap()) throw ConfigError(e.where("parameters"), "'parameters' must map module names to parameter maps");
+      if (robot.controller != Controller::cognition) {
+        throw ConfigError(e.where("parameters"), "robot '" + robot.name + "' has 'parameters' but runs no pipeline (controller '" +
+                                                     controller + "')");
+      }
+    }
     s.robots.push_back(robot);
   }
   if (s.robots.empty()) throw ConfigError(r.where(), "'robots' must list at least one robot");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 #include "fovea/math/Pose2.h"
 
@@ -34,6 +35,9 @@ struct ScenarioRobot {
   std::vector<Waypoint> waypoints;  ///< scripted only
   bool loop = false;                ///< start over after the last waypoint
   std::filesystem::path robotFile;  ///< resolved; the scenario's robot file unless overridden
+  /// Cognition robots: module parameters for this robot's pipeline only (module -> name -> value),
+  /// over the configuration's, e.g. each robot's player number for team communication.
+  YAML::Node parameters;
 };
 
 struct ScenarioBall {
