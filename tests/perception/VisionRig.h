@@ -28,7 +28,7 @@
 #include "representations/platform/OdometryData.h"
 #include "representations/platform/RobotDescription.h"
 
-/// The simulator's world on the 2011 field with one cognition robot ("self", DD2010) and a
+/// The simulator's world (by default the 2011 field) with one cognition robot ("self", by default DD2010) and a
 /// pipeline of CameraMatrixProvider and ScanlineVision fed by it, as the platform would.
 /// Run from the repository root (robot and field files are loaded by relative path).
 class VisionRig {
@@ -40,6 +40,8 @@ class VisionRig {
     bool noisy = true;  ///< the robot file's pixel noise and blur
     std::uint64_t seed = 1;
     std::map<std::string, YAML::Node> visionParameters;
+    std::string robotFile = "robots/dd2010.yaml";
+    std::string fieldFile = "configs/fields/kidsize-2011.yaml";
   };
 
   static const fovea::Registry& registry() {
@@ -56,12 +58,12 @@ class VisionRig {
     s.robots.push_back(self);
     s.obstacles = setup.obstacles;
     s.ball.position = setup.ball;
-    auto robot = fovea::loadRobot("robots/dd2010.yaml");
+    auto robot = fovea::loadRobot(setup.robotFile);
     if (!setup.noisy) {
       robot.camera.pixelNoise = 0.0;
       robot.camera.exposureTime = 0.0;
     }
-    world_ = std::make_unique<fovea::SimulatedWorld>(s, fovea::loadField("configs/fields/kidsize-2011.yaml"),
+    world_ = std::make_unique<fovea::SimulatedWorld>(s, fovea::loadField(setup.fieldFile),
                                                      std::vector<RobotDescription>{robot}, setup.seed);
     fovea::PipelineConfig config;
     config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};

@@ -1,8 +1,8 @@
 // Colour- and scanline-based vision (paper section V-B, Fig. 3 (b)): obstacles, ball, landmarks.
 //
 // Scan grid. The ball is the smallest object, so the grid is laid out for it: at image row v the
-// ball (FieldDimensions::ballDiameter) seen on the ground at that row's distance is D(v) pixels
-// wide, and the columns are spaced at most D(v) / minScanlinesPerBall apart, the samples along a
+// ball (FieldDimensions::ballDiameter) seen on the ground at the row's far end (the smaller of its
+// two ends; a row crossing the horizon counts as infinitely far) is D(v) pixels wide, and the columns are spaced at most D(v) / minScanlinesPerBall apart, the samples along a
 // column D(v) / minSamplesPerBall. Columns sit every minScanlineSpacing pixels; column i's level
 // is the largest power of two dividing i (capped so that level * minScanlineSpacing stays within
 // maxScanlineSpacing), and a column runs from the lowest row whose required spacing its level
@@ -26,11 +26,16 @@
 // maxBallSizeRatio] of the ball's expected size at that pixel, and the largest accepted one is
 // the ball, projected through its centre onto the plane at ball-radius height.
 //
-// Landmarks. Scanlines that ended at yellow or blue are grouped by colour and column; a group's
-// column through the middle of its run is followed up pixel by pixel and split into colour bands.
-// Two or more alternating bands are a landmark pole (bands bottom up identify it); one band
-// taller than minGoalPostHeight (or leaving the image at the top) is a goal post, whose side
-// comes from the crossbar's direction near its top, or from the order of two same-coloured posts.
+// Landmarks. Scanlines that ended at yellow or blue are grouped by column, whatever colour each
+// met first; from the group's lowest foot the object is followed down through all its bands to
+// its foot and then up pixel by pixel, split into colour bands. Two or more alternating bands are
+// a landmark pole (bands bottom up identify it); one band taller than minGoalPostHeight (or
+// leaving the image at the top) is a goal post. On fields with white goals, a white run that
+// lasts up to the horizon is a post standing up from the ground (markings end with the carpet);
+// it is followed along the image of the vertical through it, which leans with the camera's pitch.
+// Detections whose columns overlap are one object; the most complete is kept. A post's side comes
+// from the order of two same-coloured posts as far apart as a goal's, else from the crossbar's
+// direction near its top.
 //
 // Implausible images give empty percepts rather than false ones: more than maxOccupiedShare of
 // the samples black (lens covered, camera dark) or more than maxWhiteShare white (overexposed).
@@ -43,6 +48,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -161,6 +167,7 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
     sigmaTilt_ = matrix.sigmaTilt;
     sigmaPan_ = matrix.sigmaPan;
     ballDiameter_ = field.ballDiameter;
+    whiteGoals_ = std::any_of(field.goals.begin(), field.goals.end(), [](const FieldGoal& g) { return g.colour == "white"; });
 
     buildGrid();
     std::vector<ObstacleScanline> scanlines;
@@ -202,10 +209,18 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
     while (maxLevel_ * 2 * s0 <= params.maxScanlineSpacing) maxLevel_ *= 2;
     rowStep_.assign(static_cast<std::size_t>(height), 1);
     std::vector<int> rowLevel(static_cast<std::size_t>(height), 0);  // 0: above the horizon at the centre
-    const double cu = 0.5 * width;
     for (int v = 0; v < height; ++v) {
-      const double d = fovea::apparentDiameter(*camera_, pose_, {cu, v + 0.5}, ballDiameter_, 0.5 * ballDiameter_);
-      if (d <= 0.0) continue;
+      // A row maps to a straight line on the ball-centre plane, along which the distance to the
+      // camera is convex: the smallest ball of the row is at one of its ends (about 19 % smaller
+      // than in the centre at 65 deg of field of view). A row that crosses the horizon has balls
+      // down to no size at all and gets the finest spacing.
+      const double left = fovea::apparentDiameter(*camera_, pose_, {0.5, v + 0.5}, ballDiameter_, 0.5 * ballDiameter_);
+      const double right = fovea::apparentDiameter(*camera_, pose_, {width - 0.5, v + 0.5}, ballDiameter_, 0.5 * ballDiameter_);
+      if (left <= 0.0 && right <= 0.0 &&
+          fovea::apparentDiameter(*camera_, pose_, {0.5 * width, v + 0.5}, ballDiameter_, 0.5 * ballDiameter_) <= 0.0) {
+        continue;
+      }
+      const double d = left > 0.0 && right > 0.0 ? std::min(left, right) : 0.0;
       rowStep_[v] = std::clamp(static_cast<int>(d / params.minSamplesPerBall), 1, params.maxSampleStep);
       const double spacing = d / params.minScanlinesPerBall;
       int level = 1;
@@ -242,6 +257,7 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
     samples_ = blackSamples_ = whiteSamples_ = 0;
     orangeHits_.clear();
     landmarkFeet_.clear();
+    whiteTops_.clear();
     const fovea::HorizonLine horizon = camera_->horizon(pose_);
     const int height = camera_->height();
     for (const auto& [u, bottom] : columns_) {
@@ -252,6 +268,7 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
       int colRun = 0, colFirst = -1;
       ColorClass colClass = ColorClass::unknown;
       int unkRun = 0;
+      int whiteRun = 0, whiteFirst = -1;
       bool obstacle = false;
       int footRow = -1;
       for (int v = bottom; v >= 0; v -= rowStep_[v]) {
@@ -259,6 +276,11 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
         const ColorClass c = classAt(u, v);
         ++samples_;
         if (params.debugImage) debugSamples_.push_back({u, v, static_cast<int>(c)});
+        if (c == ColorClass::white) {
+          if (whiteRun++ == 0) whiteFirst = v;
+        } else {
+          whiteRun = 0;
+        }
         if (isFree(c)) {
           if (c == ColorClass::white) ++whiteSamples_;
           if (firstFree < 0) firstFree = v;
@@ -298,6 +320,9 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
         }
         if (++unkRun >= params.maxUnknownRun) break;
       }
+      // Ground markings end where the carpet does, below the horizon; a white run that lasts up
+      // to the horizon or the image top stands up from the ground: a white goal post.
+      if (whiteGoals_ && whiteRun >= params.minLandmarkRun) whiteTops_.push_back({u, whiteFirst, ColorClass::white, firstFree >= 0});
       // A scanline whose first sample is not free does not start on the ground; the one
       // exception is a column from the image bottom that sees black at once.
       ObstacleScanline s;
@@ -410,68 +435,205 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
     int top, bottom;  // px rows, inclusive
   };
 
+  // One detection before merging: image interval, foot and what was seen.
+  struct LandmarkCandidate {
+    double left = 0.0, right = 0.0;  // px, column interval
+    double footRow = 0.0;            // px
+    std::size_t bands = 0;           // colour bands (1 for a goal post)
+    bool footVisible = false;
+    bool isPole = false;
+    GoalPostPercept post;
+    PolePercept pole;
+  };
+
   void detectLandmarks(const FieldDimensions& field, LandmarkPercept& out) const {
-    std::vector<LandmarkFoot> feet = landmarkFeet_;
+    std::vector<LandmarkCandidate> found;
+    // Feet of one object come from neighbouring columns whatever colour each column met first:
+    // coarse columns start below a pole's foot and meet its bottom band, finer ones start higher
+    // and meet a band above. Grouping by colour as well split one pole into one group per column.
+    for (const auto& g : groupByColumn(landmarkFeet_)) {
+      const auto lowest = *std::max_element(g.begin(), g.end(), [](const LandmarkFoot& a, const LandmarkFoot& b) { return a.footRow < b.footRow; });
+      if (auto c = colouredLandmark(field, lowest)) found.push_back(*c);
+    }
+    for (const auto& g : groupByColumn(whiteTops_)) {
+      if (auto c = whitePost(field, g[g.size() / 2])) found.push_back(*c);
+    }
+    // Several groups can still come from one object (a column that stopped elsewhere splits its
+    // feet): detections whose columns overlap are one object, and the most complete one is kept.
+    std::sort(found.begin(), found.end(), [](const LandmarkCandidate& a, const LandmarkCandidate& b) { return a.left < b.left; });
+    std::vector<LandmarkCandidate> merged;
+    for (auto& c : found) {
+      if (!merged.empty() && c.left <= merged.back().right && c.isPole == merged.back().isPole) {
+        auto& m = merged.back();
+        const bool better = std::tuple(c.bands, c.footVisible, c.footRow) > std::tuple(m.bands, m.footVisible, m.footRow);
+        const double right = std::max(m.right, c.right);
+        if (better) m = c;
+        m.right = right;
+        continue;
+      }
+      merged.push_back(c);
+    }
+    for (auto& c : merged) {
+      if (c.isPole) {
+        out.poles.push_back(std::move(c.pole));
+      } else {
+        out.goalPosts.push_back(std::move(c.post));
+      }
+    }
+    assignSidesByPairs(field, out.goalPosts);
+  }
+
+  std::vector<std::vector<LandmarkFoot>> groupByColumn(std::vector<LandmarkFoot> feet) const {
     std::sort(feet.begin(), feet.end(), [](const LandmarkFoot& a, const LandmarkFoot& b) { return a.column < b.column; });
     std::vector<std::vector<LandmarkFoot>> groups;
     for (const auto& f : feet) {
       const int gap = 3 * std::max(params.minScanlineSpacing, rowSpacing(f.footRow));
-      if (!groups.empty() && groups.back().back().colour == f.colour && f.column - groups.back().back().column <= gap) {
+      if (!groups.empty() && f.column - groups.back().back().column <= gap) {
         groups.back().push_back(f);
       } else {
         groups.push_back({f});
       }
     }
-    for (const auto& g : groups) {
-      const auto lowest = *std::max_element(g.begin(), g.end(), [](const LandmarkFoot& a, const LandmarkFoot& b) { return a.footRow < b.footRow; });
-      const ColorClass colour = lowest.colour;
-      const auto same = [colour](ColorClass c) { return c == colour; };
-      const int probeRow = std::max(0, lowest.footRow - 2);
-      const auto [l, r] = extent(lowest.column, probeRow, true, camera_->width(), same);
-      const int uc = (l + r) / 2;
-      const double widthPx = r - l + 1;
-      int foot = probeRow;
-      while (foot + 1 < camera_->height() && same(classAt(uc, foot + 1))) ++foot;
-      const bool footVisible = foot + 1 < camera_->height() && isFree(classAt(uc, std::min(foot + 2, camera_->height() - 1)));
-      std::vector<Band> bands = followBands(uc, foot, widthPx);
-      if (bands.empty()) continue;
-      const bool reachesTop = bands.back().top <= 1;
-      LandmarkObservation obs;
-      const bool isPole = bands.size() >= 2;
-      const double diameter = isPole ? poleDiameter(field) : postDiameter(field, colorClassName(colour));
-      if (!observe(uc + 0.5, foot + 1.0, widthPx, diameter, footVisible, obs)) continue;
-      if (isPole) {
-        PolePercept p;
-        for (const auto& b : bands) p.bands.push_back(colorClassName(b.colour));
-        p.observation = obs;
-        out.poles.push_back(p);
-        continue;
-      }
-      const double range = obs.distance;
-      const double heightM = (bands[0].bottom - bands[0].top + 1) * range / camera_->focalLength();
-      if (heightM < params.minGoalPostHeight && !(reachesTop && heightM > 0.5 * params.minGoalPostHeight)) continue;
-      GoalPostPercept post;
-      post.colour = colorClassName(colour);
-      post.observation = obs;
-      if (!reachesTop) {
-        // Near the top the crossbar leaves the post towards the other post.
-        const int row = std::min(bands[0].bottom, bands[0].top + std::max(1, static_cast<int>(0.05 * camera_->focalLength() / range)));
-        const int reach = static_cast<int>(2.0 * widthPx) + 2;
-        const bool right = uc + reach < camera_->width() && same(classAt(uc + reach, row));
-        const bool left = uc - reach >= 0 && same(classAt(uc - reach, row));
-        if (right != left) post.side = right ? GoalPostPercept::Side::left : GoalPostPercept::Side::right;
-      }
-      out.goalPosts.push_back(post);
+    return groups;
+  }
+
+  std::optional<LandmarkCandidate> colouredLandmark(const FieldDimensions& field, const LandmarkFoot& lowest) const {
+    const ColorClass colour = lowest.colour;
+    const auto same = [colour](ColorClass c) { return c == colour; };
+    const int probeRow = std::max(0, lowest.footRow - 2);
+    const auto [l, r] = extent(lowest.column, probeRow, true, camera_->width(), same);
+    const int uc = (l + r) / 2;
+    const double widthPx = r - l + 1;
+    // Down through every band: a column that started on the object met a band above the foot.
+    int foot = probeRow;
+    while (foot + 1 < camera_->height() && isLandmark(classAt(uc, foot + 1))) ++foot;
+    const bool footVisible = foot + 1 < camera_->height() && isFree(classAt(uc, std::min(foot + 2, camera_->height() - 1)));
+    std::vector<Band> bands = followBands(uc, foot, widthPx);
+    if (bands.empty()) return std::nullopt;
+    const bool reachesTop = bands.back().top <= 1;
+    LandmarkCandidate c;
+    c.isPole = bands.size() >= 2;
+    const ColorClass footColour = bands.front().colour;
+    const double diameter = c.isPole ? poleDiameter(field) : postDiameter(field, colorClassName(footColour));
+    LandmarkObservation obs;
+    if (!observe(uc + 0.5, foot + 1.0, widthPx, diameter, footVisible, obs)) return std::nullopt;
+    c.left = l;
+    c.right = r + 1.0;
+    c.footRow = foot;
+    c.footVisible = obs.footVisible;
+    c.bands = bands.size();
+    if (c.isPole) {
+      for (const auto& b : bands) c.pole.bands.push_back(colorClassName(b.colour));
+      c.pole.observation = obs;
+      return c;
     }
-    // Two posts of one colour without a crossbar decision: the left one in the image is the
-    // left post as seen from the field.
-    for (std::size_t i = 0; i < out.goalPosts.size(); ++i) {
-      for (std::size_t j = i + 1; j < out.goalPosts.size(); ++j) {
-        auto& a = out.goalPosts[i];
-        auto& b = out.goalPosts[j];
+    const double range = obs.distance;
+    const double heightM = (bands[0].bottom - bands[0].top + 1) * range / camera_->focalLength();
+    if (heightM < params.minGoalPostHeight && !(reachesTop && heightM > 0.5 * params.minGoalPostHeight)) return std::nullopt;
+    c.post.colour = colorClassName(footColour);
+    c.post.observation = obs;
+    const auto sameAsPost = [footColour](ColorClass k) { return k == footColour; };
+    if (!reachesTop) c.post.side = crossbarSide(uc, bands[0].top, widthPx, range, diameter, sameAsPost);
+    return c;
+  }
+
+  // A white goal post: the white run that reached the horizon is followed across (width) and
+  // down (foot) pixel by pixel; the goal line it stands on is horizontal, the post vertical.
+  std::optional<LandmarkCandidate> whitePost(const FieldDimensions& field, const LandmarkFoot& top) const {
+    const auto white = [](ColorClass c) { return c == ColorClass::white; };
+    const int height = camera_->height();
+    const auto horizonRow = camera_->horizon(pose_).rowAt(top.column + 0.5);
+    const int upper = std::clamp(horizonRow ? static_cast<int>(*horizonRow) : 0, 0, top.footRow);
+    // Halfway between the lowest white sample and the horizon: above the goal line, so that
+    // the width is the post's and not the line's.
+    const int probeRow = (upper + top.footRow) / 2;
+    if (!white(classAt(top.column, probeRow))) return std::nullopt;
+    const auto [l, r] = extent(top.column, probeRow, true, camera_->width(), white);
+    const int uc = (l + r) / 2;
+    const double widthPx = r - l + 1;
+    // Along the post's axis, not the column: with the camera pitched, verticals lean towards the
+    // image sides (the 80 deg lens shifts a post near the edge by a tenth of its height).
+    const double slope = verticalSlope(uc + 0.5, probeRow + 0.5);
+    const auto axisColumn = [&](int v) { return std::clamp(static_cast<int>(std::floor(uc + 0.5 + slope * (v - probeRow))), 0, camera_->width() - 1); };
+    int foot = probeRow;
+    while (foot + 1 < height && white(classAt(axisColumn(foot + 1), foot + 1))) ++foot;
+    int postTop = probeRow;
+    while (postTop > 0 && white(classAt(axisColumn(postTop - 1), postTop - 1))) --postTop;
+    const int footColumn = axisColumn(foot);
+    const bool footVisible = foot + 1 < height && classAt(footColumn, std::min(foot + 2, height - 1)) == ColorClass::green;
+    const double diameter = postDiameter(field, "white");
+    LandmarkObservation obs;
+    if (!observe(footColumn + 0.5, foot + 1.0, widthPx, diameter, footVisible, obs)) return std::nullopt;
+    // A post is as wide as its diameter at its range; a white area much wider is something else.
+    const double expected = camera_->focalLength() * diameter / std::max(obs.distance, 1e-3);
+    if (obs.footVisible && (widthPx > 2.0 * expected + 2.0 || widthPx < 0.4 * expected - 1.0)) return std::nullopt;
+    LandmarkCandidate c;
+    c.left = l;
+    c.right = r + 1.0;
+    c.footRow = foot;
+    c.footVisible = obs.footVisible;
+    c.bands = 1;
+    c.post.colour = "white";
+    c.post.observation = obs;
+    if (postTop > 1) c.post.side = crossbarSide(axisColumn(postTop), postTop, widthPx, obs.distance, diameter, white);
+    return c;
+  }
+
+  // du/dv of the image of the vertical world line through pixel (u, v): the ray's point moved
+  // along the robot's z axis, differentiated through the projection.
+  double verticalSlope(double u, double v) const {
+    const Eigen::Vector3d ray = camera_->pixelToRay({u, v});
+    const Eigen::Vector3d up = pose_.rotation.transpose() * Eigen::Vector3d::UnitZ();
+    const double dv = up.z() - ray.z() * up.x();
+    return std::abs(dv) > 1e-9 ? (up.y() - ray.y() * up.x()) / dv : 0.0;
+  }
+
+  // Which post the crossbar makes this one: left if the bar leaves it towards the image's right.
+  // The bar (as thick as the post) is looked for at several distances beside the post in a window
+  // of rows that widens with the distance, because seen obliquely the bar slopes in the image.
+  template <class Same>
+  GoalPostPercept::Side crossbarSide(int uc, int top, double widthPx, double range, double barThickness, Same same) const {
+    const double w = std::max(3.0, widthPx);
+    const int barPx = std::max(2, static_cast<int>(barThickness * camera_->focalLength() / std::max(range, 1e-3)));
+    int hits[2] = {0, 0};
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 2; k <= 6; ++k) {
+        const int offset = static_cast<int>(0.5 * k * w) + 1;
+        const int u = side == 0 ? uc - offset : uc + offset;
+        if (u < 0 || u >= camera_->width()) continue;
+        const int slack = offset / 2 + 1;
+        const int lo = std::max(0, top - slack);
+        const int hi = std::min(camera_->height() - 1, top + barPx + slack);
+        for (int v = lo; v <= hi; ++v) {
+          if (same(classAt(u, v))) {
+            ++hits[side];
+            break;
+          }
+        }
+      }
+    }
+    if (hits[1] >= 3 && hits[0] == 0) return GoalPostPercept::Side::left;
+    if (hits[0] >= 3 && hits[1] == 0) return GoalPostPercept::Side::right;
+    return GoalPostPercept::Side::unknown;
+  }
+
+  // Two posts of one colour as far apart as a goal's posts are that goal's: seen from the field,
+  // the left one in the image is the left post. Image order cannot be mistaken, where the
+  // crossbar test can be (a bar seen edge-on, clipped at the image top), so it takes precedence.
+  static void assignSidesByPairs(const FieldDimensions& field, std::vector<GoalPostPercept>& posts) {
+    for (std::size_t i = 0; i < posts.size(); ++i) {
+      for (std::size_t j = i + 1; j < posts.size(); ++j) {
+        auto& a = posts[i];
+        auto& b = posts[j];
         if (a.colour != b.colour) continue;
-        if (a.side == GoalPostPercept::Side::unknown) a.side = GoalPostPercept::Side::left;
-        if (b.side == GoalPostPercept::Side::unknown) b.side = GoalPostPercept::Side::right;
+        const double apart = (a.observation.position - b.observation.position).norm();
+        const bool pair = std::any_of(field.goals.begin(), field.goals.end(), [&](const FieldGoal& g) {
+          return g.colour == a.colour && std::abs(apart - (g.leftPost - g.rightPost).norm()) <= 0.35 * (g.leftPost - g.rightPost).norm();
+        });
+        if (!pair) continue;
+        const bool aLeft = a.observation.imageFoot.x() < b.observation.imageFoot.x();
+        a.side = aLeft ? GoalPostPercept::Side::left : GoalPostPercept::Side::right;
+        b.side = aLeft ? GoalPostPercept::Side::right : GoalPostPercept::Side::left;
       }
     }
   }
@@ -610,6 +772,8 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
   std::vector<Column> columns_;
   std::vector<std::pair<int, int>> orangeHits_;
   std::vector<LandmarkFoot> landmarkFeet_;
+  std::vector<LandmarkFoot> whiteTops_;  // lowest sample of white runs that reached the horizon
+  bool whiteGoals_ = false;              // the field has white goals, so white can stand up
   std::vector<DebugSample> debugSamples_;
   std::size_t samples_ = 0;
   std::size_t blackSamples_ = 0;
