@@ -21,6 +21,9 @@ providers:
 parameters:
   ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer] }
   RoleProvider: { initialRole: striker }
+  # The Fig. 3 (b) debug image (scan grid, free samples, obstacle points in red) for --snapshots;
+  # it costs about 0.3 ms per cycle, switch it off on a robot.
+  ScanlineVision: { debugImage: true }
   # The simulated robots share this host: team messages go to the loopback broadcast address,
   # never onto a real network. On a robot, use its interface's broadcast address.
   TeamCommunication: { bindAddress: 127.255.255.255, destinationAddress: 127.255.255.255, teamNumber: 1 }
