@@ -139,18 +139,23 @@ TEST(RobotFile, ErrorsNameTheLocationAndTheRightValue) {
 
 TEST(ScenarioFile, Fig2) {
   const auto s = fovea::loadScenario("configs/scenarios/fig2.yaml");
-  ASSERT_EQ(s.robots.size(), 6u);
+  ASSERT_EQ(s.robots.size(), 7u);
   EXPECT_EQ(s.robots[0].name, "self");
   EXPECT_EQ(s.robots[0].controller, fovea::Controller::cognition);
   EXPECT_FALSE(s.robots[0].opponent);
   EXPECT_DOUBLE_EQ(s.robots[0].start.theta, 0.0);  // facing the yellow goal at +x
   EXPECT_FALSE(s.robots[1].opponent);
   EXPECT_LT(s.robots[1].start.x, -2.0);            // the teammate near the blue goal
+  // The own team's robots run their own pipelines, each with its own player number.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.robots[i].controller, fovea::Controller::cognition) << i;
+    EXPECT_EQ(s.robots[i].parameters["TeamCommunication"]["playerNumber"].as<int>(), i == 0 ? 2 : i == 1 ? 1 : 3);
+  }
   int opponents = 0;
   for (const auto& r : s.robots) opponents += r.opponent ? 1 : 0;
   EXPECT_EQ(opponents, 4);
-  EXPECT_EQ(s.robots[5].controller, fovea::Controller::scripted);
-  EXPECT_EQ(s.robots[5].waypoints.size(), 2u);
+  EXPECT_EQ(s.robots[6].controller, fovea::Controller::scripted);
+  EXPECT_EQ(s.robots[6].waypoints.size(), 2u);
   // The ball lies to the left front of the robot.
   const Eigen::Vector2d ball = s.robots[0].start.inverse() * s.ball.position;
   EXPECT_GT(ball.x(), 0.0);

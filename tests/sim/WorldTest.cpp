@@ -173,7 +173,7 @@ TEST(World, BallRollsWithFrictionAndBouncesAtTheBorder) {
 
 TEST(World, FillInputsWritesEveryPlatformRepresentation) {
   auto world = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
-  ASSERT_EQ(world->cognitionRobots(), std::vector<std::size_t>{0});
+  ASSERT_EQ(world->cognitionRobots(), (std::vector<std::size_t>{0, 1, 2}));
   fovea::Blackboard bb;
   world->step(0.033);
   world->fillInputs(0, bb);
@@ -190,13 +190,14 @@ TEST(World, FillInputsWritesEveryPlatformRepresentation) {
   EXPECT_NEAR(bb.get<InertialData>().acc.z(), 9.81, 0.5);
   const auto& truth = bb.get<GroundTruth>();
   EXPECT_EQ(truth.robotName, "self");
-  EXPECT_EQ(truth.robots.size(), 5u);
+  EXPECT_EQ(truth.robots.size(), 6u);  // everyone but self
   EXPECT_TRUE(truth.robots[0].teammate);
-  EXPECT_FALSE(truth.robots[1].teammate);
+  EXPECT_TRUE(truth.robots[1].teammate);
+  EXPECT_FALSE(truth.robots[2].teammate);
   EXPECT_TRUE(truth.cameraPose.translation.isApprox(world->cameraPose(0).translation));
   EXPECT_EQ(bb.get<FieldDimensions>().name, "kidsize-2011");
   EXPECT_EQ(bb.get<RobotDescription>().name, "DD2010");
-  EXPECT_THROW(world->fillInputs(1, bb), std::logic_error);  // a static robot has no camera
+  EXPECT_THROW(world->fillInputs(3, bb), std::logic_error);  // a static robot has no camera
 }
 
 TEST(World, CameraImageSurvivesABinaryRoundTrip) {
