@@ -63,7 +63,7 @@ const std::string& errorOf(const GameControllerParseResult& r) { return std::get
 TEST(GameControllerPacket, HandMadePacketParsesToTheSpecifiedFields) {
   const auto result = parseGameControllerPacket(handMadePacket());
   ASSERT_TRUE(std::holds_alternative<GameControllerPacket>(result)) << errorOf(result);
-  const auto& p = std::get<GameControllerPacket>(result);
+  const auto p = std::get<GameControllerPacket>(result);
   EXPECT_EQ(p.packetNumber, 42);
   EXPECT_EQ(p.playersPerTeam, 4);
   EXPECT_EQ(p.competitionType, 1);
@@ -95,7 +95,7 @@ TEST(GameControllerPacket, HandMadePacketParsesToTheSpecifiedFields) {
 
 TEST(GameControllerPacket, BuilderReproducesTheHandMadeBytes) {
   const auto bytes = handMadePacket();
-  const auto& p = std::get<GameControllerPacket>(parseGameControllerPacket(bytes));
+  const auto p = std::get<GameControllerPacket>(parseGameControllerPacket(bytes));
   EXPECT_EQ(buildGameControllerPacket(p), bytes);
 }
 

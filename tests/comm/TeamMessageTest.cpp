@@ -52,7 +52,7 @@ TEST(TeamMessage, HandMadeBytesUseTheStandardFieldNumbers) {
 
   const auto decoded = decodeTeamMessage(bytes);
   ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded)) << errorOf(decoded);
-  const auto& m = std::get<TeamMessage>(decoded);
+  const auto m = std::get<TeamMessage>(decoded);
   EXPECT_EQ(m.playerNumber, 3);
   EXPECT_EQ(m.state, TeamMessage::State::penalised);
   EXPECT_EQ(m.team, TeamMessage::Team::red);
@@ -88,7 +88,7 @@ TEST(TeamMessage, RoundTripKeepsPoseCovarianceAndBall) {
 
   const auto decoded = decodeTeamMessage(bytes);
   ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded)) << errorOf(decoded);
-  const auto& d = std::get<TeamMessage>(decoded);
+  const auto d = std::get<TeamMessage>(decoded);
   EXPECT_EQ(d.playerNumber, 2);
   EXPECT_EQ(d.state, TeamMessage::State::unpenalised);
   EXPECT_EQ(d.team, TeamMessage::Team::blue);
