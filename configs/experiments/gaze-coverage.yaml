@@ -11,3 +11,6 @@ parameters:
     y: [-1.2, 1.2, 1.2, -1.2]
     speed: 0.2
   RoleProvider: { initialRole: striker }
+  # The robot is placed at the loop's start, as robots are placed on the field before a match:
+  # the experiment measures gaze, not global localization (SelfLocator's own tests cover that).
+  SelfLocator: { startPose: [-2.0, -1.2, 0.0], startDeviation: [0.1, 0.1, 0.1] }

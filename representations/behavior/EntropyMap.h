@@ -41,7 +41,8 @@ struct EntropySource {
 };
 
 /// The fused entropy grid (EntropyMapProvider, docs/gaze.md): per cell
-///   H = occupancyFactor * H_occ(p) + sum over sources of their value at the cell,
+///   H = occupancyFactor * H_occ(p) + sum over sources of their value at the cell
+///       + the front gain of cells in the robot's front that were out of view (docs/gaze.md),
 /// in bits, on the ObstacleMap's geometry (field frame). The sources are kept so that the
 /// static and dynamic panels of Fig. 5 can be drawn without storing them per cell.
 struct EntropyMap {

@@ -24,6 +24,7 @@
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/HeadJointRequest.h"
+#include "representations/perception/CameraMatrix.h"
 #include "representations/platform/JointAngles.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
@@ -106,8 +107,15 @@ TEST(Entropy, EquationTwo) {
   EXPECT_DOUBLE_EQ(shannonEntropy(std::nan("")), 0.0);
 }
 
+/// The occupancy entropy alone: striker factors 1 and no front term.
+Parameters occupancyOnly() {
+  return {{"EntropyMapProvider",
+           {{"frontGain", YAML::Node(0.0)},
+            {"roleFactors", YAML::Load("{goalie: [0.6, 0.6, 1.5], striker: [1, 1, 1], defender: [1.2, 0.8, 0.8]}")}}}};
+}
+
 TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), occupancyOnly());
   ObstacleMap map = uniformMap(0.5f);
   const fovea::CellIndex free(10, 10), occupied(20, 10), quarter(30, 10), corrupt(40, 10);
   map.probability[map.geometry.index(free)] = 0.0f;
@@ -194,6 +202,49 @@ TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
   EXPECT_TRUE(h.get<EntropyMap>().sources.empty());
 }
 
+TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWidensTheFront) {
+  std::vector<fovea::Dependency> inputs = entropyInputs();
+  inputs.push_back(dependency<CameraMatrix>("CameraMatrix"));
+  inputs.push_back(dependency<WalkRequest>("WalkRequest"));
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, inputs,
+            {{"EntropyMapProvider", {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}}}});
+  h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the front term
+  h.get<RobotPose>() = certainPose();
+  h.get<CameraInfo>().width = 640;
+  h.get<CameraInfo>().height = 480;
+  h.get<CameraInfo>().horizontalFov = 1.1345;
+  const fovea::HeadChain chain = RobotDescription{}.head.chain();
+  auto look = [&](double pan, double tilt) {
+    h.get<CameraMatrix>().cameraInRobot = fovea::cameraInRobot(chain, 0.0, 0.0, pan, tilt);
+    h.get<CameraMatrix>().valid = true;
+  };
+  const EntropyMap& e = h.get<EntropyMap>();
+  const fovea::GridGeometry g = uniformMap(0.0f).geometry;
+  const fovea::CellIndex ahead = g.cellOf({1.0, 0.0});
+  const fovea::CellIndex behind = g.cellOf({-1.0, 0.0});
+  const fovea::CellIndex left = g.cellOf({1.2 * std::cos(1.4), 1.2 * std::sin(1.4)});  // 80 deg
+
+  look(-2.0, 0.5);  // behind to the right: nothing of the front in view
+  h.step(0.0);
+  EXPECT_NEAR(e.entropyAt(ahead), 1.0, 1e-6) << "never seen: the full gain";
+  EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(left), 0.0, 1e-6) << "outside the +-45 deg front";
+
+  look(0.0, 0.5);  // straight ahead: the optical axis meets the ground about 1 m away
+  h.step(1.0);
+  EXPECT_NEAR(e.entropyAt(ahead), 0.0, 1e-6) << "in view now";
+
+  look(-2.0, 0.5);
+  h.step(2.0);
+  EXPECT_NEAR(e.entropyAt(ahead), 0.5, 1e-3) << "out of view for 1 s of the 2 s window";
+
+  h.get<WalkRequest>().mode = WalkRequest::Mode::velocity;
+  h.get<WalkRequest>().vtheta = 1.0;  // turning left: the front of the next second counts
+  h.step(2.1);
+  EXPECT_NEAR(e.entropyAt(left), 1.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
+}
+
 TEST(EntropyMapProvider, RejectsIncompleteRoleFactors) {
   Parameters p;
   YAML::Node factors;
@@ -203,7 +254,7 @@ TEST(EntropyMapProvider, RejectsIncompleteRoleFactors) {
 }
 
 TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) {
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), occupancyOnly());
   h.get<ObstacleMap>() = uniformMap(0.5f);
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
   h.get<JointAngles>().headPan = 0.0;
@@ -394,7 +445,7 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
   EXPECT_NEAR(expected.pan, -std::numbers::pi / 4.0, 0.01);
 }
 
-TEST(LookAtBall, PointsAtTheBallAndSweepsWhenItIsLost) {
+TEST(LookAtBall, PointsAtTheBallKeepsLookingThenSweepsWhenItIsLost) {
   Harness h({{"HeadMotionRequest", "LookAtBall"}},
             {dependency<BallModel>("BallModel"), dependency<JointAngles>("JointAngles"),
              dependency<RobotDescription>("RobotDescription"), dependency<FrameInfo>("FrameInfo")});
@@ -406,19 +457,27 @@ TEST(LookAtBall, PointsAtTheBallAndSweepsWhenItIsLost) {
   ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
   EXPECT_EQ(h.get<HeadMotionRequest>().gazePoint, Eigen::Vector2d(2.0, 0.7));
 
+  // Invalid (too uncertain), but seen 1.5 s ago: the head stays on the estimate (keepLooking 2 s).
   ball.valid = false;
-  double pan = 0.3;
+  ball.timeSinceLastSeen = 1.5;
+  h.step(0.033);
+  ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
+  EXPECT_EQ(h.get<HeadMotionRequest>().gazePoint, Eigen::Vector2d(2.0, 0.7));
+
+  // Not seen for longer: sweep, first towards the estimate's side (left), though the head points right.
+  ball.timeSinceLastSeen = 2.5;
+  double pan = -0.3;
   std::vector<double> targets;
   for (int i = 0; i < 200; ++i) {
     h.get<JointAngles>().headPan = pan;
-    h.step(0.033 * (i + 1));
+    h.step(0.033 * (i + 2));
     const HeadMotionRequest& r = h.get<HeadMotionRequest>();
     ASSERT_EQ(r.mode, HeadMotionRequest::Mode::panTilt);
     if (targets.empty() || targets.back() != r.pan) targets.push_back(r.pan);
     pan += std::clamp(r.pan - pan, -1.5 * 0.033, 1.5 * 0.033);  // a servo at the search speed
   }
   ASSERT_GE(targets.size(), 3u);
-  EXPECT_DOUBLE_EQ(targets[0], 2.0);  // first towards the side the head points to
+  EXPECT_DOUBLE_EQ(targets[0], 2.0);
   EXPECT_DOUBLE_EQ(targets[1], -2.0);
   EXPECT_DOUBLE_EQ(targets[2], 2.0);
 }
@@ -469,7 +528,7 @@ TEST(RoleProvider, SwitchesFromGoalieToStrikerAtTheConfiguredTime) {
 }
 
 TEST(RoleProvider, TheRoleReachesTheEntropyMap) {
-  Parameters p;
+  Parameters p = occupancyOnly();
   p["RoleProvider"]["initialRole"] = YAML::Node("goalie");
   p["RoleProvider"]["switchTime"] = YAML::Node(1.0);
   Harness h({{"RobotRole", "RoleProvider"}, {"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);

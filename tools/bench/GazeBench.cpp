@@ -7,6 +7,7 @@
 // (1.0, -0.5), the 2024 field's goal posts as landmarks. Nothing is cached between cycles by the
 // modules, so repeating a cycle on the same inputs is the per-cycle cost.
 //  EntropyMapProvider/field:9x6/res:5cm          equation (2) over the map, landmark and ball blobs,
+//                                                 the front term (camera footprint recorded),
 //                                                 candidates (K = 8) over the feasible disc
 //  ActiveGazeControl/field:9x6/res:5cm/K:<k>     FOVE (equation (7)) of K candidates and the current
 //                                                 target, from the provider's EntropyMap and candidates
@@ -20,12 +21,14 @@
 
 #include "fovea/Pipeline.h"
 #include "fovea/Registry.h"
+#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/perception/CameraMatrix.h"
 #include "representations/platform/CameraInfo.h"
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
@@ -95,8 +98,9 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
   if (withProvider) {
     config.providers["EntropyMap"] = {YAML::Node("EntropyMapProvider"), {}};
     config.parameters["EntropyMapProvider"]["candidates"] = {YAML::Node(candidates), {}};
-    for (const auto& d : {input<ObstacleMap>("ObstacleMap"), input<FieldDimensions>("FieldDimensions"),
-                          input<JointAngles>("JointAngles"), input<BallModel>("BallModel")})
+    for (const auto& d :
+         {input<ObstacleMap>("ObstacleMap"), input<FieldDimensions>("FieldDimensions"),
+          input<JointAngles>("JointAngles"), input<BallModel>("BallModel"), input<CameraMatrix>("CameraMatrix")})
       platform.provides.push_back(d);
   } else {
     platform.provides.push_back(input<EntropyMap>("EntropyMap"));
@@ -118,6 +122,10 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
     bb.get<ObstacleMap>() = matchMap({pose.x, pose.y});
     bb.get<FieldDimensions>() = field2024();
     bb.get<JointAngles>().headTilt = 0.4;
+    // The camera looks 0.4 rad down, straight ahead: the front term records its footprint.
+    CameraMatrix& matrix = bb.get<CameraMatrix>();
+    matrix.cameraInRobot = fovea::cameraInRobot(RobotDescription{}.head.chain(), 0.0, 0.0, 0.0, 0.4);
+    matrix.valid = true;
     BallModel& ball = bb.get<BallModel>();
     ball.everSeen = true;
     ball.valid = true;

@@ -43,8 +43,8 @@ struct ActiveGazeControlParameters {
   double maxViewDistance = 5.0;  ///< m
   int samplesPerEdge = 4;
   double minHoldTime = 0.3;  ///< s
-  double maxHoldTime = 2.0;  ///< s
-  double switchMargin = 0.1;
+  double maxHoldTime = 1.0;  ///< s
+  double switchMargin = 0.2;
   double releaseDistance = 0.6;  ///< m
 };
 

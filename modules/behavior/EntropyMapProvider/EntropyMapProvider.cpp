@@ -2,7 +2,7 @@
 // docs/gaze.md).
 //
 // Entropy map, per cell of the ObstacleMap's grid:
-//   H = f_occ * H_occ(p) + sum of the landmark and ball blobs at the cell   [bits]
+//   H = f_occ * H_occ(p) + sum of the landmark and ball blobs at the cell + front gain   [bits]
 // H_occ is equation (2), read from a 4096-entry table over p (the error of the table is below
 // 0.01 bit except within 1e-3 of p = 0 and 1, where it is below 0.015). Static knowledge: one
 // isotropic Gaussian blob (landmarkSigma) per goal post and landmark pole, of height
@@ -17,6 +17,7 @@
 // so the ball pulls the gaze back as its estimate ages or spreads. A ball never seen adds nothing:
 // the occupancy entropy already drives the search. The role factors (f_occ, f_landmark, f_ball)
 // come from `roleFactors` for the RobotRole (or the `role` parameter without a role provider).
+// The robot's front gains bits with the time its cells were last in the camera's view (addFront).
 //
 // Candidates (equations (3)-(6)): every cell on a candidateSpacing lattice inside the feasible gaze
 // area (distance from the robot in [minDistance, maxDistance], head pan and tilt to look at it
@@ -37,6 +38,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -47,32 +49,46 @@
 
 #include "fovea/Module.h"
 #include "fovea/math/GaussianStamp.h"
+#include "fovea/math/CameraModel.h"
+#include "fovea/math/Pose2.h"
+#include "fovea/math/Pose3.h"
+#include "fovea/math/Rotation.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
+#include "representations/perception/CameraMatrix.h"
+#include "representations/platform/CameraInfo.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/JointAngles.h"
 #include "representations/platform/RobotDescription.h"
+#include "representations/platform/WalkRequest.h"
 
 struct EntropyMapProviderParameters {
   /// role -> [occupancy, landmarks, ball] factors
   std::map<std::string, std::vector<double>> roleFactors = {
-      {"goalie", {0.6, 0.6, 1.5}}, {"striker", {1.0, 1.0, 1.0}}, {"defender", {1.2, 0.8, 0.8}}};
+      {"goalie", {0.6, 0.6, 1.5}}, {"striker", {0.6, 1.0, 1.0}}, {"defender", {1.2, 0.8, 0.8}}};
   std::string role = "striker";
   double landmarkGain = 2.0;
   double landmarkSigma = 0.25;
   double poseSigmaFull = 0.3;
   double headingSigmaFull = 0.3;
-  double ballGain = 3.0;
+  double ballGain = 8.0;
   double ballMinSigma = 0.2;
   double ballMaxSigma = 0.75;
   double ballSigmaFull = 0.5;
-  double ballAgeFull = 1.0;
-  double ballMinWeight = 0.3;
+  double ballAgeFull = 1.5;
+  double ballMinWeight = 0.1;
+  double frontGain = 0.5;
+  double frontBearing = 0.785;
+  double frontMinDistance = 0.2;
+  double frontMaxDistance = 1.5;
+  double frontWindow = 2.0;
+  double frontMargin = 0.6;
+  double frontLookahead = 1.0;
   double stampSigmas = 2.5;
   int candidates = 8;
   double suppressionDistance = 0.6;
@@ -81,7 +97,7 @@ struct EntropyMapProviderParameters {
   double maxDistance = 4.5;
   double preferredDistance = 0.8;
   double distanceHalfWidth = 2.0;
-  double bearingHalfWidth = 1.5;
+  double bearingHalfWidth = 2.5;
   double tiltChangeHalfWidth = 1.0;
   double panChangeHalfWidth = 2.0;
   double weightFloor = 0.05;
@@ -112,7 +128,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
   static void declare(fovea::Declaration& d) {
     d.require<ObstacleMap>().require<RobotPose>().require<FieldDimensions>().require<RobotDescription>();
     d.require<JointAngles>().require<FrameInfo>();
-    d.use<BallModel>().use<RobotRole>();
+    d.use<BallModel>().use<RobotRole>().use<CameraMatrix>().use<CameraInfo>().use<WalkRequest>();
     d.provide<EntropyMap>().provide<GazeCandidates>();
     d.parameter("roleFactors", &Params::roleFactors,
                 "per role (goalie, striker, defender): factors for [occupancy entropy, landmarks, ball]")
@@ -132,6 +148,19 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     d.parameter("ballSigmaFull", &Params::ballSigmaFull, "ball position sigma at which the ball weighs fully").withUnit("m").range(1e-3, 100.0);
     d.parameter("ballAgeFull", &Params::ballAgeFull, "time since the ball was seen at which it weighs fully").withUnit("s").range(1e-3, 1000.0);
     d.parameter("ballMinWeight", &Params::ballMinWeight, "share of the ball weight kept right after seeing it").range(0.0, 1.0);
+    d.parameter("frontGain", &Params::frontGain, "bits a front cell gains when out of view for frontWindow (0: off)")
+        .withUnit("bit")
+        .range(0.0, 100.0);
+    d.parameter("frontWindow", &Params::frontWindow, "time out of view at which a front cell's gain is full").withUnit("s").range(1e-3, 600.0);
+    d.parameter("frontLookahead", &Params::frontLookahead, "while turning, the front extends to where it will be this much later")
+        .withUnit("s")
+        .range(0.0, 10.0);
+    d.parameter("frontMargin", &Params::frontMargin, "distance beyond the front within which footprints are recorded")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front").withUnit("rad").range(0.0, 3.15);
+    d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front").withUnit("m").range(0.0, 10.0);
+    d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front").withUnit("m").range(0.0, 10.0);
     d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius up to which blobs are laid on the map").range(0.5, 5.0);
     d.parameter("candidates", &Params::candidates, "size K of the candidate list").range(1, 64);
     d.parameter("suppressionDistance", &Params::suppressionDistance, "least distance between two candidates").withUnit("m").range(0.0, 10.0);
@@ -197,6 +226,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     addLandmarks(out, factors[1]);
     addBall(out, factors[2]);
     for (const EntropySource& s : out.sources) stamp(out, s);
+    addFront(out);
 
     GazeCandidates& candidates = output<GazeCandidates>();
     candidates.time = out.time;
@@ -206,6 +236,84 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
  private:
   double triangle(double x, double peak, double halfWidth) const {
     return std::max(params.weightFloor, 1.0 - std::abs(x - peak) / halfWidth);
+  }
+
+  /// The robot's front (the cells it walks into next, what path planning needs first): a front
+  /// cell not inside the camera's ground footprint for t seconds gains
+  /// frontGain * min(1, t / frontWindow) bits. The gain depends on when the cell was last in
+  /// view, not on its occupancy, so a cell that stays uncertain while watched (a moving robot)
+  /// does not hold the gaze. Footprints are recorded for the cells within frontMaxDistance +
+  /// frontMargin of the robot only, so the cost does not grow with the map.
+  void addFront(EntropyMap& out) {
+    const RobotPose& pose = input<RobotPose>();
+    const double now = out.time;
+    const fovea::GridGeometry& g = out.geometry;
+    if (!(params.frontGain > 0.0) || !std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return;
+    if (lastInView_.size() != g.cellCount() || !(lastGeometry_ == g)) {
+      lastInView_.assign(g.cellCount(), -std::numeric_limits<float>::infinity());
+      lastGeometry_ = g;
+    }
+    const fovea::Pose2 robot(pose.x, pose.y, pose.theta);
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(params.frontMaxDistance + params.frontMargin);
+    const fovea::CellIndex low = g.clamp(g.cellOf(robot.translation() - reach));
+    const fovea::CellIndex high = g.clamp(g.cellOf(robot.translation() + reach));
+    recordFootprint(robot, low, high, static_cast<float>(now));
+
+    // While the robot turns, the front it will have within frontLookahead counts as front too.
+    double turn = 0.0;
+    if (hasProvider("WalkRequest")) {
+      const WalkRequest& walk = input<WalkRequest>();
+      if (walk.mode == WalkRequest::Mode::velocity && std::isfinite(walk.vtheta)) {
+        turn = std::clamp(walk.vtheta * params.frontLookahead, -std::numbers::pi / 2.0, std::numbers::pi / 2.0);
+      }
+    }
+    const double right = -params.frontBearing + std::min(0.0, turn);
+    const double left = params.frontBearing + std::max(0.0, turn);
+    const fovea::Pose2 toRobot = robot.inverse();
+    for (int row = low.y(); row <= high.y(); ++row) {
+      for (int column = low.x(); column <= high.x(); ++column) {
+        const Eigen::Vector2d local = toRobot * g.centreOf({column, row});
+        const double distance = local.norm();
+        if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
+        const double bearing = std::atan2(local.y(), local.x());
+        if (bearing < right || bearing > left) continue;
+        const std::size_t i = g.index(column, row);
+        const double age = now - static_cast<double>(lastInView_[i]);
+        out.entropy[i] += static_cast<float>(params.frontGain * std::min(1.0, age / params.frontWindow));
+      }
+    }
+  }
+
+  /// Marks the cells of [low, high] whose centres lie inside this cycle's camera footprint
+  /// (CameraMatrix, clipped at frontMaxDistance + frontMargin). The footprint is convex: per row,
+  /// the span between its edges' crossings.
+  void recordFootprint(const fovea::Pose2& robot, const fovea::CellIndex& low, const fovea::CellIndex& high, float now) {
+    if (!hasProvider("CameraMatrix") || !hasProvider("CameraInfo")) return;
+    const CameraMatrix& matrix = input<CameraMatrix>();
+    const CameraInfo& info = input<CameraInfo>();
+    if (!matrix.valid || info.width <= 0 || info.height <= 0 || !(info.horizontalFov > 0.0)) return;
+    const fovea::CameraModel camera(info.width, info.height, info.horizontalFov);
+    const fovea::Pose3 robotInField(fovea::rotationZ(robot.theta), Eigen::Vector3d(robot.x, robot.y, 0.0));
+    const auto polygon = camera.fieldOfViewPolygon(robotInField * matrix.cameraInRobot, params.frontMaxDistance + params.frontMargin, 4);
+    if (polygon.size() < 3) return;
+    const fovea::GridGeometry& g = lastGeometry_;
+    for (int row = low.y(); row <= high.y(); ++row) {
+      const double y = g.centreOf({low.x(), row}).y();
+      double from = std::numeric_limits<double>::infinity();
+      double to = -std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        const Eigen::Vector2d& a = polygon[k];
+        const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
+        if ((a.y() > y) == (b.y() > y)) continue;
+        const double x = a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+        from = std::min(from, x);
+        to = std::max(to, x);
+      }
+      if (!(from <= to)) continue;
+      const int c0 = std::max(low.x(), static_cast<int>(std::ceil((from - g.origin().x()) / g.cellSize() - 0.5)));
+      const int c1 = std::min(high.x(), static_cast<int>(std::floor((to - g.origin().x()) / g.cellSize() - 0.5)));
+      for (int column = c0; column <= c1; ++column) lastInView_[g.index(column, row)] = now;
+    }
   }
 
   void addLandmarks(EntropyMap& out, double factor) const {
@@ -332,6 +440,8 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
   }
 
   std::array<float, kTableSize> table_{};
+  std::vector<float> lastInView_;   // s, per map cell: when its centre was last inside the camera footprint (front cells only)
+  fovea::GridGeometry lastGeometry_;
 };
 
 FOVEA_MODULE(EntropyMapProvider, "Fused entropy map (occupancy entropy, landmarks by pose uncertainty, ball by age and spread, role factors) and the best-K gaze candidates")

@@ -13,7 +13,11 @@
 // jumped) and the filter restarts at the measurement. Non-finite percepts or poses are skipped.
 //
 // Validity: the ball was seen within validTimeout seconds and the position's larger standard
-// deviation is at most maxPositionDeviation.
+// deviation is at most maxPositionDeviation (0.5 m, the distance within which the Evaluator counts a
+// valid ball as correct). The process noise (0.3 m/s^2) is that of a ball lying or rolling out; a
+// kick is not noise but a jump, which the gate and restart handle, so the noise need not cover it:
+// with it, a lying ball 2 m away stays valid for the whole validTimeout after its last percept
+// instead of turning invalid after about 0.6 s.
 
 #include <algorithm>
 #include <cmath>
@@ -32,13 +36,13 @@
 
 struct BallLocatorParameters {
   double friction = 0.6;                 ///< 1/s
-  double accelerationNoise = 0.5;        ///< m/s^2
+  double accelerationNoise = 0.3;        ///< m/s^2
   double initialVelocityDeviation = 1.0; ///< m/s
   double minMeasurementDeviation = 0.02; ///< m
   double gate = 3.5;                     ///< Mahalanobis distance
   int maxRejections = 4;
   double validTimeout = 2.0;             ///< s
-  double maxPositionDeviation = 0.3;     ///< m
+  double maxPositionDeviation = 0.5;     ///< m
 };
 
 class BallLocator : public fovea::Module<BallLocatorParameters> {
