@@ -26,4 +26,6 @@ parameters:
   ScanlineVision: { debugImage: true }
   # The simulated robots share this host: team messages go to the loopback broadcast address,
   # never onto a real network. On a robot, use its interface's broadcast address.
+  # Without a `port` here, each simulation gives its robots a free port of their own, so that
+  # runs side by side on one host never hear each other.
   TeamCommunication: { bindAddress: 127.255.255.255, destinationAddress: 127.255.255.255, teamNumber: 1 }

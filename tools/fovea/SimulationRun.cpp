@@ -1,10 +1,45 @@
 #include "SimulationRun.h"
 
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "SimulatorPlatform.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
 namespace fovea::cli {
+
+namespace {
+
+/// A UDP port no socket of this host uses now (the kernel's pick for port 0), or 0 if none.
+int freeUdpPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return 0;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof a;
+  int port = 0;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &length) == 0) {
+    port = ntohs(a.sin_port);
+  }
+  ::close(fd);
+  return port;
+}
+
+/// All robots of one simulation share one host. Unless the configuration sets TeamCommunication's
+/// port, this run's robots get a port of their own, so that simulations running side by side
+/// (ctest -j, two terminals) never hear each other's team messages.
+void separateTeamTraffic(PipelineConfig& config) {
+  bool used = false;
+  for (const auto& provider : config.providers) used |= provider.second.node.IsScalar() && provider.second.node.as<std::string>() == "TeamCommunication";
+  const auto parameters = config.parameters.find("TeamCommunication");
+  if (!used || (parameters != config.parameters.end() && parameters->second.count("port"))) return;
+  if (const int port = freeUdpPort()) config.parameters["TeamCommunication"]["port"] = {YAML::Node(port), {}};
+}
+
+}  // namespace
 
 std::filesystem::path scenarioOf(const PipelineConfig& config, const std::filesystem::path& override) {
   if (!override.empty()) return override;
@@ -21,10 +56,12 @@ SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& regis
   robots_ = world_->cognitionRobots();
   if (robots_.empty()) throw ConfigError(scenarioFile.string() + ": no robot has controller 'cognition'");
   const PlatformSpec platform = simulatorPlatformSpec();
+  PipelineConfig shared = config;
+  separateTeamTraffic(shared);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     // The robot's own parameters from the scenario win over the configuration's; the pipeline
     // checks them like any other (unknown module or parameter, type, range).
-    PipelineConfig own = config;
+    PipelineConfig own = shared;
     const ScenarioRobot& setup = world_->robotSetup(robots_[i]);
     const std::string file = world_->scenario().file.string();
     for (const auto& module : setup.parameters) {
