@@ -158,7 +158,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     d.parameter("frontMargin", &Params::frontMargin, "distance beyond the front within which footprints are recorded")
         .withUnit("m")
         .range(0.0, 10.0);
-    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front").withUnit("rad").range(0.0, 3.15);
+    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front").withUnit("rad").range(0.0, 1.5708);
     d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front").withUnit("m").range(0.0, 10.0);
     d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front").withUnit("m").range(0.0, 10.0);
     d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius up to which blobs are laid on the map").range(0.5, 5.0);
@@ -267,19 +267,29 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
         turn = std::clamp(walk.vtheta * params.frontLookahead, -std::numbers::pi / 2.0, std::numbers::pi / 2.0);
       }
     }
-    const double right = -params.frontBearing + std::min(0.0, turn);
-    const double left = params.frontBearing + std::max(0.0, turn);
-    const fovea::Pose2 toRobot = robot.inverse();
-    for (int row = low.y(); row <= high.y(); ++row) {
-      for (int column = low.x(); column <= high.x(); ++column) {
-        const Eigen::Vector2d local = toRobot * g.centreOf({column, row});
-        const double distance = local.norm();
-        if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
-        const double bearing = std::atan2(local.y(), local.x());
-        if (bearing < right || bearing > left) continue;
+    // The sector from bearing `right` to `left` (at most 180 deg wide) in the field frame: a point
+    // lies inside if it is left of the right edge and right of the left edge (two cross products).
+    const double half = std::min(params.frontBearing, std::numbers::pi / 2.0);
+    turn = std::clamp(turn, -(std::numbers::pi - 2.0 * half), std::numbers::pi - 2.0 * half);
+    const double right = pose.theta - half + std::min(0.0, turn);
+    const double left = pose.theta + half + std::max(0.0, turn);
+    const Eigen::Vector2d r(std::cos(right), std::sin(right));
+    const Eigen::Vector2d l(std::cos(left), std::sin(left));
+    const double near2 = params.frontMinDistance * params.frontMinDistance;
+    const double far2 = params.frontMaxDistance * params.frontMaxDistance;
+    const Eigen::Vector2d frontReach = Eigen::Vector2d::Constant(params.frontMaxDistance);
+    const fovea::CellIndex frontLow = g.clamp(g.cellOf(robot.translation() - frontReach));
+    const fovea::CellIndex frontHigh = g.clamp(g.cellOf(robot.translation() + frontReach));
+    const double scale = params.frontGain / params.frontWindow;
+    for (int row = frontLow.y(); row <= frontHigh.y(); ++row) {
+      for (int column = frontLow.x(); column <= frontHigh.x(); ++column) {
+        const Eigen::Vector2d d = g.centreOf({column, row}) - robot.translation();
+        const double distance2 = d.squaredNorm();
+        if (distance2 < near2 || distance2 > far2) continue;
+        if (r.x() * d.y() - r.y() * d.x() < 0.0 || d.x() * l.y() - d.y() * l.x() < 0.0) continue;
         const std::size_t i = g.index(column, row);
         const double age = now - static_cast<double>(lastInView_[i]);
-        out.entropy[i] += static_cast<float>(params.frontGain * std::min(1.0, age / params.frontWindow));
+        out.entropy[i] += static_cast<float>(std::min(params.frontGain, scale * age));
       }
     }
   }
