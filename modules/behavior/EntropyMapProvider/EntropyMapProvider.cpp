@@ -264,7 +264,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     if (hasProvider("WalkRequest")) {
       const WalkRequest& walk = input<WalkRequest>();
       if (walk.mode == WalkRequest::Mode::velocity && std::isfinite(walk.vtheta)) {
-        turn = std::clamp(walk.vtheta * params.frontLookahead, -std::numbers::pi / 2.0, std::numbers::pi / 2.0);
+        turn = walk.vtheta * params.frontLookahead;
       }
     }
     // The sector from bearing `right` to `left` (at most 180 deg wide) in the field frame: a point
