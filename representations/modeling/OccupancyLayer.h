@@ -91,20 +91,50 @@ struct OccupancyLayer {
   /// model and a log-odds increment for the log-odds model (both are kept; `model` says which is
   /// read). An expired cell is reset first, so old evidence never resurfaces.
   void observe(std::size_t i, double now, float occupiedEvidence, float freeEvidence, float logOddsIncrement) {
-    OccupancyCell& c = cells[i];
-    // Expired (r = 0) without computing r: a comparison instead of a division on the hot path.
-    if (reliabilityTimeout > 0.0 && now - static_cast<double>(c.lastObserved) >= reliabilityTimeout) c = OccupancyCell{};
-    c.occupied += occupiedEvidence;
-    c.free += freeEvidence;
-    const float total = c.free + c.occupied;
-    if (evidenceLimit > 0.0 && total > evidenceLimit) {
-      const float scale = static_cast<float>(evidenceLimit) / total;
-      c.occupied *= scale;
-      c.free *= scale;
-    }
-    c.logOdds = std::clamp(c.logOdds + logOddsIncrement, static_cast<float>(logOddsMin), static_cast<float>(logOddsMax));
-    c.lastObserved = static_cast<float>(now);
+    Observer(*this, now)(i, occupiedEvidence, freeEvidence, logOddsIncrement);
   }
+
+  /// observe() for many cells at one time `now` (s): the layer's parameters are read once, the
+  /// rule and its results are the same. Valid while the layer's parameters and cells are unchanged
+  /// by anything else.
+  class Observer {
+   public:
+    Observer(OccupancyLayer& layer, double now)
+        : cells_(layer.cells.data()),
+          now_(now),
+          timeout_(layer.reliabilityTimeout),
+          limit_(layer.evidenceLimit),
+          logOddsMin_(static_cast<float>(layer.logOddsMin)),
+          logOddsMax_(static_cast<float>(layer.logOddsMax)),
+          decays_(layer.reliabilityTimeout > 0.0),
+          limited_(layer.evidenceLimit > 0.0) {}
+
+    void operator()(std::size_t i, float occupiedEvidence, float freeEvidence, float logOddsIncrement) const {
+      OccupancyCell& c = cells_[i];
+      // Expired (r = 0) without computing r: a comparison instead of a division on the hot path.
+      if (decays_ && now_ - static_cast<double>(c.lastObserved) >= timeout_) c = OccupancyCell{};
+      c.occupied += occupiedEvidence;
+      c.free += freeEvidence;
+      const float total = c.free + c.occupied;
+      if (limited_ && total > limit_) {
+        const float scale = static_cast<float>(limit_) / total;
+        c.occupied *= scale;
+        c.free *= scale;
+      }
+      c.logOdds = std::clamp(c.logOdds + logOddsIncrement, logOddsMin_, logOddsMax_);
+      c.lastObserved = static_cast<float>(now_);
+    }
+
+   private:
+    OccupancyCell* cells_;
+    double now_;
+    double timeout_;
+    double limit_;
+    float logOddsMin_;
+    float logOddsMax_;
+    bool decays_;
+    bool limited_;
+  };
 
   /// Returns cell i to the initial state.
   void clear(std::size_t i) { cells[i] = OccupancyCell{}; }

@@ -174,6 +174,53 @@ TEST(GaussianStamp, MassWithinThreeSigmaAndShape) {
   EXPECT_EQ(seen.size(), inside);
 }
 
+TEST(GaussianStamp, VisitsExactlyTheCentresInsideAnyEllipse) {
+  // Random means, scales, orientations and correlations up to 0.999 (thin, tilted ellipses), on
+  // a grid the ellipses overlap: the visited cells are the brute-force set of centres within
+  // the Mahalanobis radius (plus the mean's cell), each once, with weight exp(-d^2 / 2).
+  const fovea::GridGeometry g({-1.0, -0.5}, 0.05, 40, 30);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> position(-1.3, 1.3);
+  std::uniform_real_distribution<double> logSigma(std::log(0.005), std::log(0.5));
+  std::uniform_real_distribution<double> correlation(-0.999, 0.999);
+  std::uniform_real_distribution<double> sigmas(1.0, 5.0);
+  for (int k = 0; k < 500; ++k) {
+    const double sx = std::exp(logSigma(rng));
+    const double sy = std::exp(logSigma(rng));
+    const double rho = correlation(rng);
+    Eigen::Matrix2d covariance;
+    covariance << sx * sx, rho * sx * sy, rho * sx * sy, sy * sy;
+    const fovea::GaussianStamp stamp({position(rng), position(rng)}, covariance, sigmas(rng));
+    ASSERT_TRUE(stamp.valid());
+    std::set<std::pair<int, int>> seen;
+    stamp.visit(g, [&](int c, int r, double w, double) {
+      ASSERT_TRUE(g.contains(fovea::CellIndex(c, r)));
+      ASSERT_TRUE(seen.insert({c, r}).second) << "cell visited twice";
+      ASSERT_NEAR(w, stamp.weight(g.centreOf({c, r})), 1e-12);
+    });
+    std::set<std::pair<int, int>> expected;
+    std::vector<std::pair<int, int>> rim;  // centres within rounding of the rim may go either way
+    const double radius2 = stamp.sigmas() * stamp.sigmas();
+    for (int r = 0; r < g.rows(); ++r) {
+      for (int c = 0; c < g.columns(); ++c) {
+        const double d2 = stamp.squaredMahalanobis(g.centreOf({c, r}));
+        if (std::abs(d2 - radius2) < 1e-9 * radius2) {
+          rim.emplace_back(c, r);
+        } else if (d2 <= radius2) {
+          expected.insert({c, r});
+        }
+      }
+    }
+    const fovea::CellIndex meanCell = g.cellOf(stamp.mean());
+    if (g.contains(meanCell)) expected.insert({meanCell.x(), meanCell.y()});
+    for (const auto& cell : rim) {
+      seen.erase(cell);
+      expected.erase(cell);
+    }
+    ASSERT_EQ(seen, expected) << "stamp " << k;
+  }
+}
+
 TEST(GaussianStamp, NarrowGaussianStillMarksItsCellAndBadCovarianceNothing) {
   const fovea::GridGeometry g({0.0, 0.0}, 0.1, 10, 10);
   std::vector<std::pair<int, int>> cells;

@@ -7,14 +7,6 @@
 
 namespace fovea {
 
-namespace {
-int saturatedFloor(double v) {
-  if (std::isnan(v)) return 0;
-  const double limit = GridGeometry::kMaxCoordinate;
-  return static_cast<int>(std::clamp(std::floor(v), -limit, limit));
-}
-}  // namespace
-
 GridGeometry::GridGeometry(const Eigen::Vector2d& origin, double cellSize, int columns, int rows)
     : origin_(origin), cellSize_(cellSize), columns_(columns), rows_(rows) {
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) {
@@ -34,10 +26,6 @@ GridGeometry GridGeometry::covering(const Eigen::Vector2d& min, const Eigen::Vec
     return static_cast<int>(std::max(0.0, std::ceil(extent / cellSize - 1e-9)));
   };
   return GridGeometry(min, cellSize, count(max.x() - min.x()), count(max.y() - min.y()));
-}
-
-CellIndex GridGeometry::cellOf(const Eigen::Vector2d& world) const {
-  return {saturatedFloor((world.x() - origin_.x()) / cellSize_), saturatedFloor((world.y() - origin_.y()) / cellSize_)};
 }
 
 }  // namespace fovea

@@ -128,6 +128,15 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     const Eigen::Vector2d position(pose.x, pose.y);
     const Eigen::Matrix2d cellSpread = Eigen::Matrix2d::Identity() * (grid.cellSize() * grid.cellSize() / 12.0);
     const double maxVariance = params.maxEndpointSigma * params.maxEndpointSigma;
+    // The hot loops work on local copies: a store into the uint32 stamps could otherwise alias
+    // the grid's int sizes and the cycle counter and force their reload on every cell.
+    std::uint32_t* const stamp = stamp_.data();
+    float* const weight = weight_.data();
+    const std::uint32_t cycle = cycle_;
+    const std::size_t columns = static_cast<std::size_t>(grid.columns());
+    auto index = [columns](int column, int row) {
+      return static_cast<std::size_t>(row) * columns + static_cast<std::size_t>(column);
+    };
 
     // 1. Accept or reject each scanline; lay the Gaussians of those ending on an obstacle.
     rays_.clear();
@@ -138,12 +147,13 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         continue;
       }
       if (s.endsOnObstacle) {
-        // Largest eigenvalue of the symmetrised 2x2 covariance, in closed form.
+        // Largest eigenvalue of the symmetrised 2x2 covariance, in closed form,
+        // 0.5 (a + c) + sqrt(0.25 (a - c)^2 + b^2) <= maxVariance, tested without the root.
         const double a = s.endCovariance(0, 0);
         const double c = s.endCovariance(1, 1);
         const double b = 0.5 * (s.endCovariance(0, 1) + s.endCovariance(1, 0));
-        const double largest = 0.5 * (a + c) + std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-        if (!(largest <= maxVariance)) {
+        const double margin = maxVariance - 0.5 * (a + c);
+        if (!(margin >= 0.0 && 0.25 * (a - c) * (a - c) + b * b <= margin * margin)) {
           ++layer.rejectedObservations;
           continue;
         }
@@ -154,37 +164,41 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       if (!s.endsOnObstacle) continue;
       Eigen::Matrix2d covariance = r * s.endCovariance * r.transpose() + cellSpread;
       if (params.usePoseCovariance) {
-        Eigen::Matrix<double, 2, 3> jacobian;
-        jacobian.leftCols<2>().setIdentity();
-        jacobian.col(2) = r * Eigen::Vector2d(-s.groundEnd.y(), s.groundEnd.x());
-        covariance += jacobian * pose.covariance * jacobian.transpose();
+        // J Sigma_pose J^T with J = [I | j], written out: the position block, the two
+        // position-heading cross terms and the heading variance along j.
+        const Eigen::Vector2d j = r * Eigen::Vector2d(-s.groundEnd.y(), s.groundEnd.x());
+        const Eigen::Matrix3d& p = pose.covariance;
+        covariance += p.topLeftCorner<2, 2>() + p.block<2, 1>(0, 2) * j.transpose() + j * p.block<1, 2>(2, 0) +
+                      p(2, 2) * (j * j.transpose());
       }
-      fovea::GaussianStamp(end, covariance, params.stampSigmas).visit(grid, [&](int column, int row, double weight, double) {
-        const std::size_t i = grid.index(column, row);
-        if (stamp_[i] != cycle_) {
-          stamp_[i] = cycle_;
-          weight_[i] = static_cast<float>(weight);
+      fovea::GaussianStamp(end, covariance, params.stampSigmas).visit(grid, [&](int column, int row, double w, double) {
+        const std::size_t i = index(column, row);
+        if (stamp[i] != cycle) {
+          stamp[i] = cycle;
+          weight[i] = static_cast<float>(w);
           stamped_.push_back(i);
         } else {
-          weight_[i] = std::max(weight_[i], static_cast<float>(weight));
+          weight[i] = std::max(weight[i], static_cast<float>(w));
         }
       });
     }
 
     // 2. Free space along every ray, for the cells no Gaussian claimed this cycle.
+    const OccupancyLayer::Observer observe(layer, now);
+    const float missLogOdds = missLogOdds_;
     for (const Ray& ray : rays_) {
-      fovea::bresenhamLine(grid, ray.start, ray.end, [&](int column, int row) {
-        const std::size_t i = grid.index(column, row);
-        if (stamp_[i] == cycle_) return;
-        stamp_[i] = cycle_;
-        layer.observe(i, now, 0.0f, 1.0f, missLogOdds_);
+      fovea::bresenhamLine(grid, ray.start, ray.end, [=](int column, int row) {
+        const std::size_t i = index(column, row);
+        if (stamp[i] == cycle) return;
+        stamp[i] = cycle;
+        observe(i, 0.0f, 1.0f, missLogOdds);
       });
     }
 
     // 3. One occupied update per stamped cell, with its largest weight.
     for (const std::size_t i : stamped_) {
-      const float w = weight_[i];
-      layer.observe(i, now, 0.5f + 0.5f * w, 0.5f - 0.5f * w, w * hitLogOdds_);
+      const float w = weight[i];
+      observe(i, 0.5f + 0.5f * w, 0.5f - 0.5f * w, w * hitLogOdds_);
     }
   }
 

@@ -58,34 +58,41 @@ void bresenhamLine(const GridGeometry& grid, const CellIndex& from, const CellIn
     return;
   }
 
-  // Steps whose major coordinate is inside: 0 <= major0 + sMajor * i < majorLimit.
+  // Steps [first, last] of the line lie inside the grid; q is the minor offset at step `first`
+  // and error the remainder of its numerator. With both ends inside (the common case) that is
+  // the whole line, and no division is needed.
+  const std::int64_t twoN = 2 * n;
   std::int64_t first = 0;
   std::int64_t last = n;
-  if (sMajor > 0) {
-    first = std::max(first, -major0);
-    last = std::min(last, majorLimit - 1 - major0);
-  } else {
-    first = std::max(first, major0 - (majorLimit - 1));
-    last = std::min(last, major0);
+  std::int64_t q = 0;
+  std::int64_t error = n;  // numerator 2 i m + n at i = 0
+  if (!grid.contains(from) || !grid.contains(to)) {
+    // Steps whose major coordinate is inside: 0 <= major0 + sMajor * i < majorLimit.
+    if (sMajor > 0) {
+      first = std::max(first, -major0);
+      last = std::min(last, majorLimit - 1 - major0);
+    } else {
+      first = std::max(first, major0 - (majorLimit - 1));
+      last = std::min(last, major0);
+    }
+    // The minor offset q(i) = floor((2 i m + n) / (2 n)) is non-decreasing in i; the minor
+    // coordinate minor0 + sMinor * q is inside for q in [qLow, qHigh].
+    const std::int64_t qLow = sMinor > 0 ? -minor0 : minor0 - (minorLimit - 1);
+    const std::int64_t qHigh = sMinor > 0 ? minorLimit - 1 - minor0 : minor0;
+    if (qLow > qHigh) return;
+    if (m == 0) {
+      if (qLow > 0 || qHigh < 0) return;
+    } else {
+      // q(i) >= qLow  <=>  2 i m + n >= 2 n qLow;   q(i) <= qHigh  <=>  2 i m + n < 2 n (qHigh + 1).
+      first = std::max(first, ceilDiv(2 * n * qLow - n, 2 * m));
+      last = std::min(last, ceilDiv(2 * n * (qHigh + 1) - n, 2 * m) - 1);
+    }
+    if (first > last) return;
+    const std::int64_t numerator = 2 * first * m + n;
+    q = floorDiv(numerator, twoN);
+    error = numerator - q * twoN;  // in [0, 2n)
   }
-  // The minor offset q(i) = floor((2 i m + n) / (2 n)) is non-decreasing in i; the minor
-  // coordinate minor0 + sMinor * q is inside for q in [qLow, qHigh].
-  const std::int64_t qLow = sMinor > 0 ? -minor0 : minor0 - (minorLimit - 1);
-  const std::int64_t qHigh = sMinor > 0 ? minorLimit - 1 - minor0 : minor0;
-  if (qLow > qHigh) return;
-  if (m == 0) {
-    if (qLow > 0 || qHigh < 0) return;
-  } else {
-    // q(i) >= qLow  <=>  2 i m + n >= 2 n qLow;   q(i) <= qHigh  <=>  2 i m + n < 2 n (qHigh + 1).
-    first = std::max(first, ceilDiv(2 * n * qLow - n, 2 * m));
-    last = std::min(last, ceilDiv(2 * n * (qHigh + 1) - n, 2 * m) - 1);
-  }
-  if (first > last) return;
 
-  const std::int64_t twoN = 2 * n;
-  const std::int64_t numerator = 2 * first * m + n;
-  std::int64_t q = floorDiv(numerator, twoN);
-  std::int64_t error = numerator - q * twoN;  // in [0, 2n)
   std::int64_t major = major0 + sMajor * first;
   for (std::int64_t i = first; i <= last; ++i) {
     emit(major, minor0 + sMinor * q);

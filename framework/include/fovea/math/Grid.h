@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -36,7 +37,10 @@ class GridGeometry {
   Eigen::Vector2d size() const { return {columns_ * cellSize_, rows_ * cellSize_}; }  ///< m
 
   /// The cell containing a world point, m (floor; saturated at +-kMaxCoordinate, NaN maps to 0).
-  CellIndex cellOf(const Eigen::Vector2d& world) const;
+  CellIndex cellOf(const Eigen::Vector2d& world) const {
+    return {saturatedFloor((world.x() - origin_.x()) / cellSize_),
+            saturatedFloor((world.y() - origin_.y()) / cellSize_)};
+  }
   /// World position of a cell's centre, m.
   Eigen::Vector2d centreOf(const CellIndex& cell) const {
     return origin_ + (cell.cast<double>() + Eigen::Vector2d::Constant(0.5)) * cellSize_;
@@ -69,6 +73,12 @@ class GridGeometry {
   }
 
  private:
+  static int saturatedFloor(double v) {
+    if (std::isnan(v)) return 0;
+    const double limit = kMaxCoordinate;
+    return static_cast<int>(std::clamp(std::floor(v), -limit, limit));
+  }
+
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   double cellSize_ = 1.0;
   int columns_ = 0;
