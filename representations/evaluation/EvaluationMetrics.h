@@ -83,6 +83,9 @@ struct EvaluationMetrics {
   double ballValidityRaw = 0.0;  ///< %, cycles with BallModel valid
   double fieldObserved = 0.0;    ///< %, mean share of field cells seen (true FOV, unoccluded) in the last 10 s
   double frontObserved = 0.0;    ///< %, mean share of the cells in front of the robot seen in the last 3 s
+  /// %, mean share of those front cells in the camera's line of sight (unoccluded, whatever the
+  /// head angles) at least once in the last 3 s: the most frontObserved can be, as occluders allow.
+  double frontObservable = 0.0;
   LocalizationMetrics localization;
   MapMetrics map;
   ObstacleErrorTable obstacleErrors;  ///< Table I samples per model
@@ -95,12 +98,12 @@ struct EvaluationMetrics {
     if constexpr (cereal::traits::is_text_archive<Archive>::value) {
       ar(CEREAL_NVP(cycles));
       if (hasBall) ar(CEREAL_NVP(ballValidity), CEREAL_NVP(ballValidityRaw));
-      ar(CEREAL_NVP(fieldObserved), CEREAL_NVP(frontObserved));
+      ar(CEREAL_NVP(fieldObserved), CEREAL_NVP(frontObserved), CEREAL_NVP(frontObservable));
       if (hasLocalization) ar(CEREAL_NVP(localization));
       if (hasMap) ar(CEREAL_NVP(map));
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
     } else {
-      ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, localization, map, obstacleErrors, hasBall,
+      ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, obstacleErrors, hasBall,
          hasLocalization, hasMap);
     }
   }
@@ -108,8 +111,8 @@ struct EvaluationMetrics {
   template <class Archive>
   void load(Archive& ar) {
     static_assert(!cereal::traits::is_text_archive<Archive>::value, "EvaluationMetrics loads from binary archives only");
-    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, localization, map, obstacleErrors, hasBall,
+    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, obstacleErrors, hasBall,
        hasLocalization, hasMap);
   }
 };
-FOVEA_REPRESENTATION(EvaluationMetrics, 1);
+FOVEA_REPRESENTATION(EvaluationMetrics, 2);

@@ -251,6 +251,36 @@ TEST(Evaluator, FrontIsTheQuarterCircleAheadOfTheTrueRobot) {
   EXPECT_NEAR(h.metrics().frontObserved, 100.0 * seen / front, 1e-9);
 }
 
+TEST(Evaluator, FrontObservableLeavesOutTheCellsAnObstacleHides) {
+  // The camera looks at the sky, so nothing is observed; the ceiling counts every front cell in
+  // the line of sight, and a pole taller than the camera 0.8 m ahead hides the cells behind it.
+  const Eigen::Vector2d pole(0.8, 0.0);
+  const double radius = 0.15;
+  Harness h({}, {{"warmup", YAML::Node(0.0)}});
+  h.truth().robotPose = {0.0, 0.0, 0.0};
+  const Eigen::Vector2d eye = h.truth().cameraPose.translation.head<2>();
+  h.truth().obstacles.push_back({"obstacle0", pole, 0.0, radius, 2.0, false, true});
+  h.step(0.0);
+  int front = 0;
+  int visible = 0;
+  for (int i = 0; i < 74; ++i) {
+    for (int j = 0; j < 54; ++j) {
+      const Eigen::Vector2d c(-3.7 + (i + 0.5) * kCell, -2.7 + (j + 0.5) * kCell);  // the carpet's cells
+      if (c.norm() < 0.2 || c.norm() > 1.5 || std::abs(std::atan2(c.y(), c.x())) > std::numbers::pi / 4) continue;
+      ++front;
+      if ((c - pole).norm() > radius && distanceToSegment(pole, eye, c) >= radius) ++visible;
+    }
+  }
+  ASSERT_LT(visible + 10, front);
+  EXPECT_EQ(h.metrics().frontObserved, 0.0);
+  EXPECT_NEAR(h.metrics().frontObservable, 100.0 * visible / front, 1e-9);
+
+  // Once the pole is gone, every front cell is in the line of sight: the mean over the two cycles.
+  h.truth().obstacles.clear();
+  h.step(1.0);
+  EXPECT_NEAR(h.metrics().frontObservable, 0.5 * (100.0 * visible / front + 100.0), 1e-9);
+}
+
 TEST(Evaluator, LocalizationErrorsAgainstTheTruePose) {
   Harness h({"RobotPose"}, {{"warmup", YAML::Node(0.0)}});
   h.truth().robotPose = {1.0, 1.0, -std::numbers::pi + 0.05};

@@ -35,7 +35,8 @@ constexpr const char* kPolicies[] = {"ActiveGazeControl", "LookAtBall", "ScanPat
 /// Paper Table II, %: ball model validity, soccer field observed, robot's front observed.
 const std::map<std::string, std::vector<double>> kPaper = {{"ActiveGazeControl", {79.96, 75.31, 100.00}},
                                                            {"LookAtBall", {97.01, 53.33, 45.02}}};
-const std::vector<std::string> kMetrics = {"ballValidity", "ballValidityRaw", "fieldObserved", "frontObserved", "positionRmse"};
+const std::vector<std::string> kMetrics = {"ballValidity", "ballValidityRaw", "fieldObserved", "frontObserved", "frontObservable",
+                                           "positionRmse"};
 
 struct Spread {
   double mean = 0.0;
@@ -124,7 +125,7 @@ void runCoverage(const CoverageOptions& o) {
   std::cout << "Table II (gaze coverage), " << o.seeds << " seeds x " << o.duration << " s, full pipeline on rendered images\n";
   std::cout << "mean +- std over seeds; paper figures in brackets\n\n";
   const char* rows[] = {"ball model validity [%]", "  raw (flagged valid) [%]", "soccer field observed [%]",
-                        "robot's front observed [%]", "position RMSE [m]"};
+                        "robot's front observed [%]", "  ceiling (unoccluded) [%]", "position RMSE [m]"};
   std::cout << std::left << std::setw(28) << "";
   for (const char* policy : kPolicies) std::cout << std::setw(26) << policy;
   std::cout << "\n";

@@ -11,6 +11,12 @@
 // negative, which would punish information near the image border instead of just discounting it.
 // Cells of the ellipse beyond the map count with H = 0 (there is nothing to learn off the carpet).
 //
+// maxViewDistance is 2.5 m, not the vision's range: the Gaussian of a footprint clipped at 5 m
+// has its mean 2.5-3 m away and leaves the cells within 1 m of the robot, where it walks next,
+// outside one sigma, so no gaze point ever scored the robot's front (Table II: front observed 85 %
+// at 5 m, 99.7 % at 2.5 m; docs/gaze.md). Beyond 2.5 m a 5 cm cell is also under 2.5 image rows
+// tall, so what is learnt there per look is little.
+//
 // Hysteresis: the current target (kept in the field frame, so it stays put while the robot walks)
 // is re-scored every cycle; another candidate replaces it only after minHoldTime and only if its
 // FOVE beats the target's by switchMargin (relative). After maxHoldTime the target is given up for
@@ -40,7 +46,7 @@
 #include "representations/platform/RobotDescription.h"
 
 struct ActiveGazeControlParameters {
-  double maxViewDistance = 5.0;  ///< m
+  double maxViewDistance = 2.5;  ///< m
   int samplesPerEdge = 4;
   double minHoldTime = 0.3;  ///< s
   double maxHoldTime = 1.0;  ///< s

@@ -82,7 +82,7 @@ struct EntropyMapProviderParameters {
   double ballSigmaFull = 0.5;
   double ballAgeFull = 1.5;
   double ballMinWeight = 0.1;
-  double frontGain = 0.5;
+  double frontGain = 6.0;
   double frontBearing = 0.785;
   double frontMinDistance = 0.2;
   double frontMaxDistance = 1.5;

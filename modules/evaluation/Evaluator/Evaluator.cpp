@@ -11,7 +11,10 @@
 //    within the last fieldWindow seconds; averaged over cycles.
 //  - frontObserved: the same with frontWindow seconds over the coverage cells (of the carpet) whose
 //    centre lies at a bearing within +-frontBearing and 0.2-1.5 m (frontMinDistance,
-//    frontMaxDistance) from the TRUE robot pose of the cycle.
+//    frontMaxDistance) from the TRUE robot pose of the cycle. frontObservable: the same share,
+//    but a front cell counts when it was in the camera's line of sight (not occluded, by the rule
+//    below, whatever the head angles) in any cycle of the window; no gaze can observe more, so it
+//    is frontObserved's ceiling on the scenario. Line of sight is tested for the front cells only.
 //    Field of view: CameraModel(CameraInfo).fieldOfViewPolygon(GroundTruth.cameraPose,
 //    maxViewDistance), rasterised per cell row (even-odd rule on the cell centres). Occlusion: a
 //    cell is hidden if the 2D segment from the camera's foot point to the cell centre enters the
@@ -167,6 +170,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     if (grid == grid_) return;
     grid_ = grid;
     lastSeen_.assign(grid.cellCount(), -std::numeric_limits<double>::infinity());
+    lastVisible_ = lastSeen_;
     inField_.assign(grid.cellCount(), 0);
     fieldCells_ = 0;
     for (std::size_t i = 0; i < grid.cellCount(); ++i) {
@@ -181,13 +185,17 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   // Marks the cells whose centres the true camera sees now.
   void observe(const GroundTruth& truth, const CameraInfo& info, double now) {
     const fovea::CameraModel camera(info.width, info.height, info.horizontalFov);
-    const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
-    if (polygon.size() < 3) return;
     const Eigen::Vector2d eye = truth.cameraPose.translation.head<2>();
     const double eyeHeight = truth.cameraPose.translation.z();
     occluders_.clear();
     for (const auto* list : {&truth.robots, &truth.obstacles})
       for (const GroundTruthObject& o : *list) occluders_.push_back(o);
+    forFrontCells(truth.robotPose, [&](std::size_t i, const Eigen::Vector2d& centre) {
+      if (!occluded(eye, eyeHeight, centre)) lastVisible_[i] = now;
+    });
+
+    const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
+    if (polygon.size() < 3) return;
 
     double minY = polygon.front().y();
     double maxY = minY;
@@ -243,6 +251,26 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     return false;
   }
 
+  /// Calls f(index, centre) for the coverage cells in front of the robot (frontBearing,
+  /// frontMinDistance - frontMaxDistance).
+  template <class F>
+  void forFrontCells(const fovea::Pose2& robot, F&& f) const {
+    const fovea::Pose2 toRobot = robot.inverse();
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(params.frontMaxDistance);
+    const fovea::CellIndex low = grid_.clamp(grid_.cellOf(robot.translation() - reach));
+    const fovea::CellIndex high = grid_.clamp(grid_.cellOf(robot.translation() + reach));
+    for (int row = low.y(); row <= high.y(); ++row) {
+      for (int column = low.x(); column <= high.x(); ++column) {
+        const Eigen::Vector2d centre = grid_.centreOf({column, row});
+        const Eigen::Vector2d local = toRobot * centre;
+        const double distance = local.norm();
+        if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
+        if (std::abs(std::atan2(local.y(), local.x())) > params.frontBearing) continue;
+        f(grid_.index(column, row), centre);
+      }
+    }
+  }
+
   void scoreCoverage(const GroundTruth& truth, double now, EvaluationMetrics& m) {
     std::uint64_t fieldSeen = 0;
     for (std::size_t i = 0; i < lastSeen_.size(); ++i) {
@@ -250,26 +278,19 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     }
     fieldShareSum_ += percent(fieldSeen, fieldCells_);
 
-    const fovea::Pose2& robot = truth.robotPose;
-    const fovea::Pose2 toRobot = robot.inverse();
-    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(params.frontMaxDistance);
-    const fovea::CellIndex low = grid_.clamp(grid_.cellOf(robot.translation() - reach));
-    const fovea::CellIndex high = grid_.clamp(grid_.cellOf(robot.translation() + reach));
     std::uint64_t front = 0;
     std::uint64_t frontSeen = 0;
-    for (int row = low.y(); row <= high.y(); ++row) {
-      for (int column = low.x(); column <= high.x(); ++column) {
-        const Eigen::Vector2d local = toRobot * grid_.centreOf({column, row});
-        const double distance = local.norm();
-        if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
-        if (std::abs(std::atan2(local.y(), local.x())) > params.frontBearing) continue;
-        ++front;
-        if (now - lastSeen_[grid_.index(column, row)] <= params.frontWindow) ++frontSeen;
-      }
-    }
+    std::uint64_t frontVisible = 0;
+    forFrontCells(truth.robotPose, [&](std::size_t i, const Eigen::Vector2d&) {
+      ++front;
+      if (now - lastSeen_[i] <= params.frontWindow) ++frontSeen;
+      if (now - lastVisible_[i] <= params.frontWindow) ++frontVisible;
+    });
     frontShareSum_ += percent(frontSeen, front);
+    frontVisibleSum_ += percent(frontVisible, front);
     m.fieldObserved = fieldShareSum_ / static_cast<double>(cycles_);
     m.frontObserved = frontShareSum_ / static_cast<double>(cycles_);
+    m.frontObservable = frontVisibleSum_ / static_cast<double>(cycles_);
   }
 
   void scoreBall(const GroundTruth& truth, EvaluationMetrics& m) {
@@ -363,6 +384,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
 
   fovea::GridGeometry grid_;
   std::vector<double> lastSeen_;  ///< s, per coverage cell; -inf: never
+  std::vector<double> lastVisible_;  ///< s, per coverage cell: last in the line of sight (front cells only)
   std::vector<std::uint8_t> inField_;
   std::uint64_t fieldCells_ = 0;
   std::vector<GroundTruthObject> occluders_;
@@ -370,6 +392,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   std::uint64_t cycles_ = 0;
   double fieldShareSum_ = 0.0;
   double frontShareSum_ = 0.0;
+  double frontVisibleSum_ = 0.0;
   std::uint64_t ballValid_ = 0;
   std::uint64_t ballCorrect_ = 0;
   double positionSquares_ = 0.0;
