@@ -38,4 +38,32 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
   std::filesystem::remove(dir.string() + ".log");
 }
 
+// Table II end to end, one seed: the full pipeline on rendered images with each gaze policy. The
+// targets hold for the mean over seeds (docs/experiments.md); on seed 1 active gaze keeps the ball
+// valid 89 % of the time, so the test asks 85 % of it and the other figures at their targets.
+TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fovea-gaze-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string command = std::string(FOVEA_EXECUTABLE) + " experiment gaze-coverage --seeds 1 --out " + dir.string() +
+                              " > " + (dir.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(dir / "results.json");
+  ASSERT_TRUE(in) << "no results.json";
+  const nlohmann::json policies = nlohmann::json::parse(in).at("policies");
+  auto metric = [&](const char* policy, const char* name) { return policies.at(policy).at(name).at("mean").get<double>(); };
+  EXPECT_GE(metric("ActiveGazeControl", "ballValidity"), 85.0);
+  EXPECT_GE(metric("ActiveGazeControl", "fieldObserved"), 80.0);
+  EXPECT_GE(metric("ActiveGazeControl", "frontObserved"), 99.0);
+  // Looking at the ball keeps it, but sees little of the field and almost none of the front.
+  EXPECT_GE(metric("LookAtBall", "ballValidity"), 95.0);
+  EXPECT_GT(metric("ActiveGazeControl", "fieldObserved"), metric("LookAtBall", "fieldObserved") + 15.0);
+  EXPECT_GT(metric("ActiveGazeControl", "frontObserved"), metric("LookAtBall", "frontObserved") + 50.0);
+  for (const char* policy : {"ActiveGazeControl", "LookAtBall", "ScanPattern"}) {
+    EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable")) << policy << ": observed above its ceiling";
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures")) << "no Fig. 5 panels";
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(dir.string() + ".log");
+}
+
 }  // namespace
