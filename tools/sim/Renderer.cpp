@@ -218,18 +218,37 @@ void Renderer::buildTexture(const FieldDimensions& field) {
   texture_.assign(static_cast<std::size_t>(textureCols_) * textureRows_, kCarpet);
   const double halfLine = 0.5 * field.lineWidth;
   const double circleRadius = 0.5 * field.centreCircleDiameter;
-  for (int row = 0; row < textureRows_; ++row) {
-    for (int col = 0; col < textureCols_; ++col) {
-      const Eigen::Vector2d p(textureOriginX_ + (col + 0.5) * res, textureOriginY_ + (row + 0.5) * res);
-      bool line = circleRadius > 0 && std::abs(p.norm() - circleRadius) <= halfLine;
-      for (const auto& l : field.lines) line = line || segmentDistance(p, l.from, l.to) <= halfLine;
-      for (const auto& m : field.marks) {
-        const double dx = std::abs(p.x() - m.position.x());
-        const double dy = std::abs(p.y() - m.position.y());
-        line = line || (dx <= 0.5 * m.size && dy <= halfLine) || (dy <= 0.5 * m.size && dx <= halfLine);
+  // Each feature paints the texels of its bounding box (one texel of margin) that its test
+  // accepts, rather than every texel testing every feature: the same texture, at a cost that
+  // follows the lines' area, which keeps building a world quick in unoptimised, sanitised builds.
+  auto paint = [&](Eigen::Vector2d low, Eigen::Vector2d high, auto&& isLine) {
+    const int col0 = std::max(0, static_cast<int>(std::floor((low.x() - textureOriginX_) / res)) - 1);
+    const int col1 = std::min(textureCols_ - 1, static_cast<int>(std::ceil((high.x() - textureOriginX_) / res)) + 1);
+    const int row0 = std::max(0, static_cast<int>(std::floor((low.y() - textureOriginY_) / res)) - 1);
+    const int row1 = std::min(textureRows_ - 1, static_cast<int>(std::ceil((high.y() - textureOriginY_) / res)) + 1);
+    for (int row = row0; row <= row1; ++row) {
+      for (int col = col0; col <= col1; ++col) {
+        const Eigen::Vector2d p(textureOriginX_ + (col + 0.5) * res, textureOriginY_ + (row + 0.5) * res);
+        if (isLine(p)) texture_[static_cast<std::size_t>(row) * textureCols_ + col] = kLine;
       }
-      if (line) texture_[static_cast<std::size_t>(row) * textureCols_ + col] = kLine;
     }
+  };
+  if (circleRadius > 0) {
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(circleRadius + halfLine);
+    paint(-reach, reach, [&](const Eigen::Vector2d& p) { return std::abs(p.norm() - circleRadius) <= halfLine; });
+  }
+  for (const auto& l : field.lines) {
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(halfLine);
+    paint(l.from.cwiseMin(l.to) - margin, l.from.cwiseMax(l.to) + margin,
+          [&](const Eigen::Vector2d& p) { return segmentDistance(p, l.from, l.to) <= halfLine; });
+  }
+  for (const auto& m : field.marks) {
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(std::max(0.5 * m.size, halfLine));
+    paint(m.position - reach, m.position + reach, [&](const Eigen::Vector2d& p) {
+      const double dx = std::abs(p.x() - m.position.x());
+      const double dy = std::abs(p.y() - m.position.y());
+      return (dx <= 0.5 * m.size && dy <= halfLine) || (dy <= 0.5 * m.size && dx <= halfLine);
+    });
   }
 }
 
