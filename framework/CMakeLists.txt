@@ -1,5 +1,6 @@
 file(GLOB_RECURSE FOVEA_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(fovea_framework SHARED ${FOVEA_FRAMEWORK_SOURCES})
+fovea_optimise_when_sanitized(${CMAKE_CURRENT_SOURCE_DIR}/src/math/CameraModel.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/math/GroundProjection.cpp)
 add_library(fovea::fovea ALIAS fovea_framework)
 set_target_properties(fovea_framework PROPERTIES OUTPUT_NAME fovea EXPORT_NAME fovea VERSION ${PROJECT_VERSION})
 target_compile_options(fovea_framework PRIVATE ${FOVEA_WARNINGS})

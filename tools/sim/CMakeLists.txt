@@ -6,3 +6,4 @@ target_link_libraries(fovea_sim PUBLIC fovea::fovea fovea::opencv)
 # Users include the simulator's headers by name ("SimulatedWorld.h") or as "tools/sim/...".
 target_include_directories(fovea_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_options(fovea_sim PRIVATE ${FOVEA_WARNINGS})
+fovea_optimise_when_sanitized(${CMAKE_CURRENT_SOURCE_DIR}/Renderer.cpp)
