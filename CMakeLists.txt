@@ -47,10 +47,11 @@ if(FOVEA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# The per-pixel path (the simulator's renderer, the ground projection the vision calls for every
-# scanline point) is Eigen arithmetic that -Og does not inline: in the Sanitize build it took 85 %
-# of a simulation test's time, 30x Release. Those files compile at -O2 there, still under both
-# sanitizers; the rest keeps -Og. Call from the directory that adds the files' target.
+# The per-pixel and per-cell loops (the simulator's renderer, the ground projection the vision calls
+# for every scanline point, the entropy map, the Evaluator's coverage grid) are Eigen arithmetic
+# that -Og does not inline: in the Sanitize build the renderer took 85 % of a simulation test's
+# time, 30x Release. Those files compile at -O2 there, still under both sanitizers; the rest keeps
+# -Og (docs/testing.md). Call from the directory that adds the files' target.
 function(fovea_optimise_when_sanitized)
   if(FOVEA_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Sanitize")
     set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -O2)

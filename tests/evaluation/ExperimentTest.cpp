@@ -44,7 +44,7 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
 TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
   const auto dir = std::filesystem::temp_directory_path() / ("fovea-gaze-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const std::string command = std::string(FOVEA_EXECUTABLE) + " experiment gaze-coverage --seeds 1 --out " + dir.string() +
+  const std::string command = std::string(FOVEA_EXECUTABLE) + " experiment gaze-coverage --seeds 1 --policies ActiveGazeControl,LookAtBall --out " + dir.string() +
                               " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(dir / "results.json");
@@ -58,7 +58,8 @@ TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront)
   EXPECT_GE(metric("LookAtBall", "ballValidity"), 95.0);
   EXPECT_GT(metric("ActiveGazeControl", "fieldObserved"), metric("LookAtBall", "fieldObserved") + 15.0);
   EXPECT_GT(metric("ActiveGazeControl", "frontObserved"), metric("LookAtBall", "frontObserved") + 50.0);
-  for (const char* policy : {"ActiveGazeControl", "LookAtBall", "ScanPattern"}) {
+  EXPECT_FALSE(policies.contains("ScanPattern")) << "--policies left it out";
+  for (const char* policy : {"ActiveGazeControl", "LookAtBall"}) {
     EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable")) << policy << ": observed above its ceiling";
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "figures")) << "no Fig. 5 panels";

@@ -125,6 +125,9 @@ TEST(Cli, RunWritesSummary) {
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(runFovea("check").status, 2);
   EXPECT_EQ(runFovea("frobnicate").status, 2);
+  const Result policy = runFovea("experiment gaze-coverage --policies ActiveGazeControl,LookAtTheSky");
+  EXPECT_EQ(policy.status, 2);
+  EXPECT_NE(policy.err.find("LookAtTheSky"), std::string::npos) << policy.err;
   const Result help = runFovea("--help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("Exit codes"), std::string::npos);

@@ -77,6 +77,7 @@ struct CoverageOptions {
   bool json = false;
   std::string config = kCoverageConfig;
   double figureTime = 30.0;
+  std::vector<std::string> policies{std::begin(kPolicies), std::end(kPolicies)};
 };
 
 void runCoverage(const CoverageOptions& o) {
@@ -85,7 +86,7 @@ void runCoverage(const CoverageOptions& o) {
   const auto cycles = static_cast<std::uint64_t>(std::lround(o.duration / base.cycleTime));
   nlohmann::json policies = nlohmann::json::object();
   std::map<std::string, std::map<std::string, Spread>> table;
-  for (const char* policy : kPolicies) {
+  for (const std::string& policy : o.policies) {
     PipelineConfig config = base;
     config.providers["HeadMotionRequest"] = {YAML::Node(policy), {}};
     std::map<std::string, std::vector<double>> samples;
@@ -127,11 +128,11 @@ void runCoverage(const CoverageOptions& o) {
   const char* rows[] = {"ball model validity [%]", "  raw (flagged valid) [%]", "soccer field observed [%]",
                         "robot's front observed [%]", "  ceiling (unoccluded) [%]", "position RMSE [m]"};
   std::cout << std::left << std::setw(28) << "";
-  for (const char* policy : kPolicies) std::cout << std::setw(26) << policy;
+  for (const std::string& policy : o.policies) std::cout << std::setw(26) << policy;
   std::cout << "\n";
   for (std::size_t r = 0; r < kMetrics.size(); ++r) {
     std::cout << std::left << std::setw(28) << rows[r];
-    for (const char* policy : kPolicies) {
+    for (const std::string& policy : o.policies) {
       const Spread s = table[policy][kMetrics[r]];
       std::ostringstream cell;
       cell << std::fixed << std::setprecision(kMetrics[r] == "positionRmse" ? 3 : 2) << s.mean << " +- " << s.std;
@@ -249,6 +250,10 @@ void addGazeExperiments(CLI::App& app) {
   coverage->add_option("--out", c->out, "directory for results.json and the Fig. 5 panels");
   coverage->add_flag("--json", c->json, "print results.json instead of the table");
   coverage->add_option("--config", c->config, "pipeline file")->capture_default_str();
+  coverage->add_option("--policies", c->policies, "comma-separated HeadMotionRequest providers to compare")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(kPolicies), std::end(kPolicies))));
   coverage->callback([c] { runCoverage(*c); });
 
   auto t = std::make_shared<TimingOptions>();

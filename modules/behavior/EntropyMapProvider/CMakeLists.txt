@@ -1,1 +1,2 @@
 fovea_add_module(EntropyMapProvider SOURCES EntropyMapProvider.cpp)
+fovea_optimise_when_sanitized(EntropyMapProvider.cpp)

@@ -1,1 +1,2 @@
 fovea_add_module(Evaluator SOURCES Evaluator.cpp)
+fovea_optimise_when_sanitized(Evaluator.cpp)
