@@ -103,16 +103,16 @@ struct EvaluationMetrics {
       if (hasMap) ar(CEREAL_NVP(map));
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
     } else {
-      ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, obstacleErrors, hasBall,
-         hasLocalization, hasMap);
+      ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
+         obstacleErrors, hasBall, hasLocalization, hasMap);
     }
   }
   /// Binary only: the JSON form leaves out what was not computed and cannot be read back.
   template <class Archive>
   void load(Archive& ar) {
     static_assert(!cereal::traits::is_text_archive<Archive>::value, "EvaluationMetrics loads from binary archives only");
-    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, obstacleErrors, hasBall,
-       hasLocalization, hasMap);
+    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
+       obstacleErrors, hasBall, hasLocalization, hasMap);
   }
 };
 FOVEA_REPRESENTATION(EvaluationMetrics, 2);

@@ -1,13 +1,11 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace {
 
@@ -17,8 +15,8 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
   const auto dir = std::filesystem::temp_directory_path() / ("fovea-eval-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const std::string command = std::string(FOVEA_EXECUTABLE) +
-                              " experiment obstacle-accuracy --seeds 1 --distances 1.5 --duration 8 --out " + dir.string() +
-                              " > " + (dir.string() + ".log") + " 2>&1";
+                              " experiment obstacle-accuracy --seeds 1 --distances 1.5 --duration 8 --out " +
+                              dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(dir / "results.json");
   ASSERT_TRUE(in) << "no results.json";
@@ -38,19 +36,23 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
   std::filesystem::remove(dir.string() + ".log");
 }
 
-// Table II end to end, one seed: the full pipeline on rendered images with each gaze policy. The
-// targets hold for the mean over seeds (docs/experiments.md); on seed 1 active gaze keeps the ball
-// valid 89 % of the time, so the test asks 85 % of it and the other figures at their targets.
+// Table II end to end, one seed: the full pipeline on rendered images, active gaze and look-at-ball
+// (the scan pattern is left out to save time under the sanitizers). The targets hold for the mean
+// over seeds (docs/experiments.md); on seed 1 active gaze keeps the ball valid 89 % of the time,
+// so the test asks 85 % of it and the other figures at their targets.
 TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
   const auto dir = std::filesystem::temp_directory_path() / ("fovea-gaze-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const std::string command = std::string(FOVEA_EXECUTABLE) + " experiment gaze-coverage --seeds 1 --policies ActiveGazeControl,LookAtBall --out " + dir.string() +
-                              " > " + (dir.string() + ".log") + " 2>&1";
+  const std::string command = std::string(FOVEA_EXECUTABLE) +
+                              " experiment gaze-coverage --seeds 1 --policies ActiveGazeControl,LookAtBall --out " +
+                              dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(dir / "results.json");
   ASSERT_TRUE(in) << "no results.json";
   const nlohmann::json policies = nlohmann::json::parse(in).at("policies");
-  auto metric = [&](const char* policy, const char* name) { return policies.at(policy).at(name).at("mean").get<double>(); };
+  auto metric = [&](const char* policy, const char* name) {
+    return policies.at(policy).at(name).at("mean").get<double>();
+  };
   EXPECT_GE(metric("ActiveGazeControl", "ballValidity"), 85.0);
   EXPECT_GE(metric("ActiveGazeControl", "fieldObserved"), 80.0);
   EXPECT_GE(metric("ActiveGazeControl", "frontObserved"), 99.0);
@@ -60,7 +62,8 @@ TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront)
   EXPECT_GT(metric("ActiveGazeControl", "frontObserved"), metric("LookAtBall", "frontObserved") + 50.0);
   EXPECT_FALSE(policies.contains("ScanPattern")) << "--policies left it out";
   for (const char* policy : {"ActiveGazeControl", "LookAtBall"}) {
-    EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable")) << policy << ": observed above its ceiling";
+    EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable"))
+        << policy << ": observed above its ceiling";
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "figures")) << "no Fig. 5 panels";
   std::filesystem::remove_all(dir);

@@ -13,9 +13,9 @@
 //
 // maxViewDistance is 2.5 m, not the vision's range: the Gaussian of a footprint clipped at 5 m
 // has its mean 2.5-3 m away and leaves the cells within 1 m of the robot, where it walks next,
-// outside one sigma, so no gaze point ever scored the robot's front (Table II: front observed 85 %
-// at 5 m, 99.7 % at 2.5 m; docs/gaze.md). Beyond 2.5 m a 5 cm cell is also under 2.5 image rows
-// tall, so what is learnt there per look is little.
+// outside one sigma, so no gaze point ever scored the robot's front (front observed on the former
+// Table II scenario: 85-95 % at 5 m whatever the front's gain, 98.6 % at 2.5 m; docs/gaze.md). Beyond 2.5 m a 5 cm
+// cell is also under 2.5 image rows tall, so what is learnt there per look is little.
 //
 // Hysteresis: the current target (kept in the field frame, so it stays put while the robot walks)
 // is re-scored every cycle; another candidate replaces it only after minHoldTime and only if its
