@@ -1,26 +1,56 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
 namespace {
+
+// `fovea experiment ARGUMENTS --out DIR` in a fresh temporary DIR, removed again at the end.
+class ExperimentRun {
+ public:
+  ExperimentRun(const std::string& name, const std::string& arguments)
+      : dir_(std::filesystem::temp_directory_path() / ("fovea-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(dir_);
+    command_ = std::string(FOVEA_EXECUTABLE) + " experiment " + name + " " + arguments + " --out " + dir_.string() + " > " +
+               log() + " 2>&1";
+    status_ = std::system(command_.c_str());
+  }
+  ~ExperimentRun() {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::remove(log());
+  }
+  ExperimentRun(const ExperimentRun&) = delete;
+  ExperimentRun& operator=(const ExperimentRun&) = delete;
+
+  /// Fails the test unless the run exited with 0 and wrote results.json.
+  nlohmann::json results() const {
+    EXPECT_EQ(status_, 0) << command_;
+    std::ifstream in(dir_ / "results.json");
+    EXPECT_TRUE(in) << "no results.json";
+    return in ? nlohmann::json::parse(in) : nlohmann::json::object();
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::string log() const { return dir_.string() + ".log"; }
+
+  std::filesystem::path dir_;
+  std::string command_;
+  int status_ = -1;
+};
 
 // A short Table I run through the fovea program: one seed, one distance, 8 simulated seconds
 // (5 s warm-up, so about 6 samples per model).
 TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-eval-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const std::string command = std::string(FOVEA_EXECUTABLE) +
-                              " experiment obstacle-accuracy --seeds 1 --distances 1.5 --duration 8 --out " +
-                              dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream in(dir / "results.json");
-  ASSERT_TRUE(in) << "no results.json";
-  const nlohmann::json r = nlohmann::json::parse(in);
+  const ExperimentRun run("obstacle-accuracy", "--seeds 1 --distances 1.5 --duration 8");
+  const nlohmann::json r = run.results();
+  ASSERT_FALSE(r.empty());
   EXPECT_EQ(r.at("mode"), "image");
   EXPECT_EQ(r.at("seeds"), 1);
   ASSERT_EQ(r.at("experiments").size(), 1u);
@@ -32,8 +62,6 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
     EXPECT_LT(e.at(model).at("mean").get<double>(), 0.5) << model;
     EXPECT_GE(e.at(model).at("std").get<double>(), 0.0) << model;
   }
-  std::filesystem::remove_all(dir);
-  std::filesystem::remove(dir.string() + ".log");
 }
 
 // Table II end to end, one seed: the full pipeline on rendered images, active gaze and look-at-ball
@@ -41,15 +69,10 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
 // over seeds (docs/experiments.md); on seed 1 active gaze keeps the ball valid 89 % of the time,
 // so the test asks 85 % of it and the other figures at their targets.
 TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-gaze-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  const std::string command = std::string(FOVEA_EXECUTABLE) +
-                              " experiment gaze-coverage --seeds 1 --policies ActiveGazeControl,LookAtBall --out " +
-                              dir.string() + " > " + (dir.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream in(dir / "results.json");
-  ASSERT_TRUE(in) << "no results.json";
-  const nlohmann::json policies = nlohmann::json::parse(in).at("policies");
+  const ExperimentRun run("gaze-coverage", "--seeds 1 --policies ActiveGazeControl,LookAtBall");
+  const nlohmann::json r = run.results();
+  ASSERT_FALSE(r.empty());
+  const nlohmann::json& policies = r.at("policies");
   auto metric = [&](const char* policy, const char* name) {
     return policies.at(policy).at(name).at("mean").get<double>();
   };
@@ -65,9 +88,7 @@ TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront)
     EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable"))
         << policy << ": observed above its ceiling";
   }
-  EXPECT_TRUE(std::filesystem::exists(dir / "figures")) << "no Fig. 5 panels";
-  std::filesystem::remove_all(dir);
-  std::filesystem::remove(dir.string() + ".log");
+  EXPECT_TRUE(std::filesystem::exists(run.dir() / "figures")) << "no Fig. 5 panels";
 }
 
 }  // namespace
