@@ -36,6 +36,7 @@ Result runFovea(const std::string& arguments, const std::string& pluginPath = te
                               out + " 2>" + err;
   const int raw = std::system(command.c_str());
   Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  std::filesystem::remove_all(dir);  // one directory per test process, so nothing else is in it
   return r;
 }
 
