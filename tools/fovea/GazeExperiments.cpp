@@ -31,7 +31,7 @@ namespace {
 
 constexpr const char* kCoverageConfig = "configs/experiments/gaze-coverage.yaml";
 constexpr const char* kTimingConfig = "configs/experiments/gaze-timing.yaml";
-constexpr const char* kPolicies[] = {"ActiveGazeControl", "LookAtBall", "ScanPattern"};
+const std::vector<std::string> kPolicies = {"ActiveGazeControl", "LookAtBall", "ScanPattern"};
 /// Paper Table II, %: ball model validity, soccer field observed, robot's front observed.
 const std::map<std::string, std::vector<double>> kPaper = {{"ActiveGazeControl", {79.96, 75.31, 100.00}},
                                                            {"LookAtBall", {97.01, 53.33, 45.02}}};
@@ -77,7 +77,7 @@ struct CoverageOptions {
   bool json = false;
   std::string config = kCoverageConfig;
   double figureTime = 30.0;
-  std::vector<std::string> policies{std::begin(kPolicies), std::end(kPolicies)};
+  std::vector<std::string> policies = kPolicies;
 };
 
 void runCoverage(const CoverageOptions& o) {
@@ -253,7 +253,7 @@ void addGazeExperiments(CLI::App& app) {
   coverage->add_option("--policies", c->policies, "comma-separated HeadMotionRequest providers to compare")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(CLI::IsMember(std::vector<std::string>(std::begin(kPolicies), std::end(kPolicies))));
+      ->check(CLI::IsMember(kPolicies));
   coverage->callback([c] { runCoverage(*c); });
 
   auto t = std::make_shared<TimingOptions>();

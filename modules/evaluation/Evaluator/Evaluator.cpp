@@ -149,7 +149,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     EvaluationMetrics& m = output<EvaluationMetrics>();
     ++cycles_;
     m.cycles = cycles_;
-    scoreCoverage(truth, now, m);
+    scoreCoverage(now, m);
     if ((m.hasBall = hasProvider("BallModel"))) scoreBall(truth, m);
     if ((m.hasLocalization = hasProvider("RobotPose"))) scoreLocalization(truth, m);
     const std::vector<TrueObject> objects = trueObjects(truth, field);
@@ -190,9 +190,10 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     occluders_.clear();
     for (const auto* list : {&truth.robots, &truth.obstacles})
       for (const GroundTruthObject& o : *list) occluders_.push_back(o);
-    forFrontCells(truth.robotPose, [&](std::size_t i, const Eigen::Vector2d& centre) {
-      if (!occluded(eye, eyeHeight, centre)) lastVisible_[i] = now;
-    });
+    findFrontCells(truth.robotPose);
+    for (const std::size_t i : frontCells_) {
+      if (!occluded(eye, eyeHeight, grid_.centreOf(grid_.cellAt(i)))) lastVisible_[i] = now;
+    }
 
     const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
     if (polygon.size() < 3) return;
@@ -251,10 +252,10 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     return false;
   }
 
-  /// Calls f(index, centre) for the coverage cells in front of the robot (frontBearing,
-  /// frontMinDistance - frontMaxDistance).
-  template <class F>
-  void forFrontCells(const fovea::Pose2& robot, F&& f) const {
+  /// frontCells_: the coverage cells in front of the robot (frontBearing, frontMinDistance -
+  /// frontMaxDistance), found once per cycle for the line of sight and the scores.
+  void findFrontCells(const fovea::Pose2& robot) {
+    frontCells_.clear();
     const fovea::Pose2 toRobot = robot.inverse();
     const Eigen::Vector2d reach = Eigen::Vector2d::Constant(params.frontMaxDistance);
     const fovea::CellIndex low = grid_.clamp(grid_.cellOf(robot.translation() - reach));
@@ -266,12 +267,12 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
         const double distance = local.norm();
         if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
         if (std::abs(std::atan2(local.y(), local.x())) > params.frontBearing) continue;
-        f(grid_.index(column, row), centre);
+        frontCells_.push_back(grid_.index(column, row));
       }
     }
   }
 
-  void scoreCoverage(const GroundTruth& truth, double now, EvaluationMetrics& m) {
+  void scoreCoverage(double now, EvaluationMetrics& m) {
     std::uint64_t fieldSeen = 0;
     for (std::size_t i = 0; i < lastSeen_.size(); ++i) {
       if (inField_[i] && now - lastSeen_[i] <= params.fieldWindow) ++fieldSeen;
@@ -281,11 +282,11 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     std::uint64_t front = 0;
     std::uint64_t frontSeen = 0;
     std::uint64_t frontVisible = 0;
-    forFrontCells(truth.robotPose, [&](std::size_t i, const Eigen::Vector2d&) {
+    for (const std::size_t i : frontCells_) {
       ++front;
       if (now - lastSeen_[i] <= params.frontWindow) ++frontSeen;
       if (now - lastVisible_[i] <= params.frontWindow) ++frontVisible;
-    });
+    }
     frontShareSum_ += percent(frontSeen, front);
     frontVisibleSum_ += percent(frontVisible, front);
     m.fieldObserved = fieldShareSum_ / static_cast<double>(cycles_);
@@ -384,6 +385,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
 
   fovea::GridGeometry grid_;
   std::vector<double> lastSeen_;  ///< s, per coverage cell; -inf: never
+  std::vector<std::size_t> frontCells_;  ///< this cycle's front cells (findFrontCells)
   std::vector<double> lastVisible_;  ///< s, per coverage cell: last in the line of sight (front cells only)
   std::vector<std::uint8_t> inField_;
   std::uint64_t fieldCells_ = 0;
