@@ -12,19 +12,19 @@
 #include "fovea/Registry.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
+#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
-#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/perception/CameraMatrix.h"
 #include "representations/platform/CameraInfo.h"
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/HeadJointRequest.h"
-#include "representations/perception/CameraMatrix.h"
 #include "representations/platform/JointAngles.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
@@ -92,9 +92,12 @@ RobotPose certainPose(double x = 0.0, double y = 0.0, double theta = 0.0) {
 }
 
 std::vector<fovea::Dependency> entropyInputs() {
-  return {dependency<ObstacleMap>("ObstacleMap"),       dependency<RobotPose>("RobotPose"),
-          dependency<FieldDimensions>("FieldDimensions"), dependency<RobotDescription>("RobotDescription"),
-          dependency<JointAngles>("JointAngles"),       dependency<FrameInfo>("FrameInfo"),
+  return {dependency<ObstacleMap>("ObstacleMap"),
+          dependency<RobotPose>("RobotPose"),
+          dependency<FieldDimensions>("FieldDimensions"),
+          dependency<RobotDescription>("RobotDescription"),
+          dependency<JointAngles>("JointAngles"),
+          dependency<FrameInfo>("FrameInfo"),
           dependency<CameraInfo>("CameraInfo")};
 }
 
@@ -133,7 +136,7 @@ TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
   EXPECT_NEAR(e.entropyAt(occupied), 0.0, 1e-6);
   EXPECT_NEAR(e.entropyAt(quarter), 0.8113, 0.005);
   EXPECT_NEAR(e.entropyAt(corrupt), 1.0, 1e-6);  // unknown, not NaN
-  EXPECT_TRUE(e.sources.empty());  // no landmarks on this field, no ball provider
+  EXPECT_TRUE(e.sources.empty());                // no landmarks on this field, no ball provider
 }
 
 TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
@@ -206,8 +209,10 @@ TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWiden
   std::vector<fovea::Dependency> inputs = entropyInputs();
   inputs.push_back(dependency<CameraMatrix>("CameraMatrix"));
   inputs.push_back(dependency<WalkRequest>("WalkRequest"));
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, inputs,
-            {{"EntropyMapProvider", {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}}}});
+  Harness h(
+      {{"EntropyMap", "EntropyMapProvider"}}, inputs,
+      {{"EntropyMapProvider",
+        {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}}}});
   h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the front term
   h.get<RobotPose>() = certainPose();
   h.get<CameraInfo>().width = 640;
@@ -283,8 +288,9 @@ TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {
   Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);
   ObstacleMap map = uniformMap(0.0f);
   // Unknown patches: a ring of small blobs, some closer to each other than the suppression distance.
-  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(1.3, 0.2), Eigen::Vector2d(2.0, 1.5),
-                                       Eigen::Vector2d(-1.0, 1.0), Eigen::Vector2d(0.5, -2.0), Eigen::Vector2d(4.0, 0.0)}) {
+  for (const Eigen::Vector2d& centre :
+       {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(1.3, 0.2), Eigen::Vector2d(2.0, 1.5), Eigen::Vector2d(-1.0, 1.0),
+        Eigen::Vector2d(0.5, -2.0), Eigen::Vector2d(4.0, 0.0)}) {
     for (int dy = -2; dy <= 2; ++dy)
       for (int dx = -2; dx <= 2; ++dx) {
         const fovea::CellIndex c = map.geometry.cellOf(centre) + fovea::CellIndex(dx, dy);
@@ -318,7 +324,8 @@ EntropyMap halfKnownMap(bool leftUnknown) {
   e.entropy.assign(e.geometry.cellCount(), 0.0f);
   for (int row = 0; row < e.geometry.rows(); ++row)
     for (int column = 0; column < e.geometry.columns(); ++column)
-      if ((e.geometry.centreOf({column, row}).y() > 0.0) == leftUnknown) e.entropy[e.geometry.index(column, row)] = 1.0f;
+      if ((e.geometry.centreOf({column, row}).y() > 0.0) == leftUnknown)
+        e.entropy[e.geometry.index(column, row)] = 1.0f;
   return e;
 }
 
@@ -374,11 +381,14 @@ TEST(HeadKinematics, LookAtRoundTripsThroughTheSimulatorsCameraChain) {
   robot.head.cameraOffset = {0.03, 0.0, 0.05};
   robot.head.cameraPitch = 0.1;
   const fovea::CameraModel camera(640, 480, 1.1345);
-  for (const Eigen::Vector2d& target : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.4, 0.3), Eigen::Vector2d(3.0, -2.0),
-                                       Eigen::Vector2d(-0.5, 1.5), Eigen::Vector2d(4.5, 0.2)}) {
+  for (const Eigen::Vector2d& target :
+       {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.4, 0.3), Eigen::Vector2d(3.0, -2.0), Eigen::Vector2d(-0.5, 1.5),
+        Eigen::Vector2d(4.5, 0.2)}) {
     for (const double sway : {0.0, 0.04}) {
-      const fovea::HeadAngles a = fovea::lookAt(robot.head.chain(), Eigen::Vector3d(target.x(), target.y(), 0.0), sway, -sway / 2.0);
-      const fovea::Pose3 sim = fovea::SimulatedWorld::cameraPose(robot, fovea::Pose2(), sway, -sway / 2.0, a.pan, a.tilt);
+      const fovea::HeadAngles a =
+          fovea::lookAt(robot.head.chain(), Eigen::Vector3d(target.x(), target.y(), 0.0), sway, -sway / 2.0);
+      const fovea::Pose3 sim =
+          fovea::SimulatedWorld::cameraPose(robot, fovea::Pose2(), sway, -sway / 2.0, a.pan, a.tilt);
       const fovea::Pose3 own = fovea::cameraInRobot(robot.head.chain(), sway, -sway / 2.0, a.pan, a.tilt);
       EXPECT_TRUE(sim.rotation.isApprox(own.rotation, 1e-12));
       EXPECT_TRUE(sim.translation.isApprox(own.translation, 1e-12));
@@ -487,7 +497,8 @@ TEST(ScanPattern, VisitsThePointsInOrder) {
   p["ScanPattern"]["pan"] = std::vector<double>{0.5, -0.5};
   p["ScanPattern"]["tilt"] = std::vector<double>{0.2, 0.6};
   p["ScanPattern"]["dwellTime"] = YAML::Node(0.1);
-  Harness h({{"HeadMotionRequest", "ScanPattern"}}, {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, p);
+  Harness h({{"HeadMotionRequest", "ScanPattern"}},
+            {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, p);
   std::vector<std::pair<double, double>> visited;
   for (int i = 0; i < 100; ++i) {
     h.step(0.033 * i);
@@ -549,7 +560,10 @@ TEST(TrajectoryWalker, WalksTowardsTheWaypointsInTurn) {
   Parameters p;
   p["TrajectoryWalker"]["x"] = std::vector<double>{1.0, 1.0};
   p["TrajectoryWalker"]["y"] = std::vector<double>{0.0, 1.0};
-  Harness h({{"WalkRequest", "TrajectoryWalker"}}, {dependency<RobotPose>("RobotPose"), dependency<FrameInfo>("FrameInfo")}, p);
+  Harness h({{"WalkRequest", "TrajectoryWalker"}},
+            {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
+             dependency<FrameInfo>("FrameInfo")},
+            p);
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
   h.step(0.0);
   const WalkRequest& w = h.get<WalkRequest>();
@@ -558,8 +572,53 @@ TEST(TrajectoryWalker, WalksTowardsTheWaypointsInTurn) {
   EXPECT_NEAR(w.vy, 0.0, 1e-9);
   h.get<RobotPose>() = certainPose(0.95, 0.0, 0.0);  // first waypoint reached
   h.step(0.033);
-  EXPECT_GT(h.get<WalkRequest>().vy, 0.15);
-  EXPECT_GT(h.get<WalkRequest>().vtheta, 1.0);  // turns to face the way to the second
+  // The second lies to the left: sideways at the engine's limit while turning to face it.
+  EXPECT_NEAR(h.get<WalkRequest>().vy, h.get<RobotDescription>().walk.maxSidewaysSpeed, 1e-9);
+  EXPECT_GT(h.get<WalkRequest>().vtheta, 1.0);
+}
+
+TEST(TrajectoryWalker, FacesTheGivenPointAndKeepsToTheLineWithinTheWalkLimits) {
+  Parameters p;
+  p["TrajectoryWalker"]["x"] = std::vector<double>{1.0};
+  p["TrajectoryWalker"]["y"] = std::vector<double>{1.0};
+  p["TrajectoryWalker"]["face"] = std::vector<double>{0.0, 2.0};
+  p["TrajectoryWalker"]["speed"] = 0.2;
+  Harness h({{"WalkRequest", "TrajectoryWalker"}},
+            {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
+             dependency<FrameInfo>("FrameInfo")},
+            p);
+  RobotDescription& robot = h.get<RobotDescription>();
+  robot.walk.maxForwardSpeed = 0.25;
+  robot.walk.maxSidewaysSpeed = 0.1;
+  h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
+  h.step(0.0);
+  const WalkRequest& w = h.get<WalkRequest>();
+  // The waypoint lies at 45 deg: 0.2 m/s along the diagonal needs 0.141 m/s sideways, more than
+  // the engine's 0.1, so both axes are scaled to 0.1 and the robot stays on the diagonal.
+  EXPECT_NEAR(w.vx, 0.1, 1e-9);
+  EXPECT_NEAR(w.vy, 0.1, 1e-9);
+  // It turns towards (0, 2), straight to its left, not towards the waypoint.
+  EXPECT_NEAR(w.vtheta, 1.5 * M_PI / 2.0, 1e-9);
+  h.get<RobotPose>() = certainPose(0.5, 0.5, M_PI / 2.0);  // now facing +y: the waypoint is ahead-right
+  h.step(0.033);
+  EXPECT_NEAR(h.get<WalkRequest>().vx, 0.1, 1e-9);
+  EXPECT_NEAR(h.get<WalkRequest>().vy, -0.1, 1e-9);
+  EXPECT_NEAR(h.get<WalkRequest>().vtheta, 1.5 * (std::atan2(1.5, -0.5) - M_PI / 2.0), 1e-9);
+}
+
+TEST(TrajectoryWalker, RejectsAFacePointWithoutTwoCoordinates) {
+  Parameters p;
+  p["TrajectoryWalker"]["face"] = std::vector<double>{1.0};
+  try {
+    Harness h({{"WalkRequest", "TrajectoryWalker"}},
+              {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
+               dependency<FrameInfo>("FrameInfo")},
+              p);
+    FAIL() << "a one-value face was accepted";
+  } catch (const fovea::ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "t: module 'TrajectoryWalker': face has 1 values; give none (face the direction of travel) or [x, y]");
+  }
 }
 
 }  // namespace
