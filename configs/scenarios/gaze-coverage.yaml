@@ -1,8 +1,9 @@
 # Table II (fovea experiment gaze-coverage, docs/gaze.md): the cognition robot walks a fixed loop
-# around the field (TrajectoryWalker in configs/experiments/gaze-coverage.yaml) while the ball lies
-# at the centre mark. Obstacles: two standing robots and a pole, and one robot walking to and fro
-# along the lower side, all 0.25 m beyond the field's lines (where robots wait when taken out of
-# play), so that the map has something to find. The paper gives no trajectory or obstacle
+# around the field, turned towards the ball (TrajectoryWalker in configs/experiments/gaze-coverage.yaml;
+# it starts facing the ball, 31 deg left of the first leg) while the ball lies at the centre mark.
+# Obstacles: two standing robots and a pole, and one robot walking to and fro along the lower side,
+# all 0.25 m beyond the field's lines (where robots wait when taken out of play), so that the map
+# has something to find. The paper gives no trajectory or obstacle
 # positions; these are an assumption on its 6 x 4 m field, chosen so that nothing hides the ball
 # or the robot's front from the loop:
 #  - the paper's look-at-ball kept the ball model valid 97 % of the time, so its ball was rarely
@@ -15,7 +16,7 @@ description: Table II gaze coverage - a loop around the field, the ball at the c
 field: ../fields/kidsize-2011.yaml
 robot: ../../robots/dd2010.yaml
 robots:
-  - {name: self, role: striker, team: own, controller: cognition, pose: [-2.0, -1.2, 0.0]}
+  - {name: self, role: striker, team: own, controller: cognition, pose: [-2.0, -1.2, 0.5404]}
   - {name: opponent1, role: defender, team: opponent, controller: static, pose: [2.6, 2.25, 3.1416]}
   - {name: opponent2, role: defender, team: opponent, controller: static, pose: [-2.6, -2.25, 0.0]}
   - name: opponent3

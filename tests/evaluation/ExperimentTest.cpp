@@ -65,24 +65,27 @@ TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
 }
 
 // Table II end to end, one seed: the full pipeline on rendered images, active gaze and look-at-ball
-// (the scan pattern is left out to save time under the sanitizers). The targets hold for the mean
-// over seeds (docs/experiments.md); on seed 1 active gaze keeps the ball valid 89 % of the time,
-// so the test asks 85 % of it and the other figures at their targets.
+// (the scan pattern is left out, and the run cut to 40 s, the first 30 s of the loop, to save time
+// under the sanitizers). On seed 1 active gaze reaches 100 / 87.4 / 99.3 % (ball / field / front)
+// and look-at-ball 100 / 52.8 / 36.1 %; the test asks the targets of the mean over seeds.
 TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
-  const ExperimentRun run("gaze-coverage", "--seeds 1 --policies ActiveGazeControl,LookAtBall");
+  const ExperimentRun run("gaze-coverage", "--seeds 1 --duration 40 --policies ActiveGazeControl,LookAtBall");
   const nlohmann::json r = run.results();
   ASSERT_FALSE(r.empty());
   const nlohmann::json& policies = r.at("policies");
   auto metric = [&](const char* policy, const char* name) {
     return policies.at(policy).at(name).at("mean").get<double>();
   };
-  EXPECT_GE(metric("ActiveGazeControl", "ballValidity"), 85.0);
+  EXPECT_GE(metric("ActiveGazeControl", "ballValidity"), 90.0);
   EXPECT_GE(metric("ActiveGazeControl", "fieldObserved"), 80.0);
   EXPECT_GE(metric("ActiveGazeControl", "frontObserved"), 99.0);
-  // Looking at the ball keeps it, but sees little of the field and almost none of the front.
+  // Looking at the ball keeps it, but sees little of the field and only part of the front.
   EXPECT_GE(metric("LookAtBall", "ballValidity"), 95.0);
   EXPECT_GT(metric("ActiveGazeControl", "fieldObserved"), metric("LookAtBall", "fieldObserved") + 15.0);
   EXPECT_GT(metric("ActiveGazeControl", "frontObserved"), metric("LookAtBall", "frontObserved") + 50.0);
+  // The body turns towards the ball, so looking at it sees part of the front (the paper's 45 %);
+  // facing the direction of travel it saw 11 %.
+  EXPECT_GT(metric("LookAtBall", "frontObserved"), 25.0);
   EXPECT_FALSE(policies.contains("ScanPattern")) << "--policies left it out";
   for (const char* policy : {"ActiveGazeControl", "LookAtBall"}) {
     EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable"))

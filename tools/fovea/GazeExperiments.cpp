@@ -72,7 +72,7 @@ double totalTime(const Pipeline& pipeline, const std::vector<std::string>& modul
 
 struct CoverageOptions {
   std::uint64_t seeds = 3;
-  double duration = 40.0;
+  double duration = 120.0;  // s: the 10 s the Evaluator skips, then about one loop of the trajectory
   std::string out;
   bool json = false;
   std::string config = kCoverageConfig;
