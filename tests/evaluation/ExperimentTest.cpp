@@ -1,13 +1,11 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace {
 
@@ -17,8 +15,8 @@ class ExperimentRun {
   ExperimentRun(const std::string& name, const std::string& arguments)
       : dir_(std::filesystem::temp_directory_path() / ("fovea-" + name + "-" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(dir_);
-    command_ = std::string(FOVEA_EXECUTABLE) + " experiment " + name + " " + arguments + " --out " + dir_.string() + " > " +
-               log() + " 2>&1";
+    command_ = std::string(FOVEA_EXECUTABLE) + " experiment " + name + " " + arguments + " --out " + dir_.string() +
+               " > " + log() + " 2>&1";
     status_ = std::system(command_.c_str());
   }
   ~ExperimentRun() {
