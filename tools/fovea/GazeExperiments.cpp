@@ -35,8 +35,8 @@ const std::vector<std::string> kPolicies = {"ActiveGazeControl", "LookAtBall", "
 /// Paper Table II, %: ball model validity, soccer field observed, robot's front observed.
 const std::map<std::string, std::vector<double>> kPaper = {{"ActiveGazeControl", {79.96, 75.31, 100.00}},
                                                            {"LookAtBall", {97.01, 53.33, 45.02}}};
-const std::vector<std::string> kMetrics = {"ballValidity", "ballValidityRaw", "fieldObserved", "frontObserved", "frontObservable",
-                                           "positionRmse"};
+const std::vector<std::string> kMetrics = {"ballValidity",  "ballValidityRaw", "fieldObserved",
+                                           "frontObserved", "frontObservable", "positionRmse"};
 
 struct Spread {
   double mean = 0.0;
@@ -55,7 +55,8 @@ Spread spread(const std::vector<double>& values) {
 
 double metric(const nlohmann::json& metrics, const std::string& name) {
   if (name == "positionRmse") {
-    return metrics.contains("localization") ? metrics["localization"].value("positionRmse", std::nan("")) : std::nan("");
+    return metrics.contains("localization") ? metrics["localization"].value("positionRmse", std::nan(""))
+                                            : std::nan("");
   }
   return metrics.value(name, std::nan(""));
 }
@@ -94,12 +95,14 @@ void runCoverage(const CoverageOptions& o) {
       SimulationRun run(config, *registry, seed);
       for (std::uint64_t i = 0; i < cycles; ++i) {
         run.runCycle();
-        if (!o.out.empty() && seed == 1 && i == static_cast<std::uint64_t>(std::lround(o.figureTime / base.cycleTime))) {
+        if (!o.out.empty() && seed == 1 &&
+            i == static_cast<std::uint64_t>(std::lround(o.figureTime / base.cycleTime))) {
           writeGazeFigures(run.pipeline(0), std::filesystem::path(o.out) / "figures", std::string("fig5_") + policy);
         }
       }
       const nlohmann::json metrics = metricsOf(run.pipeline(0));
-      if (metrics.empty()) throw InputError(o.config + ": no EvaluationMetrics provider; gaze-coverage needs the Evaluator");
+      if (metrics.empty())
+        throw InputError(o.config + ": no EvaluationMetrics provider; gaze-coverage needs the Evaluator");
       for (const auto& name : kMetrics) samples[name].push_back(metric(metrics, name));
       if (!o.json) {
         std::cerr << policy << " seed " << seed << ": " << metrics.dump() << "\n";
@@ -113,8 +116,8 @@ void runCoverage(const CoverageOptions& o) {
     }
     policies[policy] = entry;
   }
-  const nlohmann::json results = {{"mode", "image"},       {"seeds", o.seeds},         {"duration", o.duration},
-                                  {"config", o.config},    {"policies", policies}};
+  const nlohmann::json results = {
+      {"mode", "image"}, {"seeds", o.seeds}, {"duration", o.duration}, {"config", o.config}, {"policies", policies}};
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     std::ofstream(std::filesystem::path(o.out) / "results.json") << results.dump(2) << "\n";
@@ -123,9 +126,10 @@ void runCoverage(const CoverageOptions& o) {
     std::cout << results.dump(2) << "\n";
     return;
   }
-  std::cout << "Table II (gaze coverage), " << o.seeds << " seeds x " << o.duration << " s, full pipeline on rendered images\n";
+  std::cout << "Table II (gaze coverage), " << o.seeds << " seeds x " << o.duration
+            << " s, full pipeline on rendered images\n";
   std::cout << "mean +- std over seeds; paper figures in brackets\n\n";
-  const char* rows[] = {"ball model validity [%]", "  raw (flagged valid) [%]", "soccer field observed [%]",
+  const char* rows[] = {"ball model validity [%]",    "  raw (flagged valid) [%]",  "soccer field observed [%]",
                         "robot's front observed [%]", "  ceiling (unoccluded) [%]", "position RMSE [m]"};
   std::cout << std::left << std::setw(28) << "";
   for (const std::string& policy : o.policies) std::cout << std::setw(26) << policy;
@@ -138,7 +142,8 @@ void runCoverage(const CoverageOptions& o) {
       cell << std::fixed << std::setprecision(kMetrics[r] == "positionRmse" ? 3 : 2) << s.mean << " +- " << s.std;
       const int paperIndex = r == 0 ? 0 : r == 2 ? 1 : r == 3 ? 2 : -1;
       const auto paper = kPaper.find(policy);
-      if (paperIndex >= 0 && paper != kPaper.end()) cell << " [" << std::setprecision(2) << paper->second[paperIndex] << "]";
+      if (paperIndex >= 0 && paper != kPaper.end())
+        cell << " [" << std::setprecision(2) << paper->second[paperIndex] << "]";
       std::cout << std::setw(26) << cell.str();
     }
     std::cout << "\n";
@@ -175,7 +180,8 @@ void runTiming(const TimingOptions& o) {
   csv << "time,cycle,role,mapping_ms,entropy_ms,sum_ms\n";
   const auto cycles = static_cast<std::uint64_t>(std::lround(o.duration / config.cycleTime));
   const auto figureBefore = static_cast<std::uint64_t>(std::lround(0.5 * o.switchTime / config.cycleTime));
-  const auto figureAfter = static_cast<std::uint64_t>(std::lround(0.5 * (o.switchTime + o.duration) / config.cycleTime));
+  const auto figureAfter =
+      static_cast<std::uint64_t>(std::lround(0.5 * (o.switchTime + o.duration) / config.cycleTime));
   std::map<std::string, std::vector<double>> sums;
   double previousMapping = 0.0, previousEntropy = 0.0;
   for (std::uint64_t i = 0; i < cycles; ++i) {
@@ -188,8 +194,8 @@ void runTiming(const TimingOptions& o) {
     previousMapping = m;
     previousEntropy = e;
     const std::string role = time >= o.switchTime ? "striker" : "goalie";
-    csv << std::fixed << std::setprecision(3) << time << ',' << i << ',' << role << ',' << std::setprecision(4) << dm << ','
-        << de << ',' << dm + de << '\n';
+    csv << std::fixed << std::setprecision(3) << time << ',' << i << ',' << role << ',' << std::setprecision(4) << dm
+        << ',' << de << ',' << dm + de << '\n';
     sums[role + " mapping"].push_back(dm);
     sums[role + " entropy"].push_back(de);
     sums[role + " sum"].push_back(dm + de);
@@ -202,24 +208,29 @@ void runTiming(const TimingOptions& o) {
   script << "set terminal pngcairo size 1000,500\n"
          << "set output '" << (dir / "timing.png").string() << "'\n"
          << "set datafile separator ','\n"
-         << "set title 'Per-cycle time: obstacle mapping, entropy map estimation (goalie, striker from "
-         << o.switchTime << " s)'\n"
+         << "set title 'Per-cycle time: obstacle mapping, entropy map estimation (goalie, striker from " << o.switchTime
+         << " s)'\n"
          << "set xlabel 'time [s]'\nset ylabel 'time per cycle [ms]'\nset key top left\nset grid\n"
-         << "set arrow from " << o.switchTime << ", graph 0 to " << o.switchTime << ", graph 1 nohead dashtype 2 lc rgb 'gray'\n"
-         << "plot '" << (dir / "timing.csv").string() << "' every ::1 using 1:4 with lines lc rgb 'blue' title 'obstacle mapping', \\\n"
+         << "set arrow from " << o.switchTime << ", graph 0 to " << o.switchTime
+         << ", graph 1 nohead dashtype 2 lc rgb 'gray'\n"
+         << "plot '" << (dir / "timing.csv").string()
+         << "' every ::1 using 1:4 with lines lc rgb 'blue' title 'obstacle mapping', \\\n"
          << "     '' every ::1 using 1:5 with lines lc rgb 'red' title 'entropy map estimation', \\\n"
          << "     '' every ::1 using 1:6 with lines lc rgb 'dark-green' title 'sum'\n";
   script.close();
   const std::string command = "gnuplot '" + (dir / "timing.gp").string() + "'";
   const int status = std::system(command.c_str());
 
-  std::cout << "timing, " << o.duration << " s (" << cycles << " cycles), goalie until " << o.switchTime << " s, then striker\n";
-  std::cout << std::left << std::setw(20) << "" << std::setw(10) << "mean" << std::setw(10) << "p99" << std::setw(10) << "max"
+  std::cout << "timing, " << o.duration << " s (" << cycles << " cycles), goalie until " << o.switchTime
+            << " s, then striker\n";
+  std::cout << std::left << std::setw(20) << "" << std::setw(10) << "mean" << std::setw(10) << "p99" << std::setw(10)
+            << "max"
             << "[ms per cycle]\n";
   for (auto& [name, values] : sums) {
     std::sort(values.begin(), values.end());
     const Spread s = spread(values);
-    const double p99 = values.empty() ? 0.0 : values[static_cast<std::size_t>(0.99 * static_cast<double>(values.size() - 1))];
+    const double p99 =
+        values.empty() ? 0.0 : values[static_cast<std::size_t>(0.99 * static_cast<double>(values.size() - 1))];
     std::cout << std::left << std::setw(20) << name << std::fixed << std::setprecision(3) << std::setw(10) << s.mean
               << std::setw(10) << p99 << std::setw(10) << (values.empty() ? 0.0 : values.back()) << "\n";
   }
@@ -236,14 +247,18 @@ void runTiming(const TimingOptions& o) {
 void addGazeExperiments(CLI::App& app) {
   // The `experiment` command is shared with ExperimentCommand.cpp: whichever registers first creates it.
   const auto existing = app.get_subcommands([](CLI::App* s) { return s->get_name() == "experiment"; });
-  CLI::App* experiment = existing.empty() ? app.add_subcommand("experiment", "Run one of the paper's experiments on the simulator")
-                                          : existing.front();
+  CLI::App* experiment = existing.empty()
+                             ? app.add_subcommand("experiment", "Run one of the paper's experiments on the simulator")
+                             : existing.front();
   experiment->require_subcommand(1);
 
   auto c = std::make_shared<CoverageOptions>();
   auto* coverage = experiment->add_subcommand(
-      "gaze-coverage", "Table II: field and front coverage and ball validity of active gaze, look-at-ball and scan pattern");
-  coverage->add_option("--seeds", c->seeds, "number of seeds (1..N)")->capture_default_str()->check(CLI::PositiveNumber);
+      "gaze-coverage",
+      "Table II: field and front coverage and ball validity of active gaze, look-at-ball and scan pattern");
+  coverage->add_option("--seeds", c->seeds, "number of seeds (1..N)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   coverage->add_option("--duration", c->duration, "simulated seconds per run (the Evaluator skips the first 10 s)")
       ->capture_default_str()
       ->check(CLI::Range(11.0, 3600.0));
@@ -257,11 +272,15 @@ void addGazeExperiments(CLI::App& app) {
   coverage->callback([c] { runCoverage(*c); });
 
   auto t = std::make_shared<TimingOptions>();
-  auto* timing = experiment->add_subcommand("timing", "Fig. 6: per-cycle time of obstacle mapping and entropy map estimation in a match");
-  timing->add_option("--duration", t->duration, "simulated seconds")->capture_default_str()->check(CLI::Range(1.0, 3600.0));
+  auto* timing = experiment->add_subcommand(
+      "timing", "Fig. 6: per-cycle time of obstacle mapping and entropy map estimation in a match");
+  timing->add_option("--duration", t->duration, "simulated seconds")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 3600.0));
   timing->add_option("--switch", t->switchTime, "time of the goalie -> striker switch, s")->capture_default_str();
   timing->add_option("--seed", t->seed, "random seed")->capture_default_str();
-  timing->add_option("--out", t->out, "directory for timing.csv, timing.png and the Fig. 5 panels")->capture_default_str();
+  timing->add_option("--out", t->out, "directory for timing.csv, timing.png and the Fig. 5 panels")
+      ->capture_default_str();
   timing->add_option("--config", t->config, "pipeline file")->capture_default_str();
   timing->callback([t] { runTiming(*t); });
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 namespace fovea {
@@ -259,17 +258,20 @@ void Renderer::addStaticScene(const FieldDimensions& field) {
     for (const auto& post : {g.leftPost, g.rightPost}) static_.cylinders.push_back({post, r, 0.0, g.crossbarHeight, c});
     const double yLo = std::min(g.leftPost.y(), g.rightPost.y());
     const double yHi = std::max(g.leftPost.y(), g.rightPost.y());
-    static_.boxes.push_back({{g.leftPost.x() - r, yLo, g.crossbarHeight - g.postDiameter},
-                             {g.leftPost.x() + r, yHi, g.crossbarHeight}, c});
+    static_.boxes.push_back(
+        {{g.leftPost.x() - r, yLo, g.crossbarHeight - g.postDiameter}, {g.leftPost.x() + r, yHi, g.crossbarHeight}, c});
   }
   for (const auto& pole : field.poles) {
     for (std::size_t i = 0; i < pole.bands.size(); ++i) {
       const double z0 = pole.baseHeight + pole.bandHeight * static_cast<double>(i);
-      static_.cylinders.push_back({pole.position, 0.5 * pole.diameter, z0, z0 + pole.bandHeight, field.colour(pole.bands[i])});
+      static_.cylinders.push_back(
+          {pole.position, 0.5 * pole.diameter, z0, z0 + pole.bandHeight, field.colour(pole.bands[i])});
     }
-    if (pole.baseHeight > 0) static_.cylinders.push_back({pole.position, 0.5 * pole.diameter, 0.0, pole.baseHeight, field.colour("line")});
+    if (pole.baseHeight > 0)
+      static_.cylinders.push_back({pole.position, 0.5 * pole.diameter, 0.0, pole.baseHeight, field.colour("line")});
   }
-  for (const auto& o : field.obstacles) static_.cylinders.push_back({o.position, o.radius, 0.0, o.height, field.colour("robot")});
+  for (const auto& o : field.obstacles)
+    static_.cylinders.push_back({o.position, o.radius, 0.0, o.height, field.colour("robot")});
 }
 
 std::uint8_t Renderer::groundClass(const Eigen::Vector2d& point) const {

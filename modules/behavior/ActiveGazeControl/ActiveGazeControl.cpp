@@ -14,8 +14,9 @@
 // maxViewDistance is 2.5 m, not the vision's range: the Gaussian of a footprint clipped at 5 m
 // has its mean 2.5-3 m away and leaves the cells within 1 m of the robot, where it walks next,
 // outside one sigma, so no gaze point ever scored the robot's front (front observed on the former
-// Table II scenario: 85-95 % at 5 m whatever the front's gain, 98.6 % at 2.5 m; docs/gaze.md). Beyond 2.5 m a 5 cm
-// cell is also under 2.5 image rows tall, so what is learnt there per look is little.
+// Table II scenario: 85-95 % at 5 m whatever the front's gain, 98.6 % at 2.5 m; docs/gaze.md).
+// Beyond 2.5 m a 5 cm cell is also under 2.5 image rows tall, so what is learnt there per look is
+// little.
 //
 // Hysteresis: the current target (kept in the field frame, so it stays put while the robot walks)
 // is re-scored every cycle; another candidate replaces it only after minHoldTime and only if its
@@ -23,22 +24,21 @@
 // the best candidate farther than the list's suppression distance, so a region that never becomes
 // known (a ball estimate where no ball is, a hidden area) cannot hold the gaze forever.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "fovea/Module.h"
 #include "fovea/math/CameraModel.h"
+#include "fovea/math/HeadKinematics.h"
 #include "fovea/math/Pose2.h"
 #include "fovea/math/Pose3.h"
 #include "fovea/math/Rotation.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
-#include "fovea/math/HeadKinematics.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/platform/CameraInfo.h"
@@ -63,7 +63,8 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
     d.parameter("maxViewDistance", &Params::maxViewDistance, "distance at which the camera footprint is clipped")
         .withUnit("m")
         .range(0.5, 50.0);
-    d.parameter("samplesPerEdge", &Params::samplesPerEdge, "points per image edge of the footprint polygon").range(1, 64);
+    d.parameter("samplesPerEdge", &Params::samplesPerEdge, "points per image edge of the footprint polygon")
+        .range(1, 64);
     d.parameter("minHoldTime", &Params::minHoldTime, "least time a gaze target is kept").withUnit("s").range(0.0, 10.0);
     d.parameter("maxHoldTime", &Params::maxHoldTime, "time after which a target is given up for another region")
         .withUnit("s")
@@ -125,9 +126,11 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   double fove(const fovea::CameraModel& camera, const fovea::Pose2& robot, const Eigen::Vector2d& gaze) const {
     const RobotDescription::Head& head = input<RobotDescription>().head;
     const Eigen::Vector2d relative = robot.inverse() * gaze;
-    const fovea::HeadAngles angles = head.clamp(fovea::lookAt(head.chain(), Eigen::Vector3d(relative.x(), relative.y(), 0.0)));
+    const fovea::HeadAngles angles =
+        head.clamp(fovea::lookAt(head.chain(), Eigen::Vector3d(relative.x(), relative.y(), 0.0)));
     const fovea::Pose3 robotInField(fovea::rotationZ(robot.theta), Eigen::Vector3d(robot.x, robot.y, 0.0));
-    const fovea::Pose3 cameraInField = robotInField * fovea::cameraInRobot(head.chain(), 0.0, 0.0, angles.pan, angles.tilt);
+    const fovea::Pose3 cameraInField =
+        robotInField * fovea::cameraInRobot(head.chain(), 0.0, 0.0, angles.pan, angles.tilt);
     const auto polygon = camera.fieldOfViewPolygon(cameraInField, params.maxViewDistance, params.samplesPerEdge);
     if (polygon.size() < 3) return 0.0;
 
@@ -192,4 +195,6 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   bool hasTarget_ = false;
 };
 
-FOVEA_MODULE(ActiveGazeControl, "Gaze point with the highest field-of-view entropy (equation 7) among the gaze candidates, with hysteresis")
+FOVEA_MODULE(
+    ActiveGazeControl,
+    "Gaze point with the highest field-of-view entropy (equation 7) among the gaze candidates, with hysteresis")

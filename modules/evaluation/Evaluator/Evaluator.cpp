@@ -34,14 +34,13 @@
 //    errorTarget naming a GroundTruth object, only positions whose nearest true object is that
 //    one are sampled (others belong to other objects). Population std, mean and count.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fovea/Module.h"
 #include "fovea/math/Angle.h"
@@ -59,19 +58,19 @@
 #include "representations/platform/GroundTruth.h"
 
 struct EvaluatorParameters {
-  double warmup = 10.0;            ///< s
-  double ballTolerance = 0.5;      ///< m
-  double cellSize = 0.1;           ///< m
-  double fieldWindow = 10.0;       ///< s
-  double frontWindow = 3.0;        ///< s
+  double warmup = 10.0;                          ///< s
+  double ballTolerance = 0.5;                    ///< m
+  double cellSize = 0.1;                         ///< m
+  double fieldWindow = 10.0;                     ///< s
+  double frontWindow = 3.0;                      ///< s
   double frontBearing = std::numbers::pi / 4.0;  ///< rad
-  double frontMinDistance = 0.2;   ///< m
-  double frontMaxDistance = 1.5;   ///< m
-  double maxViewDistance = 12.0;   ///< m
-  double lostThreshold = 0.5;      ///< m
-  double matchRadius = 0.3;        ///< m
-  double sampleInterval = 0.5;     ///< s
-  std::string errorTarget;         ///< GroundTruth object name, or empty: the nearest
+  double frontMinDistance = 0.2;                 ///< m
+  double frontMaxDistance = 1.5;                 ///< m
+  double maxViewDistance = 12.0;                 ///< m
+  double lostThreshold = 0.5;                    ///< m
+  double matchRadius = 0.3;                      ///< m
+  double sampleInterval = 0.5;                   ///< s
+  std::string errorTarget;                       ///< GroundTruth object name, or empty: the nearest
 };
 
 namespace {
@@ -114,22 +113,44 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.require<GroundTruth>().require<FrameInfo>().require<FieldDimensions>().require<CameraInfo>();
     d.use<RobotPose>().use<BallModel>().use<ObstacleList>().use<SectorObstacleModel>();
     d.provide<EvaluationMetrics>();
-    d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored").withUnit("s").range(0.0, 3600.0);
-    d.parameter("ballTolerance", &Params::ballTolerance, "largest ball model error that counts as valid").withUnit("m").range(0.0, 10.0);
+    d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
+        .withUnit("s")
+        .range(0.0, 3600.0);
+    d.parameter("ballTolerance", &Params::ballTolerance, "largest ball model error that counts as valid")
+        .withUnit("m")
+        .range(0.0, 10.0);
     d.parameter("cellSize", &Params::cellSize, "coverage grid resolution").withUnit("m").range(0.01, 1.0);
-    d.parameter("fieldWindow", &Params::fieldWindow, "a field cell counts as observed this long").withUnit("s").range(0.0, 3600.0);
-    d.parameter("frontWindow", &Params::frontWindow, "a front cell counts as observed this long").withUnit("s").range(0.0, 3600.0);
-    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front").withUnit("rad").range(0.0, 3.15);
-    d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front").withUnit("m").range(0.0, 10.0);
-    d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front").withUnit("m").range(0.0, 10.0);
-    d.parameter("maxViewDistance", &Params::maxViewDistance, "the field of view is clipped to this distance from the camera")
+    d.parameter("fieldWindow", &Params::fieldWindow, "a field cell counts as observed this long")
+        .withUnit("s")
+        .range(0.0, 3600.0);
+    d.parameter("frontWindow", &Params::frontWindow, "a front cell counts as observed this long")
+        .withUnit("s")
+        .range(0.0, 3600.0);
+    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front")
+        .withUnit("rad")
+        .range(0.0, 3.15);
+    d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("maxViewDistance", &Params::maxViewDistance,
+                "the field of view is clipped to this distance from the camera")
         .withUnit("m")
         .range(0.1, 100.0);
-    d.parameter("lostThreshold", &Params::lostThreshold, "position error above which the robot counts as lost").withUnit("m").range(0.0, 100.0);
-    d.parameter("matchRadius", &Params::matchRadius, "largest distance of a reported to a true obstacle that matches").withUnit("m").range(0.0, 10.0);
-    d.parameter("sampleInterval", &Params::sampleInterval, "time between obstacle position error samples").withUnit("s").range(0.001, 3600.0);
+    d.parameter("lostThreshold", &Params::lostThreshold, "position error above which the robot counts as lost")
+        .withUnit("m")
+        .range(0.0, 100.0);
+    d.parameter("matchRadius", &Params::matchRadius, "largest distance of a reported to a true obstacle that matches")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("sampleInterval", &Params::sampleInterval, "time between obstacle position error samples")
+        .withUnit("s")
+        .range(0.001, 3600.0);
     d.parameter("errorTarget", &Params::errorTarget,
-                "GroundTruth robot or obstacle the position errors are measured to; empty: each position's nearest true object");
+                "GroundTruth robot or obstacle the position errors are measured to; empty: each position's nearest "
+                "true object");
   }
 
   void initialize() override {
@@ -156,8 +177,9 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     if ((m.hasMap = hasProvider("ObstacleList"))) scoreMap(objects, m);
     if (now >= nextSample_) {
       // Fixed 500 ms steps from the first scored cycle; a gap in time restarts the steps.
-      nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now ? nextSample_ + params.sampleInterval
-                                                                                            : now + params.sampleInterval;
+      nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now
+                        ? nextSample_ + params.sampleInterval
+                        : now + params.sampleInterval;
       sampleErrors(truth, objects, m);
     }
   }
@@ -221,7 +243,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
         const double origin = grid_.origin().x();
         const double size = grid_.cellSize();
         const int from = std::max(0, static_cast<int>(std::ceil((crossings_[k] - origin) / size - 0.5)));
-        const int to = std::min(grid_.columns() - 1, static_cast<int>(std::floor((crossings_[k + 1] - origin) / size - 0.5)));
+        const int to =
+            std::min(grid_.columns() - 1, static_cast<int>(std::floor((crossings_[k + 1] - origin) / size - 0.5)));
         for (int column = from; column <= to; ++column) {
           const Eigen::Vector2d centre = grid_.centreOf({column, row});
           if (!occluded(eye, eyeHeight, centre)) lastSeen_[grid_.index(column, row)] = now;
@@ -262,8 +285,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     const fovea::CellIndex high = grid_.clamp(grid_.cellOf(robot.translation() + reach));
     for (int row = low.y(); row <= high.y(); ++row) {
       for (int column = low.x(); column <= high.x(); ++column) {
-        const Eigen::Vector2d centre = grid_.centreOf({column, row});
-        const Eigen::Vector2d local = toRobot * centre;
+        const Eigen::Vector2d local = toRobot * grid_.centreOf({column, row});
         const double distance = local.norm();
         if (distance < params.frontMinDistance || distance > params.frontMaxDistance) continue;
         if (std::abs(std::atan2(local.y(), local.x())) > params.frontBearing) continue;
@@ -279,16 +301,14 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     }
     fieldShareSum_ += percent(fieldSeen, fieldCells_);
 
-    std::uint64_t front = 0;
     std::uint64_t frontSeen = 0;
     std::uint64_t frontVisible = 0;
     for (const std::size_t i : frontCells_) {
-      ++front;
       if (now - lastSeen_[i] <= params.frontWindow) ++frontSeen;
       if (now - lastVisible_[i] <= params.frontWindow) ++frontVisible;
     }
-    frontShareSum_ += percent(frontSeen, front);
-    frontVisibleSum_ += percent(frontVisible, front);
+    frontShareSum_ += percent(frontSeen, frontCells_.size());
+    frontVisibleSum_ += percent(frontVisible, frontCells_.size());
     m.fieldObserved = fieldShareSum_ / static_cast<double>(cycles_);
     m.frontObserved = frontShareSum_ / static_cast<double>(cycles_);
     m.frontObservable = frontVisibleSum_ / static_cast<double>(cycles_);
@@ -339,7 +359,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       }
     }
     std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
-      return a.distance != b.distance ? a.distance < b.distance : (a.reported != b.reported ? a.reported < b.reported : a.truth < b.truth);
+      return a.distance != b.distance ? a.distance < b.distance
+                                      : (a.reported != b.reported ? a.reported < b.reported : a.truth < b.truth);
     });
     usedReported_.assign(reported.size(), 0);
     usedTrue_.assign(objects.size(), 0);
@@ -361,7 +382,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       if (objects.empty()) return;
       std::size_t nearest = 0;
       for (std::size_t t = 1; t < objects.size(); ++t) {
-        if ((objects[t].position - position).squaredNorm() < (objects[nearest].position - position).squaredNorm()) nearest = t;
+        if ((objects[t].position - position).squaredNorm() < (objects[nearest].position - position).squaredNorm())
+          nearest = t;
       }
       if (!params.errorTarget.empty() && objects[nearest].name != params.errorTarget) return;
       errors.add((objects[nearest].position - position).norm());
@@ -372,7 +394,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     }
     if (hasProvider("SectorObstacleModel")) {
       const SectorObstacleModel& sectors = input<SectorObstacleModel>();
-      for (const SectorObstacle& o : sectors.obstacles) sample(sectorErrors_, sectors.fieldValid ? o.field : truth.robotPose * o.relative);
+      for (const SectorObstacle& o : sectors.obstacles)
+        sample(sectorErrors_, sectors.fieldValid ? o.field : truth.robotPose * o.relative);
       m.obstacleErrors.models["sector"] = sectorErrors_.statistics();
     }
   }
@@ -384,9 +407,9 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   };
 
   fovea::GridGeometry grid_;
-  std::vector<double> lastSeen_;  ///< s, per coverage cell; -inf: never
+  std::vector<double> lastSeen_;         ///< s, per coverage cell; -inf: never
   std::vector<std::size_t> frontCells_;  ///< this cycle's front cells (findFrontCells)
-  std::vector<double> lastVisible_;  ///< s, per coverage cell: last in the line of sight (front cells only)
+  std::vector<double> lastVisible_;      ///< s, per coverage cell: last in the line of sight (front cells only)
   std::vector<std::uint8_t> inField_;
   std::uint64_t fieldCells_ = 0;
   std::vector<GroundTruthObject> occluders_;
