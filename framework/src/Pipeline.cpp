@@ -228,6 +228,19 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
     bindAll(s.info->uses, false);
     auto module = created[name];
     module->bind(*s.info, std::move(slots));
+    auto bindHandles = [&](const std::vector<Dependency>& deps) {
+      for (const auto& d : deps)
+        if (d.bind) d.bind(*module, blackboard_.find(d.name)->data.get(), providerOf_.count(d.name) != 0);
+    };
+    bindHandles(s.info->provides);
+    bindHandles(s.info->requires_);
+    bindHandles(s.info->uses);
+    for (const auto& named : s.info->requiresNamedBy) {
+      std::vector<const void*> values;
+      for (const auto& n : s.info->parameter(named.parameter)->strings(module->parameterStorage()))
+        values.push_back(blackboard_.find(n)->data.get());
+      if (named.bind) named.bind(*module, values);
+    }
     instances_.push_back({module, s.info});
     timings_.push_back({name, {}});
   }

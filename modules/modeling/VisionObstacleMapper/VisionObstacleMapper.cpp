@@ -70,8 +70,9 @@ struct VisionObstacleMapperParameters {
 class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<ObstaclePercept>().require<RobotPose>().require<FrameInfo>().require<FieldDimensions>();
-    d.provide<OccupancyLayer>("VisionObstacleLayer");
+    d.require(&VisionObstacleMapper::percept_).require(&VisionObstacleMapper::pose_);
+    d.require(&VisionObstacleMapper::frame_).require(&VisionObstacleMapper::field_);
+    d.provide(&VisionObstacleMapper::layer_, "VisionObstacleLayer");
     d.parameter("cellSize", &Params::cellSize, "grid resolution").withUnit("m").range(0.005, 0.5);
     d.parameter("reliabilityTimeout", &Params::reliabilityTimeout,
                 "time without observation after which a cell is unknown again (linear decay of the reliability); 0: never")
@@ -107,12 +108,11 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   }
 
   void update() override {
-    const FieldDimensions& field = input<FieldDimensions>();
-    const double now = input<FrameInfo>().time;
-    OccupancyLayer& layer = output<OccupancyLayer>("VisionObstacleLayer");
-    prepare(field, layer);
+    const double now = frame_->time;
+    OccupancyLayer& layer = *layer_;
+    prepare(*field_, layer);
     layer.time = now;
-    const RobotPose& pose = input<RobotPose>();
+    const RobotPose& pose = *pose_;
     if (!pose.valid || !std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) ||
         !pose.covariance.allFinite()) {
       return;
@@ -141,7 +141,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     // 1. Accept or reject each scanline; lay the Gaussians of those ending on an obstacle.
     rays_.clear();
     stamped_.clear();
-    for (const ObstacleScanline& s : input<ObstaclePercept>().scanlines) {
+    for (const ObstacleScanline& s : percept_->scanlines) {
       if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() || (s.endsOnObstacle && !s.endCovariance.allFinite())) {
         ++layer.rejectedObservations;
         continue;
@@ -203,6 +203,12 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   }
 
  private:
+  fovea::In<ObstaclePercept> percept_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<FrameInfo> frame_;
+  fovea::In<FieldDimensions> field_;
+  fovea::Out<OccupancyLayer> layer_;
+
   struct Ray {
     Eigen::Vector2d start;
     Eigen::Vector2d end;
