@@ -1,7 +1,7 @@
 #include "fovea/Parameter.h"
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
 
 namespace fovea {
 
@@ -17,6 +17,13 @@ std::string formatNumber(double v) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
   return std::string(buffer, result.ptr);
+}
+
+void ParameterSpec::checkRange(double x) const {
+  if ((min && x < *min) || (max && x > *max)) {
+    throw ParameterError("value " + formatNumber(x) + " is out of range [" + formatNumber(min.value_or(-1e300)) + ", " +
+                         formatNumber(max.value_or(1e300)) + "]");
+  }
 }
 
 std::string toYamlText(const YAML::Node& n) {

@@ -15,7 +15,7 @@ namespace {
 
 struct Selected {
   const ModuleInfo* info = nullptr;
-  Location where;  ///< the providers: line that selected it first
+  Location where;                     ///< the providers: line that selected it first
   std::vector<Dependency> requires_;  ///< declared plus those named by parameters
 };
 
@@ -80,8 +80,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
     }
     const ModuleInfo* info = registry.find(module);
     if (!info) throw ConfigError(value.where, "unknown module '" + module + "'" + didYouMean(module, known));
-    const bool provides = std::any_of(info->provides.begin(), info->provides.end(),
-                                      [&](const Dependency& d) { return d.name == rep; });
+    const bool provides =
+        std::any_of(info->provides.begin(), info->provides.end(), [&](const Dependency& d) { return d.name == rep; });
     if (!provides) {
       std::vector<std::string> names;
       for (const auto& d : info->provides) names.push_back(d.name);
@@ -98,7 +98,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
       auto it = providerOf_.find(d.name);
       if (it != providerOf_.end()) {
         const std::string other = it->second.empty() ? std::string("the platform") : "'" + it->second + "'";
-        throw ConfigError(s.where, "representation '" + d.name + "' provided twice: by " + other + " and by '" + name + "'");
+        throw ConfigError(s.where,
+                          "representation '" + d.name + "' provided twice: by " + other + " and by '" + name + "'");
       }
       if (off.count(d.name)) {
         throw ConfigError(config.providers.at(d.name).where,
@@ -122,7 +123,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
       if (!info->parameter(param)) {
         std::vector<std::string> names;
         for (const auto& p : info->parameters) names.push_back(p.name);
-        throw ConfigError(value.where, "unknown parameter '" + param + "' of module '" + module + "'" + didYouMean(param, names));
+        throw ConfigError(value.where,
+                          "unknown parameter '" + param + "' of module '" + module + "'" + didYouMean(param, names));
       }
     }
   }
@@ -132,37 +134,46 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
     if (values != config.parameters.end()) {
       for (const auto& [param, value] : values->second) {
         try {
-          s.info->parameter(param)->apply(*s.info->parameter(param), module->parameterStorage(), value.node);
+          s.info->parameter(param)->apply(module->parameterStorage(), value.node);
         } catch (const ParameterError& e) {
-          throw ConfigError(locationOf(value.node, value.where.file), "parameter '" + name + "." + param + "' " + e.what());
+          throw ConfigError(locationOf(value.node, value.where.file),
+                            "parameter '" + name + "." + param + "' " + e.what());
         }
       }
     }
     for (const auto& named : s.info->requiresNamedBy) {
       const ParameterSpec* spec = s.info->parameter(named.parameter);
       if (!spec || !spec->strings) {
-        throw ConfigError(s.where, "module '" + name + "' names inputs by '" + named.parameter + "', which is not a list<string> parameter");
+        throw ConfigError(s.where, "module '" + name + "' names inputs by '" + named.parameter +
+                                       "', which is not a list<string> parameter");
       }
       for (const auto& n : spec->strings(module->parameterStorage())) s.requires_.push_back({n, named.type});
     }
     created[name] = std::move(module);
   }
 
-  // 3. Every requirement has a provider of the right type; restricted representations.
+  // 3. Restricted representations, read by REQUIRES or USES; every requirement has a provider
+  // of the right type.
   for (const auto& [name, s] : selected) {
-    for (const auto& r : s.requires_) {
+    auto checkArea = [&](const Dependency& r, const char* how) {
       auto restricted = platform.restrictedTo.find(r.name);
       if (restricted != platform.restrictedTo.end() && s.info->area != restricted->second) {
-        throw ConfigError(s.where, "module '" + name + "' (" + s.info->area + ") requires '" + r.name + "', which only " +
-                                       restricted->second + " modules may read");
+        throw ConfigError(s.where, "module '" + name + "' (" + s.info->area + ") " + how + " '" + r.name +
+                                       "', which only " + restricted->second + " modules may read");
       }
+    };
+    for (const auto& r : s.requires_) checkArea(r, "requires");
+    for (const auto& r : s.info->uses) checkArea(r, "uses");
+    for (const auto& r : s.requires_) {
       if (!providerOf_.count(r.name)) {
         if (off.count(r.name)) {
-          throw ConfigError(config.providers.at(r.name).where, "'" + r.name + "' is switched off, but '" + name + "' requires it");
+          throw ConfigError(config.providers.at(r.name).where,
+                            "'" + r.name + "' is switched off, but '" + name + "' requires it");
         }
         std::vector<std::string> provided;
         for (const auto& [n, p] : providerOf_) provided.push_back(n);
-        throw ConfigError(file + ": no provider for '" + r.name + "', required by '" + name + "'" + didYouMean(r.name, provided));
+        throw ConfigError(file + ": no provider for '" + r.name + "', required by '" + name + "'" +
+                          didYouMean(r.name, provided));
       }
     }
     std::vector<Dependency> checked = s.requires_;
@@ -170,9 +181,10 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
     for (const auto& r : checked) {
       auto t = typeOf.find(r.name);
       if (t != typeOf.end() && t->second->name != r.type->name) {
-        const std::string by = providerOf_[r.name].empty() ? std::string("the platform") : "'" + providerOf_[r.name] + "'";
-        throw ConfigError(s.where, "'" + r.name + "' is a '" + std::string(t->second->name) + "' from " + by + ", but '" +
-                                       name + "' reads it as a '" + typeName(r) + "'");
+        const std::string by =
+            providerOf_[r.name].empty() ? std::string("the platform") : "'" + providerOf_[r.name] + "'";
+        throw ConfigError(s.where, "'" + r.name + "' is a '" + std::string(t->second->name) + "' from " + by +
+                                       ", but '" + name + "' reads it as a '" + typeName(r) + "'");
       }
     }
   }
@@ -219,18 +231,10 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
 
   for (const auto& name : order_) {
     const Selected& s = selected[name];
-    std::vector<ModuleBase::Slot> slots;
-    auto bindAll = [&](const std::vector<Dependency>& deps, bool writable) {
-      for (const auto& d : deps) slots.push_back({d.name, blackboard_.find(d.name), writable, providerOf_.count(d.name) != 0});
-    };
-    bindAll(s.info->provides, true);
-    bindAll(s.requires_, false);
-    bindAll(s.info->uses, false);
     auto module = created[name];
-    module->bind(*s.info, std::move(slots));
+    module->bind(*s.info);
     auto bindHandles = [&](const std::vector<Dependency>& deps) {
-      for (const auto& d : deps)
-        if (d.bind) d.bind(*module, blackboard_.find(d.name)->data.get(), providerOf_.count(d.name) != 0);
+      for (const auto& d : deps) d.bind(*module, blackboard_.find(d.name)->data.get(), providerOf_.count(d.name) != 0);
     };
     bindHandles(s.info->provides);
     bindHandles(s.info->requires_);
@@ -239,7 +243,7 @@ Pipeline::Pipeline(const PipelineConfig& config, const Registry& registry, const
       std::vector<const void*> values;
       for (const auto& n : s.info->parameter(named.parameter)->strings(module->parameterStorage()))
         values.push_back(blackboard_.find(n)->data.get());
-      if (named.bind) named.bind(*module, values);
+      named.bind(*module, values);
     }
     instances_.push_back({module, s.info});
     timings_.push_back({name, {}});
@@ -289,10 +293,11 @@ void Pipeline::runCycle() {
   if (static_cast<double>(total) * 1e-9 > cycleTime_) {
     ++overruns_;
     if (warnings_ < 20) {
-      std::string message = "cycle " + std::to_string(cycles_ - 1) + " took " + formatNumber(static_cast<double>(total) * 1e-6) +
-                            " ms (budget " + formatNumber(cycleTime_ * 1e3) + " ms); slowest module: " +
-                            (instances_.empty() ? std::string("none") : instances_[slowest].info->name) + " (" +
-                            formatNumber(static_cast<double>(slowestTime) * 1e-6) + " ms)";
+      std::string message =
+          "cycle " + std::to_string(cycles_ - 1) + " took " + formatNumber(static_cast<double>(total) * 1e-6) +
+          " ms (budget " + formatNumber(cycleTime_ * 1e3) +
+          " ms); slowest module: " + (instances_.empty() ? std::string("none") : instances_[slowest].info->name) +
+          " (" + formatNumber(static_cast<double>(slowestTime) * 1e-6) + " ms)";
       if (++warnings_ == 20) message += "; further overrun warnings suppressed";
       if (warn_) {
         warn_(message);

@@ -2,7 +2,7 @@
 set(FOVEA_TEST_PLUGINS ${CMAKE_BINARY_DIR}/test-plugins)
 unset(FOVEA_PLUGIN_INSTALL_DIR)
 set(FOVEA_PLUGIN_OUTPUT_DIR ${FOVEA_TEST_PLUGINS}/good)
-foreach(plugin Producer Doubler Negator Echo Summer CycleA CycleB TextReader Thrower Twin)
+foreach(plugin Producer Doubler Negator Echo Summer CycleA CycleB TextReader Thrower Twin Observer Polynomial Peeker)
   fovea_add_module(${plugin} SOURCES plugins/${plugin}.cpp AREA modeling)
   list(APPEND test_plugins ${plugin})
 endforeach()

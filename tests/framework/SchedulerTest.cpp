@@ -97,3 +97,48 @@ TEST(Scheduler, ModuleExceptionNamesModuleAndCycle) {
     EXPECT_STREQ(e.what(), "module 'Thrower' failed in cycle 1: sensor exploded");
   }
 }
+
+TEST(Handles, UsesWithoutProviderIsNotProvidedAndKeepsItsDefault) {
+  auto p = pipeline("observer.yaml");
+  for (int i = 0; i < 2; ++i) p->runCycle();
+  EXPECT_EQ(p->providerOf("Doubled"), "");
+  EXPECT_DOUBLE_EQ(p->blackboard().get<Number>("ObservedProvided").value, 0.0);
+  EXPECT_DOUBLE_EQ(p->blackboard().get<Number>("Observed").value, Number{}.value);
+}
+
+TEST(Handles, UsesWithProviderIsProvidedAndReadsTheEntry) {
+  auto p = pipeline("observer-provided.yaml");
+  for (int i = 0; i < 2; ++i) p->runCycle();
+  EXPECT_DOUBLE_EQ(p->blackboard().get<Number>("ObservedProvided").value, 1.0);
+  // Observer sorts before Doubler and only USES Doubled: it reads cycle 1's 2 x 1.5.
+  EXPECT_DOUBLE_EQ(p->blackboard().get<Number>("Observed").value, 3.0);
+}
+
+TEST(Handles, InListFollowsTheParametersOrder) {
+  auto p = pipeline("polynomial.yaml");
+  p->runCycle();
+  // digits: [Doubled, Raw] with Raw 1.5 and Doubled 3: 10 x 3 + 1.5 (the other order gives 18).
+  EXPECT_DOUBLE_EQ(p->blackboard().get<Number>("Polynomial").value, 31.5);
+}
+
+TEST(Handles, MisspelledOutputNameFailsWhenThePipelineIsBuilt) {
+  EXPECT_EQ(configError("misspelled-output.yaml", registry()),
+            testConfig("misspelled-output.yaml").string() +
+                ":4:12: module 'Doubler' does not provide 'Doubeld' (it provides: Doubled)");
+}
+
+TEST(Handles, RestrictedRepresentationIsRefusedToAUsesInputOutsideItsArea) {
+  fovea::PlatformSpec platform;
+  platform.provides.push_back({"Truth", &fovea::typeOps<Number>()});
+  platform.restrictedTo["Truth"] = "evaluation";
+  fovea::PipelineConfig config;
+  config.file = "inline.yaml";
+  config.providers["Peek"] = {YAML::Node("Peeker"), {"inline.yaml", 2, 9}};
+  try {
+    fovea::Pipeline p(config, registry(), platform);
+    FAIL() << "no error";
+  } catch (const fovea::ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "inline.yaml:2:9: module 'Peeker' (modeling) uses 'Truth', which only evaluation modules may read");
+  }
+}

@@ -12,15 +12,17 @@
 #include "representations/platform/FieldDimensions.h"
 
 struct KeepOutZoneSourceParameters {
-  double cellSize = 0.05;  ///< m, must match the other layers'
+  double cellSize = 0.05;                            ///< m, must match the other layers'
   std::map<std::string, std::vector<double>> zones;  ///< name -> [x m, y m, radius m], field frame
 };
 
 class KeepOutZoneSource : public fovea::Module<KeepOutZoneSourceParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FieldDimensions>().provide<OccupancyLayer>("KeepOutLayer");
-    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'").withUnit("m").range(0.005, 0.5);
+    d.require(&KeepOutZoneSource::field_).provide(&KeepOutZoneSource::layer_, "KeepOutLayer");
+    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'")
+        .withUnit("m")
+        .range(0.005, 0.5);
     d.parameter("zones", &Params::zones, "keep-out circles: name -> [x, y, radius] in the field frame").withUnit("m");
   }
 
@@ -33,10 +35,10 @@ class KeepOutZoneSource : public fovea::Module<KeepOutZoneSourceParameters> {
   }
 
   void update() override {
-    const FieldDimensions& field = input<FieldDimensions>();
+    const FieldDimensions& field = *field_;
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
-    OccupancyLayer& layer = output<OccupancyLayer>("KeepOutLayer");
+    OccupancyLayer& layer = *layer_;
     if (grid == layer.geometry && layer.cells.size() == grid.cellCount()) return;  // zones never move
     layer.reset(grid);
     layer.reliabilityTimeout = 0.0;  // configured knowledge does not fade
@@ -47,5 +49,9 @@ class KeepOutZoneSource : public fovea::Module<KeepOutZoneSourceParameters> {
       }
     }
   }
+
+ private:
+  fovea::In<FieldDimensions> field_;
+  fovea::Out<OccupancyLayer> layer_;
 };
 FOVEA_MODULE(KeepOutZoneSource, "Example out-of-tree obstacle source: configured keep-out circles")

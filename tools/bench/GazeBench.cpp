@@ -43,7 +43,7 @@ const fovea::Registry& gazeRegistry() {
 }
 
 template <class T>
-fovea::Dependency input(const std::string& name) {
+fovea::Dependency platformEntry(const std::string& name) {
   return {name, &fovea::typeOps<T>()};
 }
 
@@ -93,18 +93,18 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
   fovea::PipelineConfig config;
   config.file = "bench";
   fovea::PlatformSpec platform;
-  platform.provides = {input<RobotPose>("RobotPose"), input<RobotDescription>("RobotDescription"),
-                       input<FrameInfo>("FrameInfo"), input<CameraInfo>("CameraInfo")};
+  platform.provides = {platformEntry<RobotPose>("RobotPose"), platformEntry<RobotDescription>("RobotDescription"),
+                       platformEntry<FrameInfo>("FrameInfo"), platformEntry<CameraInfo>("CameraInfo")};
   if (withProvider) {
     config.providers["EntropyMap"] = {YAML::Node("EntropyMapProvider"), {}};
     config.parameters["EntropyMapProvider"]["candidates"] = {YAML::Node(candidates), {}};
-    for (const auto& d :
-         {input<ObstacleMap>("ObstacleMap"), input<FieldDimensions>("FieldDimensions"),
-          input<JointAngles>("JointAngles"), input<BallModel>("BallModel"), input<CameraMatrix>("CameraMatrix")})
+    for (const auto& d : {platformEntry<ObstacleMap>("ObstacleMap"), platformEntry<FieldDimensions>("FieldDimensions"),
+                          platformEntry<JointAngles>("JointAngles"), platformEntry<BallModel>("BallModel"),
+                          platformEntry<CameraMatrix>("CameraMatrix")})
       platform.provides.push_back(d);
   } else {
-    platform.provides.push_back(input<EntropyMap>("EntropyMap"));
-    platform.provides.push_back(input<GazeCandidates>("GazeCandidates"));
+    platform.provides.push_back(platformEntry<EntropyMap>("EntropyMap"));
+    platform.provides.push_back(platformEntry<GazeCandidates>("GazeCandidates"));
   }
   if (withControl) config.providers["HeadMotionRequest"] = {YAML::Node("ActiveGazeControl"), {}};
   auto pipeline = std::make_unique<fovea::Pipeline>(config, gazeRegistry(), platform);

@@ -1,13 +1,13 @@
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace fovea {
 
@@ -42,9 +42,9 @@ struct ConfigSchema {
 /// per representation in `providers`, per parameter in `parameters`, per top-level key otherwise).
 struct PipelineConfig {
   std::filesystem::path file;
-  std::map<std::string, Located> providers;  ///< representation -> module name, or `off`
+  std::map<std::string, Located> providers;                          ///< representation -> module name, or `off`
   std::map<std::string, std::map<std::string, Located>> parameters;  ///< module -> name -> value
-  std::map<std::string, Location> parameterModules;  ///< module -> where its parameters were last set
+  std::map<std::string, Location> parameterModules;                  ///< module -> where its parameters were last set
   std::map<std::string, Located> settings;  ///< other top-level keys; path keys already resolved
   std::vector<std::filesystem::path> pluginPath;
   double cycleTime = 0.033;  ///< s
@@ -62,22 +62,5 @@ PipelineConfig loadConfig(const std::filesystem::path& file, const ConfigSchema&
 YAML::Node loadYamlFile(const std::filesystem::path& file);
 
 Location locationOf(const YAML::Node& node, const std::string& file);
-
-/// Reads `map[key]` as T; a missing key or a value of the wrong type is a located ConfigError.
-template <class T>
-T read(const YAML::Node& map, const std::string& key, const std::string& file) {
-  const YAML::Node n = map[key];
-  if (!n) throw ConfigError(locationOf(map, file), "missing key '" + key + "'");
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(locationOf(n, file), "'" + key + "' has the wrong type");
-  }
-}
-/// As read(), with a fallback when the key is absent.
-template <class T>
-T read(const YAML::Node& map, const std::string& key, const std::string& file, const T& fallback) {
-  return map[key] ? read<T>(map, key, file) : fallback;
-}
 
 }  // namespace fovea

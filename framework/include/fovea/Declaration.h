@@ -32,10 +32,9 @@ struct ParameterNamedDependency {
 
 /// Everything the framework knows about a module without constructing it.
 struct ModuleInfo {
-  int abiVersion = 0;
   std::string name;
   std::string description;
-  std::string area;  ///< perception, modeling, behavior, evaluation, ... (the folder in modules/)
+  std::string area;                   ///< perception, modeling, behavior, evaluation, ... (the folder in modules/)
   std::vector<Dependency> requires_;  ///< ordered before this module in the same cycle
   std::vector<Dependency> uses;       ///< read as they are; may hold last cycle's value
   std::vector<Dependency> provides;
@@ -80,34 +79,13 @@ class Declaration {
   /// Requires one representation of type T for each name in the list<string> parameter.
   template <class M, class T>
   Declaration& requireEach(InList<T> M::*handle, std::string parameter) {
-    info_.requiresNamedBy.push_back({std::move(parameter), &typeOps<T>(),
-                                     [handle](ModuleBase& m, const std::vector<const void*>& values) {
-                                       HandleAccess::bind(static_cast<M&>(m).*handle, values);
-                                     }});
+    info_.requiresNamedBy.push_back(
+        {std::move(parameter), &typeOps<T>(), [handle](ModuleBase& m, const std::vector<const void*>& values) {
+           HandleAccess::bind(static_cast<M&>(m).*handle, values);
+         }});
     return *this;
   }
 
-  template <class T>
-  Declaration& require(std::string name = std::string(RepresentationTraits<T>::name)) {
-    info_.requires_.push_back({std::move(name), &typeOps<T>()});
-    return *this;
-  }
-  template <class T>
-  Declaration& use(std::string name = std::string(RepresentationTraits<T>::name)) {
-    info_.uses.push_back({std::move(name), &typeOps<T>()});
-    return *this;
-  }
-  template <class T>
-  Declaration& provide(std::string name = std::string(RepresentationTraits<T>::name)) {
-    info_.provides.push_back({std::move(name), &typeOps<T>()});
-    return *this;
-  }
-  /// Requires one representation of type T for each name in the list<string> parameter.
-  template <class T>
-  Declaration& requireEach(std::string parameter) {
-    info_.requiresNamedBy.push_back({std::move(parameter), &typeOps<T>()});
-    return *this;
-  }
   template <class P, class V>
   ParameterSpec& parameter(std::string name, V P::*member, std::string doc) {
     info_.parameterType = typeid(P).name();

@@ -1,13 +1,12 @@
 #pragma once
 
+#include <boost/config.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <typeinfo>
 #include <vector>
-
-#include <boost/config.hpp>
 
 #include "fovea/Blackboard.h"
 #include "fovea/Declaration.h"
@@ -17,8 +16,9 @@ namespace fovea {
 
 class Pipeline;
 
-/// Base of every module. A module reads its declared inputs with input<T>() (read-only) and
-/// writes its declared outputs with output<T>(); update() runs once per cycle.
+/// Base of every module. A module holds its inputs and outputs as handle members (In<T>,
+/// InList<T>, Out<T>) named in its static declare(); the pipeline binds them when it is built,
+/// so update(), which runs once per cycle, reads and writes through them without a lookup.
 class ModuleBase {
  public:
   virtual ~ModuleBase() = default;
@@ -31,36 +31,13 @@ class ModuleBase {
   /// parameter combination; the message reaches the user.
   virtual void initialize() {}
 
-  template <class T>
-  const T& input(std::string_view name = RepresentationTraits<T>::name) const {
-    return *static_cast<const T*>(slot(name, RepresentationTraits<T>::name, false));
-  }
-  template <class T>
-  T& output(std::string_view name = RepresentationTraits<T>::name) {
-    return *static_cast<T*>(const_cast<void*>(slot(name, RepresentationTraits<T>::name, true)));
-  }
-  /// True if a USES input currently has a provider (otherwise it keeps its default value).
-  bool hasProvider(std::string_view name) const;
-
  private:
   friend class Pipeline;
-  friend class ModuleHarness;
-  struct Slot {
-    std::string name;
-    Blackboard::Entry* entry = nullptr;
-    bool writable = false;
-    bool provided = false;
-  };
   virtual void* parameterStorage() = 0;
-  const void* slot(std::string_view name, std::string_view type, bool write) const;
-  void bind(const ModuleInfo& info, std::vector<Slot> slots) {
-    info_ = &info;
-    slots_ = std::move(slots);
-  }
+  void bind(const ModuleInfo& info) { info_ = &info; }
   void runInitialize() { initialize(); }
 
   const ModuleInfo* info_ = nullptr;
-  std::vector<Slot> slots_;
 };
 
 struct NoParameters {};
@@ -81,7 +58,6 @@ class Module : public ModuleBase {
 template <class M>
 ModuleInfo makeModuleInfo(std::string name, std::string description, std::string area) {
   ModuleInfo info;
-  info.abiVersion = kAbiVersion;
   info.name = std::move(name);
   info.description = std::move(description);
   info.area = std::move(area);
@@ -105,11 +81,11 @@ ModuleInfo makeModuleInfo(std::string name, std::string description, std::string
 
 /// Exports a module from its plugin: the ABI version (checked before anything else is touched)
 /// and a function returning the module's static metadata with its factory.
-#define FOVEA_MODULE(Class, Description)                                                     \
-  extern "C" BOOST_SYMBOL_EXPORT const int fovea_abi_version;                                \
-  const int fovea_abi_version = FOVEA_ABI_VERSION;                                           \
-  extern "C" BOOST_SYMBOL_EXPORT const ::fovea::ModuleInfo* fovea_module_info() {            \
-    static const ::fovea::ModuleInfo info =                                                  \
-        ::fovea::makeModuleInfo<Class>(FOVEA_STRINGIZE(Class), Description, FOVEA_MODULE_AREA);               \
-    return &info;                                                                            \
+#define FOVEA_MODULE(Class, Description)                                                        \
+  extern "C" BOOST_SYMBOL_EXPORT const int fovea_abi_version;                                   \
+  const int fovea_abi_version = FOVEA_ABI_VERSION;                                              \
+  extern "C" BOOST_SYMBOL_EXPORT const ::fovea::ModuleInfo* fovea_module_info() {               \
+    static const ::fovea::ModuleInfo info =                                                     \
+        ::fovea::makeModuleInfo<Class>(FOVEA_STRINGIZE(Class), Description, FOVEA_MODULE_AREA); \
+    return &info;                                                                               \
   }

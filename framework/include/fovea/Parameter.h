@@ -1,5 +1,7 @@
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <functional>
 #include <map>
 #include <optional>
@@ -7,8 +9,6 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace fovea {
 
@@ -86,6 +86,10 @@ void collectNumbers(const std::map<std::string, E>& v, std::vector<double>& out)
   for (const auto& [k, e] : v) collectNumbers(e, out);
 }
 
+struct ParameterSpec;
+template <class P, class V>
+ParameterSpec makeParameterSpec(std::string name, V P::*member, std::string doc);
+
 /// Static description of one module parameter: what `fovea modules` lists and how YAML is applied.
 struct ParameterSpec {
   std::string name;
@@ -95,10 +99,15 @@ struct ParameterSpec {
   std::string unit;  ///< SI unit, empty if dimensionless
   std::optional<double> min;
   std::optional<double> max;
-  /// Parses `node` into the parameter inside the module's parameter struct, checking the range.
-  std::function<void(const ParameterSpec&, void* parameters, const YAML::Node& node)> apply;
   /// For list<string> parameters: the current names (used for inputs named by a parameter).
   std::function<std::vector<std::string>(const void* parameters)> strings;
+
+  /// Parses `node` into the parameter inside the module's parameter struct. Throws
+  /// ParameterError if it does not parse or a number in it lies outside [min, max] (the range as
+  /// it is now, whether set before or after the spec was made); the struct is then unchanged.
+  void apply(void* parameters, const YAML::Node& node) const {
+    store_(parameters, node, [this](double x) { checkRange(x); });
+  }
 
   ParameterSpec& range(double lo, double hi) {
     min = lo;
@@ -109,6 +118,15 @@ struct ParameterSpec {
     unit = std::move(u);
     return *this;
   }
+
+ private:
+  template <class P, class V>
+  friend ParameterSpec makeParameterSpec(std::string name, V P::*member, std::string doc);
+
+  void checkRange(double x) const;
+
+  /// Parses the node, passes every number in the value to `check`, then stores the value.
+  std::function<void(void* parameters, const YAML::Node& node, const std::function<void(double)>& check)> store_;
 };
 
 std::string formatNumber(double v);
@@ -138,16 +156,11 @@ ParameterSpec makeParameterSpec(std::string name, V P::*member, std::string doc)
   spec.type = ParameterCodec<V>::kType;
   spec.defaultValue = toYamlText(toYaml(P{}.*member));
   spec.doc = std::move(doc);
-  spec.apply = [member](const ParameterSpec& self, void* parameters, const YAML::Node& node) {
+  spec.store_ = [member](void* parameters, const YAML::Node& node, const std::function<void(double)>& check) {
     V value = ParameterCodec<V>::parse(node);
     std::vector<double> numbers;
     collectNumbers(value, numbers);
-    for (double x : numbers) {
-      if ((self.min && x < *self.min) || (self.max && x > *self.max)) {
-        throw ParameterError("value " + formatNumber(x) + " is out of range [" + formatNumber(self.min.value_or(-1e300)) +
-                             ", " + formatNumber(self.max.value_or(1e300)) + "]");
-      }
-    }
+    for (double x : numbers) check(x);
     static_cast<P*>(parameters)->*member = std::move(value);
   };
   if constexpr (std::is_same_v<V, std::vector<std::string>>) {

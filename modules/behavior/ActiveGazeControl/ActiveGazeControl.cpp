@@ -57,9 +57,12 @@ struct ActiveGazeControlParameters {
 class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<GazeCandidates>().require<EntropyMap>().require<RobotPose>().require<RobotDescription>();
-    d.require<CameraInfo>().require<FrameInfo>();
-    d.provide<HeadMotionRequest>();
+    d.require(&ActiveGazeControl::candidates_)
+        .require(&ActiveGazeControl::entropy_)
+        .require(&ActiveGazeControl::pose_)
+        .require(&ActiveGazeControl::robot_);
+    d.require(&ActiveGazeControl::camera_).require(&ActiveGazeControl::frame_);
+    d.provide(&ActiveGazeControl::request_);
     d.parameter("maxViewDistance", &Params::maxViewDistance, "distance at which the camera footprint is clipped")
         .withUnit("m")
         .range(0.5, 50.0);
@@ -77,11 +80,11 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
-    const RobotPose& pose = input<RobotPose>();
+    const double now = frame_->time;
+    const RobotPose& pose = *pose_;
     const fovea::Pose2 robot(pose.x, pose.y, pose.theta);
-    const auto& candidates = input<GazeCandidates>().candidates;
-    const CameraInfo& info = input<CameraInfo>();
+    const auto& candidates = candidates_->candidates;
+    const CameraInfo& info = *camera_;
     const fovea::CameraModel camera(info.width, info.height, info.horizontalFov);
 
     std::optional<Eigen::Vector2d> best;
@@ -104,7 +107,7 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
       }
     }
 
-    HeadMotionRequest& out = output<HeadMotionRequest>();
+    HeadMotionRequest& out = *request_;
     if (!hasTarget_ || !std::isfinite(robot.x) || !std::isfinite(robot.y) || !std::isfinite(robot.theta)) {
       out.mode = HeadMotionRequest::Mode::panTilt;
       out.pan = 0.0;
@@ -117,6 +120,14 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   }
 
  private:
+  fovea::In<GazeCandidates> candidates_;
+  fovea::In<EntropyMap> entropy_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<RobotDescription> robot_;
+  fovea::In<CameraInfo> camera_;
+  fovea::In<FrameInfo> frame_;
+  fovea::Out<HeadMotionRequest> request_;
+
   void choose(const Eigen::Vector2d& target, double now) {
     target_ = target;
     chosenAt_ = now;
@@ -124,7 +135,7 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
   }
 
   double fove(const fovea::CameraModel& camera, const fovea::Pose2& robot, const Eigen::Vector2d& gaze) const {
-    const RobotDescription::Head& head = input<RobotDescription>().head;
+    const RobotDescription::Head& head = robot_->head;
     const Eigen::Vector2d relative = robot.inverse() * gaze;
     const fovea::HeadAngles angles =
         head.clamp(fovea::lookAt(head.chain(), Eigen::Vector3d(relative.x(), relative.y(), 0.0)));
@@ -160,7 +171,7 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
     if (!(det > 1e-12) || !(covariance(0, 0) > 0.0)) return 0.0;
     const Eigen::Matrix2d information = covariance.inverse();
 
-    const EntropyMap& map = input<EntropyMap>();
+    const EntropyMap& map = *entropy_;
     const fovea::GridGeometry& grid = map.geometry;
     if (grid.cellCount() == 0) return 0.0;
     const double cell = grid.cellSize();

@@ -31,30 +31,35 @@ struct HeadMotionControllerParameters {
 class HeadMotionController : public fovea::Module<HeadMotionControllerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<HeadMotionRequest>().require<RobotDescription>().require<JointAngles>().require<FrameInfo>();
-    d.provide<HeadJointRequest>();
-    d.parameter("maxSpeed", &Params::maxSpeed, "joint speed limit (the robot's applies if lower)").withUnit("rad/s").range(0.01, 100.0);
+    d.require(&HeadMotionController::request_).require(&HeadMotionController::robot_);
+    d.require(&HeadMotionController::joints_).require(&HeadMotionController::frame_);
+    d.provide(&HeadMotionController::out_);
+    d.parameter("maxSpeed", &Params::maxSpeed, "joint speed limit (the robot's applies if lower)")
+        .withUnit("rad/s")
+        .range(0.01, 100.0);
     d.parameter("maxAcceleration", &Params::maxAcceleration, "joint acceleration limit (the robot's applies if lower)")
         .withUnit("rad/s^2")
         .range(0.01, 1000.0);
-    d.parameter("resyncError", &Params::resyncError, "set point lead over the measured joint at which the profile restarts")
+    d.parameter("resyncError", &Params::resyncError,
+                "set point lead over the measured joint at which the profile restarts")
         .withUnit("rad")
         .range(0.01, 10.0);
   }
 
   void update() override {
-    const HeadMotionRequest& request = input<HeadMotionRequest>();
-    const RobotDescription::Head& head = input<RobotDescription>().head;
-    const JointAngles& joints = input<JointAngles>();
-    const FrameInfo& frame = input<FrameInfo>();
-    HeadJointRequest& out = output<HeadJointRequest>();
+    const HeadMotionRequest& request = *request_;
+    const RobotDescription::Head& head = robot_->head;
+    const JointAngles& joints = *joints_;
+    const FrameInfo& frame = *frame_;
+    HeadJointRequest& out = *out_;
 
     fovea::HeadAngles target{request.pan, request.tilt};
     if (request.mode == HeadMotionRequest::Mode::gazePoint) {
       target = fovea::lookAt(head.chain(), Eigen::Vector3d(request.gazePoint.x(), request.gazePoint.y(), 0.0));
     }
     const bool finiteJoints = std::isfinite(joints.headPan) && std::isfinite(joints.headTilt);
-    if (!std::isfinite(target.pan) || !std::isfinite(target.tilt)) target = finiteJoints ? fovea::HeadAngles{joints.headPan, joints.headTilt} : fovea::HeadAngles{};
+    if (!std::isfinite(target.pan) || !std::isfinite(target.tilt))
+      target = finiteJoints ? fovea::HeadAngles{joints.headPan, joints.headTilt} : fovea::HeadAngles{};
     target = head.clamp(target);
 
     double speed = std::min(params.maxSpeed, head.maxSpeed);
@@ -80,6 +85,12 @@ class HeadMotionController : public fovea::Module<HeadMotionControllerParameters
   }
 
  private:
+  fovea::In<HeadMotionRequest> request_;
+  fovea::In<RobotDescription> robot_;
+  fovea::In<JointAngles> joints_;
+  fovea::In<FrameInfo> frame_;
+  fovea::Out<HeadJointRequest> out_;
+
   struct Profile {
     double angle = 0.0;     ///< rad, the set point
     double velocity = 0.0;  ///< rad/s
@@ -108,4 +119,6 @@ class HeadMotionController : public fovea::Module<HeadMotionControllerParameters
   bool started_ = false;
 };
 
-FOVEA_MODULE(HeadMotionController, "Head joint set points from a gaze point or pan/tilt request: inverse camera chain, joint limits, time-optimal speed and acceleration profile")
+FOVEA_MODULE(HeadMotionController,
+             "Head joint set points from a gaze point or pan/tilt request: inverse camera chain, joint limits, "
+             "time-optimal speed and acceleration profile")

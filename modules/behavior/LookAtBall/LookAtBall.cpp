@@ -24,22 +24,30 @@ struct LookAtBallParameters {
 class LookAtBall : public fovea::Module<LookAtBallParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<BallModel>().require<JointAngles>().require<RobotDescription>();
-    d.provide<HeadMotionRequest>();
-    d.parameter("searchPanAmplitude", &Params::searchPanAmplitude, "pan to either side while searching (limited to the joint range)")
+    d.require(&LookAtBall::ball_).require(&LookAtBall::joints_).require(&LookAtBall::robot_);
+    d.provide(&LookAtBall::request_);
+    d.parameter("searchPanAmplitude", &Params::searchPanAmplitude,
+                "pan to either side while searching (limited to the joint range)")
         .withUnit("rad")
         .range(0.0, 3.2);
-    d.parameter("searchPanSpeed", &Params::searchPanSpeed, "pan speed while searching").withUnit("rad/s").range(0.01, 20.0);
-    d.parameter("searchTilt", &Params::searchTilt, "tilt while searching (positive looks down)").withUnit("rad").range(-1.6, 1.6);
-    d.parameter("turnTolerance", &Params::turnTolerance, "pan error at which a sweep turns around").withUnit("rad").range(0.001, 1.0);
-    d.parameter("keepLooking", &Params::keepLooking, "time after the last ball percept during which the head stays on the estimate")
+    d.parameter("searchPanSpeed", &Params::searchPanSpeed, "pan speed while searching")
+        .withUnit("rad/s")
+        .range(0.01, 20.0);
+    d.parameter("searchTilt", &Params::searchTilt, "tilt while searching (positive looks down)")
+        .withUnit("rad")
+        .range(-1.6, 1.6);
+    d.parameter("turnTolerance", &Params::turnTolerance, "pan error at which a sweep turns around")
+        .withUnit("rad")
+        .range(0.001, 1.0);
+    d.parameter("keepLooking", &Params::keepLooking,
+                "time after the last ball percept during which the head stays on the estimate")
         .withUnit("s")
         .range(0.0, 60.0);
   }
 
   void update() override {
-    const BallModel& ball = input<BallModel>();
-    HeadMotionRequest& out = output<HeadMotionRequest>();
+    const BallModel& ball = *ball_;
+    HeadMotionRequest& out = *request_;
     const bool recent = ball.everSeen && ball.timeSinceLastSeen <= params.keepLooking;
     if ((ball.valid || recent) && ball.relativePosition.allFinite()) {
       out.mode = HeadMotionRequest::Mode::gazePoint;
@@ -48,8 +56,8 @@ class LookAtBall : public fovea::Module<LookAtBallParameters> {
       searching_ = false;
       return;
     }
-    const RobotDescription::Head& head = input<RobotDescription>().head;
-    const double pan = input<JointAngles>().headPan;
+    const RobotDescription::Head& head = robot_->head;
+    const double pan = joints_->headPan;
     const double left = std::min(params.searchPanAmplitude, head.panMax);
     const double right = std::max(-params.searchPanAmplitude, head.panMin);
     if (!searching_) {
@@ -67,8 +75,13 @@ class LookAtBall : public fovea::Module<LookAtBallParameters> {
   }
 
  private:
+  fovea::In<BallModel> ball_;
+  fovea::In<JointAngles> joints_;
+  fovea::In<RobotDescription> robot_;
+  fovea::Out<HeadMotionRequest> request_;
   bool searching_ = false;
   double direction_ = 1.0;
 };
 
-FOVEA_MODULE(LookAtBall, "Baseline head behaviour: look at the ball while the ball model is valid, else sweep to search for it")
+FOVEA_MODULE(LookAtBall,
+             "Baseline head behaviour: look at the ball while the ball model is valid, else sweep to search for it")

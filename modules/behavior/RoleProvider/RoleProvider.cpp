@@ -18,8 +18,8 @@ struct RoleProviderParameters {
 class RoleProvider : public fovea::Module<RoleProviderParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FrameInfo>();
-    d.provide<RobotRole>();
+    d.require(&RoleProvider::frame_);
+    d.provide(&RoleProvider::role_);
     d.parameter("initialRole", &Params::initialRole, "role from the start: goalie, striker or defender");
     d.parameter("switchTime", &Params::switchTime, "time from which laterRole applies; negative: never")
         .withUnit("s")
@@ -33,10 +33,10 @@ class RoleProvider : public fovea::Module<RoleProviderParameters> {
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
+    const double now = frame_->time;
     const bool switched = params.switchTime >= 0.0 && now >= params.switchTime;
     const RobotRole::Role role = switched ? later_ : initial_;
-    RobotRole& out = output<RobotRole>();
+    RobotRole& out = *role_;
     if (!started_ || out.role != role) {
       out.role = role;
       out.since = started_ ? now : 0.0;
@@ -47,13 +47,17 @@ class RoleProvider : public fovea::Module<RoleProviderParameters> {
  private:
   static RobotRole::Role parse(const std::string& parameter, const std::string& name) {
     const auto role = roleFromName(name);
-    if (!role) throw std::invalid_argument(parameter + ": unknown role '" + name + "' (expected goalie, striker or defender)");
+    if (!role)
+      throw std::invalid_argument(parameter + ": unknown role '" + name + "' (expected goalie, striker or defender)");
     return *role;
   }
 
+  fovea::In<FrameInfo> frame_;
+  fovea::Out<RobotRole> role_;
   RobotRole::Role initial_ = RobotRole::Role::striker;
   RobotRole::Role later_ = RobotRole::Role::striker;
   bool started_ = false;
 };
 
-FOVEA_MODULE(RoleProvider, "The robot's role (goalie, striker, defender) from configuration, with an optional switch at a given time")
+FOVEA_MODULE(RoleProvider,
+             "The robot's role (goalie, striker, defender) from configuration, with an optional switch at a given time")

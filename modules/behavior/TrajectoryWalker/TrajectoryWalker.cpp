@@ -34,9 +34,8 @@ struct TrajectoryWalkerParameters {
 class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<RobotPose>();
-    d.require<RobotDescription>();
-    d.provide<WalkRequest>();
+    d.require(&TrajectoryWalker::pose_).require(&TrajectoryWalker::robot_);
+    d.provide(&TrajectoryWalker::request_);
     d.parameter("x", &Params::x, "waypoint x coordinates, field frame").withUnit("m").range(-100.0, 100.0);
     d.parameter("y", &Params::y, "waypoint y coordinates, as many as x").withUnit("m").range(-100.0, 100.0);
     d.parameter("speed", &Params::speed, "walking speed towards the waypoint").withUnit("m/s").range(0.0, 5.0);
@@ -67,8 +66,8 @@ class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
   }
 
   void update() override {
-    const RobotPose& pose = input<RobotPose>();
-    WalkRequest& out = output<WalkRequest>();
+    const RobotPose& pose = *pose_;
+    WalkRequest& out = *request_;
     out = WalkRequest{};
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) || next_ >= params.x.size())
       return;
@@ -91,7 +90,7 @@ class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
     const double s = std::sin(pose.theta);
     const Eigen::Vector2d relative(c * toWaypoint.x() + s * toWaypoint.y(), -s * toWaypoint.x() + c * toWaypoint.y());
     Eigen::Vector2d velocity = relative.normalized() * params.speed;
-    const RobotDescription::Walk& limits = input<RobotDescription>().walk;
+    const RobotDescription::Walk& limits = robot_->walk;
     const double forwardLimit = velocity.x() >= 0.0 ? limits.maxForwardSpeed : limits.maxBackwardSpeed;
     double scale = 1.0;
     if (std::abs(velocity.x()) > forwardLimit) scale = forwardLimit / std::abs(velocity.x());
@@ -105,6 +104,9 @@ class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
   }
 
  private:
+  fovea::In<RobotPose> pose_;
+  fovea::In<RobotDescription> robot_;
+  fovea::Out<WalkRequest> request_;
   std::size_t next_ = 0;
 };
 

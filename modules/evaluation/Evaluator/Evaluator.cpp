@@ -3,7 +3,7 @@
 //
 // Every metric averages over the cycles after the first `warmup` seconds; what happens during
 // the warm-up still counts as history (a cell seen at 9 s is "seen within the last 10 s" at 12 s).
-// A metric is computed only if the model it scores has a provider (hasProvider on a USES input).
+// A metric is computed only if the model it scores has a provider (provided() on a USES input).
 //  - ballValidity: % of cycles with BallModel.valid and |position - true ball| <= ballTolerance;
 //    ballValidityRaw: % of cycles with BallModel.valid.
 //  - fieldObserved: per cycle, % of the playing field's coverage cells (cellSize grid over
@@ -46,6 +46,7 @@
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
 #include "fovea/math/Grid.h"
+#include "fovea/math/PolygonFill.h"
 #include "fovea/math/Pose2.h"
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
@@ -110,9 +111,9 @@ double percent(std::uint64_t part, std::uint64_t whole) {
 class Evaluator : public fovea::Module<EvaluatorParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<GroundTruth>().require<FrameInfo>().require<FieldDimensions>().require<CameraInfo>();
-    d.use<RobotPose>().use<BallModel>().use<ObstacleList>().use<SectorObstacleModel>();
-    d.provide<EvaluationMetrics>();
+    d.require(&Evaluator::truth_).require(&Evaluator::frame_).require(&Evaluator::field_).require(&Evaluator::camera_);
+    d.use(&Evaluator::pose_).use(&Evaluator::ball_).use(&Evaluator::obstacles_).use(&Evaluator::sectors_);
+    d.provide(&Evaluator::metrics_);
     d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
         .withUnit("s")
         .range(0.0, 3600.0);
@@ -160,21 +161,21 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   }
 
   void update() override {
-    const GroundTruth& truth = input<GroundTruth>();
-    const FieldDimensions& field = input<FieldDimensions>();
-    const double now = input<FrameInfo>().time;
+    const GroundTruth& truth = *truth_;
+    const FieldDimensions& field = *field_;
+    const double now = frame_->time;
     prepare(field);
-    observe(truth, input<CameraInfo>(), now);
+    observe(truth, *camera_, now);
     if (now < params.warmup) return;
 
-    EvaluationMetrics& m = output<EvaluationMetrics>();
+    EvaluationMetrics& m = *metrics_;
     ++cycles_;
     m.cycles = cycles_;
     scoreCoverage(now, m);
-    if ((m.hasBall = hasProvider("BallModel"))) scoreBall(truth, m);
-    if ((m.hasLocalization = hasProvider("RobotPose"))) scoreLocalization(truth, m);
+    if ((m.hasBall = ball_.provided())) scoreBall(truth, m);
+    if ((m.hasLocalization = pose_.provided())) scoreLocalization(truth, m);
     const std::vector<TrueObject> objects = trueObjects(truth, field);
-    if ((m.hasMap = hasProvider("ObstacleList"))) scoreMap(objects, m);
+    if ((m.hasMap = obstacles_.provided())) scoreMap(objects, m);
     if (now >= nextSample_) {
       // Fixed 500 ms steps from the first scored cycle; a gap in time restarts the steps.
       nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now
@@ -218,37 +219,11 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     }
 
     const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
-    if (polygon.size() < 3) return;
-
-    double minY = polygon.front().y();
-    double maxY = minY;
-    for (const auto& p : polygon) {
-      minY = std::min(minY, p.y());
-      maxY = std::max(maxY, p.y());
-    }
-    const int firstRow = std::max(0, grid_.cellOf({0.0, minY}).y());
-    const int lastRow = std::min(grid_.rows() - 1, grid_.cellOf({0.0, maxY}).y());
-    for (int row = firstRow; row <= lastRow; ++row) {
-      const double y = grid_.centreOf({0, row}).y();
-      crossings_.clear();
-      for (std::size_t k = 0; k < polygon.size(); ++k) {
-        const Eigen::Vector2d& a = polygon[k];
-        const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
-        if ((a.y() <= y) == (b.y() <= y)) continue;  // half-open rule: each crossing counted once
-        crossings_.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
-      }
-      std::sort(crossings_.begin(), crossings_.end());
-      for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
-        // Cells whose centre x lies in [from, to].
-        const double origin = grid_.origin().x();
-        const double size = grid_.cellSize();
-        const int from = std::max(0, static_cast<int>(std::ceil((crossings_[k] - origin) / size - 0.5)));
-        const int to =
-            std::min(grid_.columns() - 1, static_cast<int>(std::floor((crossings_[k + 1] - origin) / size - 0.5)));
-        for (int column = from; column <= to; ++column) {
-          const Eigen::Vector2d centre = grid_.centreOf({column, row});
-          if (!occluded(eye, eyeHeight, centre)) lastSeen_[grid_.index(column, row)] = now;
-        }
+    fovea::fillPolygon(grid_, polygon, {0, 0}, {grid_.columns() - 1, grid_.rows() - 1}, spans_);
+    for (const fovea::CellSpan& span : spans_) {
+      for (int column = span.first; column <= span.last; ++column) {
+        const Eigen::Vector2d centre = grid_.centreOf({column, span.row});
+        if (!occluded(eye, eyeHeight, centre)) lastSeen_[grid_.index(column, span.row)] = now;
       }
     }
   }
@@ -315,7 +290,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   }
 
   void scoreBall(const GroundTruth& truth, EvaluationMetrics& m) {
-    const BallModel& ball = input<BallModel>();
+    const BallModel& ball = *ball_;
     if (ball.valid) {
       ++ballValid_;
       if ((ball.position - truth.ballPosition).norm() <= params.ballTolerance) ++ballCorrect_;
@@ -325,7 +300,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   }
 
   void scoreLocalization(const GroundTruth& truth, EvaluationMetrics& m) {
-    const RobotPose& pose = input<RobotPose>();
+    const RobotPose& pose = *pose_;
     const double position = std::hypot(pose.x - truth.robotPose.x, pose.y - truth.robotPose.y);
     const double heading = fovea::angleDifference(pose.theta, truth.robotPose.theta);
     positionSquares_ += position * position;
@@ -350,7 +325,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   }
 
   void scoreMap(const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
-    const std::vector<Obstacle>& reported = input<ObstacleList>().obstacles;
+    const std::vector<Obstacle>& reported = obstacles_->obstacles;
     pairs_.clear();
     for (std::size_t r = 0; r < reported.size(); ++r) {
       for (std::size_t t = 0; t < objects.size(); ++t) {
@@ -388,12 +363,12 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       if (!params.errorTarget.empty() && objects[nearest].name != params.errorTarget) return;
       errors.add((objects[nearest].position - position).norm());
     };
-    if (hasProvider("ObstacleList")) {
-      for (const Obstacle& o : input<ObstacleList>().obstacles) sample(gridErrors_, o.centroid);
+    if (obstacles_.provided()) {
+      for (const Obstacle& o : obstacles_->obstacles) sample(gridErrors_, o.centroid);
       m.obstacleErrors.models["grid"] = gridErrors_.statistics();
     }
-    if (hasProvider("SectorObstacleModel")) {
-      const SectorObstacleModel& sectors = input<SectorObstacleModel>();
+    if (sectors_.provided()) {
+      const SectorObstacleModel& sectors = *sectors_;
       for (const SectorObstacle& o : sectors.obstacles)
         sample(sectorErrors_, sectors.fieldValid ? o.field : truth.robotPose * o.relative);
       m.obstacleErrors.models["sector"] = sectorErrors_.statistics();
@@ -406,6 +381,16 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     std::size_t truth;
   };
 
+  fovea::In<GroundTruth> truth_;
+  fovea::In<FrameInfo> frame_;
+  fovea::In<FieldDimensions> field_;
+  fovea::In<CameraInfo> camera_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<BallModel> ball_;
+  fovea::In<ObstacleList> obstacles_;
+  fovea::In<SectorObstacleModel> sectors_;
+  fovea::Out<EvaluationMetrics> metrics_;
+
   fovea::GridGeometry grid_;
   std::vector<double> lastSeen_;         ///< s, per coverage cell; -inf: never
   std::vector<std::size_t> frontCells_;  ///< this cycle's front cells (findFrontCells)
@@ -413,7 +398,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   std::vector<std::uint8_t> inField_;
   std::uint64_t fieldCells_ = 0;
   std::vector<GroundTruthObject> occluders_;
-  std::vector<double> crossings_;
+  std::vector<fovea::CellSpan> spans_;
   std::uint64_t cycles_ = 0;
   double fieldShareSum_ = 0.0;
   double frontShareSum_ = 0.0;

@@ -19,13 +19,12 @@
 // with it, a lying ball 2 m away stays valid for the whole validTimeout after its last percept
 // instead of turning invalid after about 0.6 s.
 
-#include <algorithm>
-#include <cmath>
-#include <optional>
-
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "fovea/Module.h"
 #include "fovea/math/Pose2.h"
@@ -35,14 +34,14 @@
 #include "representations/platform/FrameInfo.h"
 
 struct BallLocatorParameters {
-  double friction = 0.6;                 ///< 1/s
-  double accelerationNoise = 0.3;        ///< m/s^2
-  double initialVelocityDeviation = 1.0; ///< m/s
-  double minMeasurementDeviation = 0.02; ///< m
-  double gate = 3.5;                     ///< Mahalanobis distance
+  double friction = 0.6;                  ///< 1/s
+  double accelerationNoise = 0.3;         ///< m/s^2
+  double initialVelocityDeviation = 1.0;  ///< m/s
+  double minMeasurementDeviation = 0.02;  ///< m
+  double gate = 3.5;                      ///< Mahalanobis distance
   int maxRejections = 4;
-  double validTimeout = 2.0;             ///< s
-  double maxPositionDeviation = 0.5;     ///< m
+  double validTimeout = 2.0;          ///< s
+  double maxPositionDeviation = 0.5;  ///< m
 };
 
 class BallLocator : public fovea::Module<BallLocatorParameters> {
@@ -51,26 +50,42 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
   using Matrix4 = Eigen::Matrix4d;
 
   static void declare(fovea::Declaration& d) {
-    d.require<BallPercept>().require<RobotPose>().require<FrameInfo>();
-    d.provide<BallModel>();
-    d.parameter("friction", &Params::friction, "rate of the exponential velocity decay").withUnit("1/s").range(0.0, 20.0);
-    d.parameter("accelerationNoise", &Params::accelerationNoise, "white acceleration process noise").withUnit("m/s^2").range(0.0, 50.0);
-    d.parameter("initialVelocityDeviation", &Params::initialVelocityDeviation, "velocity deviation of a newly seen ball").withUnit("m/s").range(0.01, 20.0);
-    d.parameter("minMeasurementDeviation", &Params::minMeasurementDeviation, "smallest position deviation assumed for a percept").withUnit("m").range(0.0, 1.0);
+    d.require(&BallLocator::percept_).require(&BallLocator::pose_).require(&BallLocator::frame_);
+    d.provide(&BallLocator::ball_);
+    d.parameter("friction", &Params::friction, "rate of the exponential velocity decay")
+        .withUnit("1/s")
+        .range(0.0, 20.0);
+    d.parameter("accelerationNoise", &Params::accelerationNoise, "white acceleration process noise")
+        .withUnit("m/s^2")
+        .range(0.0, 50.0);
+    d.parameter("initialVelocityDeviation", &Params::initialVelocityDeviation,
+                "velocity deviation of a newly seen ball")
+        .withUnit("m/s")
+        .range(0.01, 20.0);
+    d.parameter("minMeasurementDeviation", &Params::minMeasurementDeviation,
+                "smallest position deviation assumed for a percept")
+        .withUnit("m")
+        .range(0.0, 1.0);
     d.parameter("gate", &Params::gate, "Mahalanobis distance beyond which a percept is an outlier").range(1.0, 20.0);
-    d.parameter("maxRejections", &Params::maxRejections, "outliers in a row after which the filter restarts at the percept").range(1, 1000);
-    d.parameter("validTimeout", &Params::validTimeout, "time since the last percept within which the ball may be valid").withUnit("s").range(0.0, 60.0);
-    d.parameter("maxPositionDeviation", &Params::maxPositionDeviation, "largest position deviation of a valid ball").withUnit("m").range(0.01, 10.0);
+    d.parameter("maxRejections", &Params::maxRejections,
+                "outliers in a row after which the filter restarts at the percept")
+        .range(1, 1000);
+    d.parameter("validTimeout", &Params::validTimeout, "time since the last percept within which the ball may be valid")
+        .withUnit("s")
+        .range(0.0, 60.0);
+    d.parameter("maxPositionDeviation", &Params::maxPositionDeviation, "largest position deviation of a valid ball")
+        .withUnit("m")
+        .range(0.01, 10.0);
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
-    const RobotPose& pose = input<RobotPose>();
-    BallModel& ball = output<BallModel>();
+    const double now = frame_->time;
+    const RobotPose& pose = *pose_;
+    BallModel& ball = *ball_;
     if (!std::isfinite(now)) return;
     if (lastTime_ && initialized_) predict(std::clamp(now - *lastTime_, 0.0, 1.0));
     lastTime_ = now;
-    if (const auto z = measurement(input<BallPercept>(), pose)) correct(z->first, z->second, now);
+    if (const auto z = measurement(*percept_, pose)) correct(z->first, z->second, now);
 
     if (initialized_) {
       ball.position = x_.head<2>();
@@ -79,7 +94,8 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
     }
     ball.everSeen = lastSeen_.has_value();
     ball.timeSinceLastSeen = lastSeen_ ? std::max(0.0, now - *lastSeen_) : 0.0;
-    const double largestVariance = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P_.topLeftCorner<2, 2>()).eigenvalues().maxCoeff();
+    const double largestVariance =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P_.topLeftCorner<2, 2>()).eigenvalues().maxCoeff();
     ball.valid = ball.everSeen && ball.timeSinceLastSeen <= params.validTimeout &&
                  std::sqrt(std::max(0.0, largestVariance)) <= params.maxPositionDeviation;
     if (std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.theta)) {
@@ -90,6 +106,11 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
   }
 
  private:
+  fovea::In<BallPercept> percept_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<FrameInfo> frame_;
+  fovea::Out<BallModel> ball_;
+
   void predict(double dt) {
     const double decay = std::exp(-params.friction * dt);
     const double travel = params.friction > 0.0 ? (1.0 - decay) / params.friction : dt;
@@ -107,15 +128,18 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
     P_ = F * P_ * F.transpose() + Q;
   }
 
-  std::optional<std::pair<Eigen::Vector2d, Eigen::Matrix2d>> measurement(const BallPercept& percept, const RobotPose& pose) const {
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Matrix2d>> measurement(const BallPercept& percept,
+                                                                         const RobotPose& pose) const {
     if (!percept.seen || !percept.position.allFinite() || !percept.covariance.allFinite()) return std::nullopt;
-    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) || !pose.covariance.allFinite()) return std::nullopt;
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) || !pose.covariance.allFinite())
+      return std::nullopt;
     const fovea::Pose2 robot(pose.x, pose.y, pose.theta);
     const Eigen::Matrix2d rotation = robot.rotation();
     const Eigen::Vector2d z = robot * percept.position;
     // d(R p)/d theta = R [-p_y, p_x]: the heading's uncertainty swings the ball on its lever arm.
     const Eigen::Vector2d lever = rotation * Eigen::Vector2d(-percept.position.y(), percept.position.x());
-    const Eigen::Matrix<double, 2, 3> J = (Eigen::Matrix<double, 2, 3>() << 1.0, 0.0, lever.x(), 0.0, 1.0, lever.y()).finished();
+    const Eigen::Matrix<double, 2, 3> J =
+        (Eigen::Matrix<double, 2, 3>() << 1.0, 0.0, lever.x(), 0.0, 1.0, lever.y()).finished();
     const Eigen::Matrix2d symmetric = 0.5 * (percept.covariance + percept.covariance.transpose());
     Eigen::Matrix2d R = rotation * symmetric * rotation.transpose() + J * pose.covariance * J.transpose();
     R += Eigen::Matrix2d::Identity() * (params.minMeasurementDeviation * params.minMeasurementDeviation);
@@ -149,7 +173,8 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
     x_ << z, 0.0, 0.0;
     P_ = Matrix4::Zero();
     P_.topLeftCorner<2, 2>() = R;
-    P_.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity() * (params.initialVelocityDeviation * params.initialVelocityDeviation);
+    P_.bottomRightCorner<2, 2>() =
+        Eigen::Matrix2d::Identity() * (params.initialVelocityDeviation * params.initialVelocityDeviation);
     initialized_ = true;
     rejections_ = 0;
     lastSeen_ = now;
@@ -163,4 +188,5 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
   std::optional<double> lastSeen_;  ///< s
 };
 
-FOVEA_MODULE(BallLocator, "Kalman filter over ball position and velocity with friction, Mahalanobis gating and validity")
+FOVEA_MODULE(BallLocator,
+             "Kalman filter over ball position and velocity with friction, Mahalanobis gating and validity")

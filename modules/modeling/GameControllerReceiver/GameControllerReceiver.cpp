@@ -24,7 +24,10 @@ struct GameControllerReceiverParameters {
 class GameControllerReceiver : public fovea::Module<GameControllerReceiverParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FrameInfo>().use<RobotPose>().use<BallModel>().provide<GameState>();
+    d.require(&GameControllerReceiver::frame_)
+        .use(&GameControllerReceiver::pose_)
+        .use(&GameControllerReceiver::ball_)
+        .provide(&GameControllerReceiver::stateOut_);
     d.parameter("teamNumber", &Params::teamNumber, "own team number as the GameController knows it").range(0, 255);
     d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based)").range(1, 20);
     d.parameter("bindAddress", &Params::bindAddress,
@@ -34,7 +37,8 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
     d.parameter("returnInterval", &Params::returnInterval, "time between return packets (the rules ask for 0.5-2 Hz)")
         .withUnit("s")
         .range(0.5, 2.0);
-    d.parameter("timeout", &Params::timeout, "time without a valid packet after which the GameController counts as gone")
+    d.parameter("timeout", &Params::timeout,
+                "time without a valid packet after which the GameController counts as gone")
         .withUnit("s")
         .range(0.1, 60.0);
   }
@@ -42,22 +46,28 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
  protected:
   void initialize() override {
     // Several robots of one simulation listen to the same broadcasts on one host.
-    socket_ = std::make_unique<fovea::UdpSocket>(fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, params.port), false);
+    socket_ = std::make_unique<fovea::UdpSocket>(
+        fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, params.port), false);
     state_.teamNumber = params.teamNumber;
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
+    const double now = frame_->time;
     receive(now);
     state_.connected = state_.timeOfLastPacket >= 0.0 && now - state_.timeOfLastPacket <= params.timeout;
     if (state_.connected && (lastReturn_ < 0.0 || now - lastReturn_ >= params.returnInterval)) {
       sendReturn();
       lastReturn_ = now;
     }
-    output<GameState>() = state_;
+    *stateOut_ = state_;
   }
 
  private:
+  fovea::In<FrameInfo> frame_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<BallModel> ball_;
+  fovea::Out<GameState> stateOut_;
+
   // The GameController sends at most 5 Hz; a bounded drain keeps a flood from stalling the cycle.
   static constexpr int kMaxDatagramsPerCycle = 64;
   // Larger than any valid packet so that an oversized datagram is recognised by its size.
@@ -122,7 +132,8 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
     state_.players.resize(GameControllerPacket::kMaxPlayers);
     for (std::size_t r = 0; r < GameControllerPacket::kMaxPlayers; ++r) {
       const auto& robot = team.players[r];
-      state_.players[r] = {robot.penalty, static_cast<double>(robot.secsTillUnpenalised), robot.warnings, robot.cautions};
+      state_.players[r] = {robot.penalty, static_cast<double>(robot.secsTillUnpenalised), robot.warnings,
+                           robot.cautions};
     }
     const auto& self = state_.players[static_cast<std::size_t>(params.playerNumber - 1)];
     state_.ownPenalty = self.penalty;
@@ -132,15 +143,16 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
   }
 
   void sendReturn() {
-    const auto& pose = input<RobotPose>();
-    const auto& ball = input<BallModel>();
+    const auto& pose = *pose_;
+    const auto& ball = *ball_;
     GameControllerReturnPacket r;
     r.playerNumber = static_cast<std::uint8_t>(params.playerNumber);
     r.teamNumber = static_cast<std::uint8_t>(params.teamNumber);
     // The wire speaks millimetres; the blackboard metres.
     r.pose = {static_cast<float>(pose.x * 1000.0), static_cast<float>(pose.y * 1000.0), static_cast<float>(pose.theta)};
     r.ballAge = ball.everSeen ? static_cast<float>(ball.timeSinceLastSeen) : -1.0F;
-    r.ball = {static_cast<float>(ball.relativePosition.x() * 1000.0), static_cast<float>(ball.relativePosition.y() * 1000.0)};
+    r.ball = {static_cast<float>(ball.relativePosition.x() * 1000.0),
+              static_cast<float>(ball.relativePosition.y() * 1000.0)};
     const auto bytes = buildGameControllerReturnPacket(r);
     // A lost return packet is harmless; the next one follows within returnInterval.
     socket_->send(gameController_, bytes.data(), bytes.size());

@@ -14,13 +14,12 @@
 // reported with its probability-weighted centroid, bounding box, covariance and cell count;
 // regions smaller than minCells are dropped. Fusion and extraction cost the map's area.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fovea/Module.h"
 #include "fovea/math/Grid.h"
@@ -49,9 +48,9 @@ struct ObstacleMapFusionParameters {
 class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FrameInfo>();
-    d.requireEach<OccupancyLayer>("layers");
-    d.provide<ObstacleMap>().provide<ObstacleList>();
+    d.require(&ObstacleMapFusion::frame_);
+    d.requireEach(&ObstacleMapFusion::layers_, "layers");
+    d.provide(&ObstacleMapFusion::map_).provide(&ObstacleMapFusion::list_);
     d.parameter("layers", &Params::layers, "the OccupancyLayer representations to fuse");
     d.parameter("obstacleThreshold", &Params::obstacleThreshold, "p above which a known cell belongs to an obstacle")
         .range(0.5, 1.0);
@@ -63,19 +62,17 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
-    std::vector<const OccupancyLayer*> layers;
-    for (const std::string& name : params.layers) layers.push_back(&input<OccupancyLayer>(name));
-    const fovea::GridGeometry& grid = layers.front()->geometry;
-    for (std::size_t k = 0; k < layers.size(); ++k) {
-      if (!(layers[k]->geometry == grid) || layers[k]->cells.size() != grid.cellCount()) {
-        throw std::runtime_error("layer '" + params.layers[k] + "' has " + describe(layers[k]->geometry) + ", but '" +
+    const double now = frame_->time;
+    const fovea::GridGeometry& grid = layers_[0].geometry;
+    for (std::size_t k = 0; k < layers_.size(); ++k) {
+      if (!(layers_[k].geometry == grid) || layers_[k].cells.size() != grid.cellCount()) {
+        throw std::runtime_error("layer '" + params.layers[k] + "' has " + describe(layers_[k].geometry) + ", but '" +
                                  params.layers.front() + "' has " + describe(grid) +
                                  "; fused layers need the same field and cellSize");
       }
     }
 
-    ObstacleMap& map = output<ObstacleMap>();
+    ObstacleMap& map = *map_;
     map.time = now;
     if (!(map.geometry == grid) || map.probability.size() != grid.cellCount()) {
       map.geometry = grid;
@@ -86,7 +83,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     for (std::size_t i = 0; i < n; ++i) {
       double p = 0.5;
       bool known = false;
-      for (const OccupancyLayer* layer : layers) {
+      for (const OccupancyLayer* layer : layers_) {
         if (!layer->known(i, now)) continue;
         const double q = layer->probability(i, now);
         p = known ? std::max(p, q) : q;
@@ -95,10 +92,15 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
       map.probability[i] = static_cast<float>(p);
       map.known[i] = known ? 1 : 0;
     }
-    extract(map, output<ObstacleList>());
+    extract(map, *list_);
   }
 
  private:
+  fovea::In<FrameInfo> frame_;
+  fovea::InList<OccupancyLayer> layers_;
+  fovea::Out<ObstacleMap> map_;
+  fovea::Out<ObstacleList> list_;
+
   void extract(const ObstacleMap& map, ObstacleList& list) {
     const fovea::GridGeometry& grid = map.geometry;
     const std::size_t n = grid.cellCount();
@@ -144,8 +146,8 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
         o.maxProbability = std::max(o.maxProbability, w);
       }
       o.centroid = sum / total;
-      o.covariance = sumSquares / total - o.centroid * o.centroid.transpose() +
-                     Eigen::Matrix2d::Identity() * (cell * cell / 12.0);
+      o.covariance =
+          sumSquares / total - o.centroid * o.centroid.transpose() + Eigen::Matrix2d::Identity() * (cell * cell / 12.0);
       list.obstacles.push_back(o);
     }
   }

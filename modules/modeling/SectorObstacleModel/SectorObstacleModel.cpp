@@ -18,6 +18,9 @@
 // Non-finite scanlines and odometry are ignored; an odometry jump above maxOdometryStep (a reset
 // of the odometry frame) is not applied.
 
+#include "representations/modeling/SectorObstacleModel.h"
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -25,23 +28,20 @@
 #include <stdexcept>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "fovea/Module.h"
 #include "fovea/math/Pose2.h"
 #include "representations/modeling/RobotPose.h"
-#include "representations/modeling/SectorObstacleModel.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/OdometryData.h"
 
 struct SectorObstacleModelParameters {
   double sectorWidth = 6.0 * std::numbers::pi / 180.0;  ///< rad
-  double maxDistance = 2.7;       ///< m
-  double ageingInterval = 1.2;    ///< s
+  double maxDistance = 2.7;                             ///< m
+  double ageingInterval = 1.2;                          ///< s
   int maxSeenCount = 3;
   int reportSeenCount = 1;
-  double maxOdometryStep = 0.5;   ///< m per cycle
+  double maxOdometryStep = 0.5;  ///< m per cycle
 };
 
 // The module shares its name with the representation it provides; inside this namespace the name
@@ -51,48 +51,64 @@ namespace sector {
 class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<ObstaclePercept>().require<FrameInfo>().require<OdometryData>();
-    d.use<RobotPose>();
-    d.provide<::SectorObstacleModel>();
+    d.require(&SectorObstacleModel::percept_)
+        .require(&SectorObstacleModel::frame_)
+        .require(&SectorObstacleModel::odometry_);
+    d.use(&SectorObstacleModel::pose_);
+    d.provide(&SectorObstacleModel::model_);
     d.parameter("sectorWidth", &Params::sectorWidth, "angular width of a sector").withUnit("rad").range(0.005, 1.6);
     d.parameter("maxDistance", &Params::maxDistance, "radius of the model").withUnit("m").range(0.1, 20.0);
-    d.parameter("ageingInterval", &Params::ageingInterval, "time between decrements of every seen count").withUnit("s").range(0.01, 60.0);
+    d.parameter("ageingInterval", &Params::ageingInterval, "time between decrements of every seen count")
+        .withUnit("s")
+        .range(0.01, 60.0);
     d.parameter("maxSeenCount", &Params::maxSeenCount, "cap of a sector's seen count").range(1, 1000);
-    d.parameter("reportSeenCount", &Params::reportSeenCount, "seen count from which a sector is reported as an obstacle").range(1, 1000);
-    d.parameter("maxOdometryStep", &Params::maxOdometryStep, "odometry steps longer than this per cycle are not applied")
+    d.parameter("reportSeenCount", &Params::reportSeenCount,
+                "seen count from which a sector is reported as an obstacle")
+        .range(1, 1000);
+    d.parameter("maxOdometryStep", &Params::maxOdometryStep,
+                "odometry steps longer than this per cycle are not applied")
         .withUnit("m")
         .range(0.0, 10.0);
   }
 
   void initialize() override {
     if (params.reportSeenCount > params.maxSeenCount) {
-      throw std::invalid_argument("reportSeenCount (" + std::to_string(params.reportSeenCount) + ") exceeds maxSeenCount (" +
-                                  std::to_string(params.maxSeenCount) + "); no sector could ever be reported");
+      throw std::invalid_argument("reportSeenCount (" + std::to_string(params.reportSeenCount) +
+                                  ") exceeds maxSeenCount (" + std::to_string(params.maxSeenCount) +
+                                  "); no sector could ever be reported");
     }
     count_ = static_cast<std::size_t>(std::ceil(2.0 * std::numbers::pi / params.sectorWidth - 1e-9));
   }
 
   void update() override {
-    ::SectorObstacleModel& model = output<::SectorObstacleModel>();
-    const double now = input<FrameInfo>().time;
+    ::SectorObstacleModel& model = *model_;
+    const double now = frame_->time;
     if (model.sectors.size() != count_) model.sectors.assign(count_, ObstacleSector{});
     model.sectorWidth = params.sectorWidth;
     model.maxDistance = params.maxDistance;
     model.time = now;
 
-    move(model, input<OdometryData>().pose);
+    move(model, odometry_->pose);
     age(model, now);
     observe(model, now);
     report(model);
   }
 
  private:
+  fovea::In<ObstaclePercept> percept_;
+  fovea::In<FrameInfo> frame_;
+  fovea::In<OdometryData> odometry_;
+  fovea::In<RobotPose> pose_;
+  fovea::Out<::SectorObstacleModel> model_;
+
   std::size_t sectorOf(const Eigen::Vector2d& p) const {
     const double bearing = std::atan2(p.y(), p.x());
     const auto k = static_cast<std::size_t>(std::floor((bearing + std::numbers::pi) / params.sectorWidth));
     return std::min(k, count_ - 1);
   }
-  double centreOf(std::size_t k) const { return -std::numbers::pi + (static_cast<double>(k) + 0.5) * params.sectorWidth; }
+  double centreOf(std::size_t k) const {
+    return -std::numbers::pi + (static_cast<double>(k) + 0.5) * params.sectorWidth;
+  }
 
   void move(::SectorObstacleModel& model, const fovea::Pose2& odometry) {
     if (!std::isfinite(odometry.x) || !std::isfinite(odometry.y) || !std::isfinite(odometry.theta)) return;
@@ -127,7 +143,7 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
 
   void observe(::SectorObstacleModel& model, double now) {
     nearest_.assign(count_, params.maxDistance + 1.0);
-    for (const ObstacleScanline& s : input<ObstaclePercept>().scanlines) {
+    for (const ObstacleScanline& s : percept_->scanlines) {
       if (!s.endsOnObstacle || !s.groundEnd.allFinite()) continue;
       const double d = s.groundEnd.norm();
       if (!(d > 0.0) || d > params.maxDistance) continue;
@@ -144,9 +160,9 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
   }
 
   void report(::SectorObstacleModel& model) const {
-    const RobotPose& pose = input<RobotPose>();
-    model.fieldValid = hasProvider("RobotPose") && pose.valid && std::isfinite(pose.x) && std::isfinite(pose.y) &&
-                       std::isfinite(pose.theta);
+    const RobotPose& pose = *pose_;
+    model.fieldValid =
+        pose_.provided() && pose.valid && std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.theta);
     const fovea::Pose2 robot(pose.x, pose.y, pose.theta);
     model.obstacles.clear();
     for (const ObstacleSector& s : model.sectors) {
@@ -166,6 +182,7 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
   std::vector<double> nearest_;
 };
 
-FOVEA_MODULE(SectorObstacleModel, "Robot-centric sector obstacle model (the Table I baseline), aged and moved with odometry")
+FOVEA_MODULE(SectorObstacleModel,
+             "Robot-centric sector obstacle model (the Table I baseline), aged and moved with odometry")
 
 }  // namespace sector

@@ -6,11 +6,10 @@
 // overrides what vision sees elsewhere. The layer is computed on the first cycle and again only if
 // the field or the resolution changes.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fovea/Module.h"
 #include "fovea/math/Grid.h"
@@ -27,16 +26,20 @@ struct StaticObstacleMapperParameters {
 class StaticObstacleMapper : public fovea::Module<StaticObstacleMapperParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FieldDimensions>();
-    d.provide<OccupancyLayer>("StaticObstacleLayer");
-    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'").withUnit("m").range(0.005, 0.5);
-    d.parameter("inflation", &Params::inflation, "added to every post's and pole's radius").withUnit("m").range(0.0, 1.0);
+    d.require(&StaticObstacleMapper::field_);
+    d.provide(&StaticObstacleMapper::layer_, "StaticObstacleLayer");
+    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'")
+        .withUnit("m")
+        .range(0.005, 0.5);
+    d.parameter("inflation", &Params::inflation, "added to every post's and pole's radius")
+        .withUnit("m")
+        .range(0.0, 1.0);
     d.parameter("goalPosts", &Params::goalPosts, "mark the goal posts");
     d.parameter("landmarkPoles", &Params::landmarkPoles, "mark the landmark poles");
   }
 
   void update() override {
-    const FieldDimensions& field = input<FieldDimensions>();
+    const FieldDimensions& field = *field_;
     std::vector<Circle> circles;
     if (params.goalPosts) {
       for (const FieldGoal& g : field.goals) {
@@ -49,7 +52,7 @@ class StaticObstacleMapper : public fovea::Module<StaticObstacleMapperParameters
     }
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
-    OccupancyLayer& layer = output<OccupancyLayer>("StaticObstacleLayer");
+    OccupancyLayer& layer = *layer_;
     if (grid == layer.geometry && circles == circles_ && layer.cells.size() == grid.cellCount()) return;
     circles_ = circles;
     layer.reset(grid);
@@ -75,6 +78,9 @@ class StaticObstacleMapper : public fovea::Module<StaticObstacleMapperParameters
   }
 
  private:
+  fovea::In<FieldDimensions> field_;
+  fovea::Out<OccupancyLayer> layer_;
+
   struct Circle {
     Eigen::Vector2d centre;
     double radius = 0.0;  ///< m

@@ -27,8 +27,13 @@ struct TeamCommunicationParameters {
 class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<FrameInfo>().use<RobotPose>().use<BallModel>().use<GameState>().provide<TeammateData>();
-    d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based); own messages are ignored").range(1, 20);
+    d.require(&TeamCommunication::frame_)
+        .use(&TeamCommunication::pose_)
+        .use(&TeamCommunication::ball_)
+        .use(&TeamCommunication::gameState_)
+        .provide(&TeamCommunication::teammateData_);
+    d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based); own messages are ignored")
+        .range(1, 20);
     d.parameter("teamNumber", &Params::teamNumber, "own team number; sets the default port").range(0, 255);
     d.parameter("port", &Params::port, "UDP port of the team's messages, 0 for 10000 + teamNumber").range(0, 65535);
     d.parameter("bindAddress", &Params::bindAddress,
@@ -55,11 +60,12 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     const int port = params.port != 0 ? params.port : 10000 + params.teamNumber;
     destination_ = fovea::UdpEndpoint::parse("destinationAddress", params.destinationAddress, port);
     // All robots of a simulation share one host and one port; broadcasts reach every socket.
-    socket_ = std::make_unique<fovea::UdpSocket>(fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, port), true);
+    socket_ =
+        std::make_unique<fovea::UdpSocket>(fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, port), true);
   }
 
   void update() override {
-    const double now = input<FrameInfo>().time;
+    const double now = frame_->time;
     receive(now);
     for (auto it = teammates_.begin(); it != teammates_.end();) {
       it->second.age = now - it->second.timeOfLastMessage;
@@ -69,12 +75,18 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
       send();
       lastSend_ = now;
     }
-    auto& out = output<TeammateData>();
+    auto& out = *teammateData_;
     out = counters_;
     for (const auto& [number, mate] : teammates_) out.teammates.push_back(mate);
   }
 
  private:
+  fovea::In<FrameInfo> frame_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<BallModel> ball_;
+  fovea::In<GameState> gameState_;
+  fovea::Out<TeammateData> teammateData_;
+
   // Bounds the work per cycle even under a flood; what is left waits for the next cycle.
   static constexpr int kMaxDatagramsPerCycle = 256;
   static constexpr int kMaxPlayerNumber = 20;  ///< the GameController's players per team
@@ -100,7 +112,8 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
 
   void accept(const TeamMessage& m, double now) {
     if (m.playerNumber == params.playerNumber) return;  // our own broadcast, looped back
-    const bool otherColour = colour_ != TeamMessage::Team::unknown && m.team != TeamMessage::Team::unknown && m.team != colour_;
+    const bool otherColour =
+        colour_ != TeamMessage::Team::unknown && m.team != TeamMessage::Team::unknown && m.team != colour_;
     if (m.playerNumber < 1 || m.playerNumber > kMaxPlayerNumber || otherColour) {
       ++counters_.droppedForeign;
       return;
@@ -127,17 +140,17 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     m.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     m.playerNumber = params.playerNumber;
     m.team = colour_;
-    if (hasProvider("GameState")) {
-      m.state = input<GameState>().penalised ? TeamMessage::State::penalised : TeamMessage::State::unpenalised;
+    if (gameState_.provided()) {
+      m.state = gameState_->penalised ? TeamMessage::State::penalised : TeamMessage::State::unpenalised;
     }
-    if (hasProvider("RobotPose")) {
-      const auto& pose = input<RobotPose>();
+    if (pose_.provided()) {
+      const auto& pose = *pose_;
       m.hasPose = true;
       m.pose = {pose.x, pose.y, pose.theta};
       m.poseCovariance = pose.covariance;
     }
-    if (hasProvider("BallModel") && input<BallModel>().valid) {
-      const auto& ball = input<BallModel>();
+    if (ball_.provided() && ball_->valid) {
+      const auto& ball = *ball_;
       m.hasBall = true;
       m.ballPosition = ball.position;
       m.ballVelocity = ball.velocity;

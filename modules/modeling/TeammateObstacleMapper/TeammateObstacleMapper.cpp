@@ -12,11 +12,10 @@
 // lazy decay does the fading). Penalised teammates are left out: they are off the field.
 // The layer is rebuilt every cycle; only the cells stamped last cycle are cleared.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fovea/Module.h"
 #include "fovea/math/GaussianStamp.h"
@@ -27,27 +26,33 @@
 #include "representations/platform/FrameInfo.h"
 
 struct TeammateObstacleMapperParameters {
-  double cellSize = 0.05;     ///< m
-  double robotRadius = 0.2;   ///< m
-  double fadeTime = 2.0;      ///< s
+  double cellSize = 0.05;    ///< m
+  double robotRadius = 0.2;  ///< m
+  double fadeTime = 2.0;     ///< s
   double stampSigmas = 2.0;
 };
 
 class TeammateObstacleMapper : public fovea::Module<TeammateObstacleMapperParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<TeammateData>().require<FrameInfo>().require<FieldDimensions>();
-    d.provide<OccupancyLayer>("TeammateObstacleLayer");
-    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'").withUnit("m").range(0.005, 0.5);
+    d.require(&TeammateObstacleMapper::teammates_)
+        .require(&TeammateObstacleMapper::frame_)
+        .require(&TeammateObstacleMapper::field_);
+    d.provide(&TeammateObstacleMapper::layer_, "TeammateObstacleLayer");
+    d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'")
+        .withUnit("m")
+        .range(0.005, 0.5);
     d.parameter("robotRadius", &Params::robotRadius, "radius of a teammate's footprint").withUnit("m").range(0.01, 1.0);
-    d.parameter("fadeTime", &Params::fadeTime, "message age at which a teammate has faded to unknown").withUnit("s").range(0.01, 60.0);
+    d.parameter("fadeTime", &Params::fadeTime, "message age at which a teammate has faded to unknown")
+        .withUnit("s")
+        .range(0.01, 60.0);
     d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius of the footprint").range(1.0, 5.0);
   }
 
   void update() override {
-    const FieldDimensions& field = input<FieldDimensions>();
-    const double now = input<FrameInfo>().time;
-    OccupancyLayer& layer = output<OccupancyLayer>("TeammateObstacleLayer");
+    const FieldDimensions& field = *field_;
+    const double now = frame_->time;
+    OccupancyLayer& layer = *layer_;
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
     if (!(grid == layer.geometry) || layer.cells.size() != grid.cellCount()) {
@@ -61,7 +66,7 @@ class TeammateObstacleMapper : public fovea::Module<TeammateObstacleMapperParame
     touched_.clear();
 
     const Eigen::Matrix2d footprint = Eigen::Matrix2d::Identity() * (0.25 * params.robotRadius * params.robotRadius);
-    for (const TeammateData::Teammate& t : input<TeammateData>().teammates) {
+    for (const TeammateData::Teammate& t : teammates_->teammates) {
       if (!t.poseKnown || t.state == TeammateData::State::penalised) continue;
       const Eigen::Vector2d mean(t.x, t.y);
       const Eigen::Matrix2d poseCovariance = t.poseCovariance.topLeftCorner<2, 2>();
@@ -72,23 +77,29 @@ class TeammateObstacleMapper : public fovea::Module<TeammateObstacleMapperParame
       if (now - t.timeOfLastMessage >= params.fadeTime) continue;
       // A teammate's covariance is positive semidefinite if it is valid at all; a negative
       // variance is a corrupt message and only the footprint is kept.
-      const Eigen::Matrix2d spread = poseCovariance.diagonal().minCoeff() >= 0.0 ? poseCovariance : Eigen::Matrix2d::Zero();
-      fovea::GaussianStamp(mean, spread + footprint, params.stampSigmas).visit(grid, [&](int column, int row, double weight, double) {
-        const std::size_t i = grid.index(column, row);
-        const float w = static_cast<float>(weight);
-        if (layer.observed(i)) {
-          // Overlapping teammates: the stronger footprint wins.
-          if (2.0f * layer.cells[i].occupied - 1.0f >= w) return;
-          layer.clear(i);
-        } else {
-          touched_.push_back(i);
-        }
-        layer.observe(i, t.timeOfLastMessage, 0.5f + 0.5f * w, 0.5f - 0.5f * w, 0.0f);
-      });
+      const Eigen::Matrix2d spread =
+          poseCovariance.diagonal().minCoeff() >= 0.0 ? poseCovariance : Eigen::Matrix2d::Zero();
+      fovea::GaussianStamp(mean, spread + footprint, params.stampSigmas)
+          .visit(grid, [&](int column, int row, double weight, double) {
+            const std::size_t i = grid.index(column, row);
+            const float w = static_cast<float>(weight);
+            if (layer.observed(i)) {
+              // Overlapping teammates: the stronger footprint wins.
+              if (2.0f * layer.cells[i].occupied - 1.0f >= w) return;
+              layer.clear(i);
+            } else {
+              touched_.push_back(i);
+            }
+            layer.observe(i, t.timeOfLastMessage, 0.5f + 0.5f * w, 0.5f - 0.5f * w, 0.0f);
+          });
     }
   }
 
  private:
+  fovea::In<TeammateData> teammates_;
+  fovea::In<FrameInfo> frame_;
+  fovea::In<FieldDimensions> field_;
+  fovea::Out<OccupancyLayer> layer_;
   std::vector<std::size_t> touched_;
 };
 

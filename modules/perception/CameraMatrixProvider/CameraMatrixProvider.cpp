@@ -20,8 +20,8 @@
 #include <limits>
 
 #include "fovea/Module.h"
-#include "fovea/math/HeadKinematics.h"
 #include "fovea/math/Angle.h"
+#include "fovea/math/HeadKinematics.h"
 #include "fovea/math/Rotation.h"
 #include "representations/perception/CameraMatrix.h"
 #include "representations/platform/FrameInfo.h"
@@ -31,21 +31,26 @@
 #include "representations/platform/RobotDescription.h"
 
 struct CameraMatrixProviderParameters {
-  double walkingSpeed = 0.02;      ///< m/s of odometry above which the robot walks
-  double walkingTurnSpeed = 0.1;   ///< rad/s of odometry above which the robot walks
-  double walkingHoldTime = 0.5;    ///< s the walking sigmas stay after the motion stops
-  double maxTorsoTilt = 0.6;       ///< rad of roll or pitch beyond which the pose is invalid
+  double walkingSpeed = 0.02;     ///< m/s of odometry above which the robot walks
+  double walkingTurnSpeed = 0.1;  ///< rad/s of odometry above which the robot walks
+  double walkingHoldTime = 0.5;   ///< s the walking sigmas stay after the motion stops
+  double maxTorsoTilt = 0.6;      ///< rad of roll or pitch beyond which the pose is invalid
 };
 
 class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<JointAngles>().require<InertialData>().require<RobotDescription>().require<OdometryData>().require<FrameInfo>();
-    d.provide<CameraMatrix>();
+    d.require(&CameraMatrixProvider::joints_)
+        .require(&CameraMatrixProvider::imu_)
+        .require(&CameraMatrixProvider::robot_)
+        .require(&CameraMatrixProvider::odometry_)
+        .require(&CameraMatrixProvider::frame_);
+    d.provide(&CameraMatrixProvider::cameraMatrix_);
     d.parameter("walkingSpeed", &Params::walkingSpeed, "odometry speed above which the walking sigmas apply")
         .withUnit("m/s")
         .range(0.0, 10.0);
-    d.parameter("walkingTurnSpeed", &Params::walkingTurnSpeed, "odometry turn rate above which the walking sigmas apply")
+    d.parameter("walkingTurnSpeed", &Params::walkingTurnSpeed,
+                "odometry turn rate above which the walking sigmas apply")
         .withUnit("rad/s")
         .range(0.0, 20.0);
     d.parameter("walkingHoldTime", &Params::walkingHoldTime, "how long the walking sigmas stay after the motion stops")
@@ -57,11 +62,11 @@ class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters
   }
 
   void update() override {
-    const auto& joints = input<JointAngles>();
-    const auto& imu = input<InertialData>();
-    const auto& robot = input<RobotDescription>();
-    const auto& frame = input<FrameInfo>();
-    auto& out = output<CameraMatrix>();
+    const auto& joints = *joints_;
+    const auto& imu = *imu_;
+    const auto& robot = *robot_;
+    const auto& frame = *frame_;
+    auto& out = *cameraMatrix_;
 
     const auto& head = robot.head;
     const bool finite = std::isfinite(joints.headPan) && std::isfinite(joints.headTilt) && std::isfinite(imu.roll) &&
@@ -74,7 +79,7 @@ class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters
                 out.cameraInRobot.translation.z() > 0.0;
     out.time = joints.time;
 
-    updateWalking(input<OdometryData>().pose, frame.time);
+    updateWalking(odometry_->pose, frame.time);
     out.walking = walking_;
     const auto& sigma = robot.angularUncertainty;
     out.sigmaTilt = walking_ ? sigma.walkingTilt : sigma.standingTilt;
@@ -82,6 +87,13 @@ class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters
   }
 
  private:
+  fovea::In<JointAngles> joints_;
+  fovea::In<InertialData> imu_;
+  fovea::In<RobotDescription> robot_;
+  fovea::In<OdometryData> odometry_;
+  fovea::In<FrameInfo> frame_;
+  fovea::Out<CameraMatrix> cameraMatrix_;
+
   void updateWalking(const fovea::Pose2& odometry, double time) {
     if (hasPrevious_ && odometry.translation().allFinite() && std::isfinite(odometry.theta) && std::isfinite(time)) {
       const double dt = time - previousTime_;
@@ -107,4 +119,6 @@ class CameraMatrixProvider : public fovea::Module<CameraMatrixProviderParameters
   bool walking_ = false;
 };
 
-FOVEA_MODULE(CameraMatrixProvider, "Camera pose in the robot frame from head joints, torso attitude and robot description, with standing/walking angular uncertainty")
+FOVEA_MODULE(CameraMatrixProvider,
+             "Camera pose in the robot frame from head joints, torso attitude and robot description, with "
+             "standing/walking angular uncertainty")

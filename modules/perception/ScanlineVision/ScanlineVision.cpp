@@ -107,8 +107,8 @@ struct BallCandidate {
 class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require<CameraImage>().require<CameraInfo>().require<CameraMatrix>().require<FieldDimensions>();
-    d.provide<ObstaclePercept>().provide<BallPercept>().provide<LandmarkPercept>().provide<VisionDebugImage>();
+    d.require(&ScanlineVision::cameraImage_).require(&ScanlineVision::info_).require(&ScanlineVision::matrix_).require(&ScanlineVision::field_);
+    d.provide(&ScanlineVision::obstacles_).provide(&ScanlineVision::ball_).provide(&ScanlineVision::landmarks_).provide(&ScanlineVision::debug_);
     d.parameter("minScanlinesPerBall", &Params::minScanlinesPerBall, "scanlines a ball at any distance must span").range(1, 20);
     d.parameter("minSamplesPerBall", &Params::minSamplesPerBall, "samples along a scanline a ball must span").range(1, 20);
     d.parameter("minScanlineSpacing", &Params::minScanlineSpacing, "finest scanline spacing").withUnit("px").range(1, 64);
@@ -135,14 +135,14 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
   }
 
   void update() override {
-    const auto& img = input<CameraImage>();
-    const auto& info = input<CameraInfo>();
-    const auto& matrix = input<CameraMatrix>();
-    const auto& field = input<FieldDimensions>();
-    auto& obstacles = output<ObstaclePercept>();
-    auto& ball = output<BallPercept>();
-    auto& landmarks = output<LandmarkPercept>();
-    auto& debug = output<VisionDebugImage>();
+    const auto& img = *cameraImage_;
+    const auto& info = *info_;
+    const auto& matrix = *matrix_;
+    const auto& field = *field_;
+    auto& obstacles = *obstacles_;
+    auto& ball = *ball_;
+    auto& landmarks = *landmarks_;
+    auto& debug = *debug_;
     obstacles = ObstaclePercept{};
     obstacles.time = img.timestamp;
     ball = BallPercept{};
@@ -184,6 +184,15 @@ class ScanlineVision : public fovea::Module<ScanlineVisionParameters> {
   }
 
  private:
+  fovea::In<CameraImage> cameraImage_;
+  fovea::In<CameraInfo> info_;
+  fovea::In<CameraMatrix> matrix_;
+  fovea::In<FieldDimensions> field_;
+  fovea::Out<ObstaclePercept> obstacles_;
+  fovea::Out<BallPercept> ball_;
+  fovea::Out<LandmarkPercept> landmarks_;
+  fovea::Out<VisionDebugImage> debug_;
+
   bool updateCamera(const CameraInfo& info) {
     if (camera_ && camera_->width() == info.width && camera_->height() == info.height &&
         camera_->horizontalFov() == info.horizontalFov) {

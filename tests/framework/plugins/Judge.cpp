@@ -5,7 +5,13 @@
 // restricts "Truth" to evaluation modules.
 class JUDGE_NAME : public fovea::Module<> {
  public:
-  static void declare(fovea::Declaration& d) { d.require<Number>("Truth").provide<Number>(JUDGE_OUTPUT); }
-  void update() override { output<Number>(JUDGE_OUTPUT).value = input<Number>("Truth").value; }
+  static void declare(fovea::Declaration& d) {
+    d.require(&JUDGE_NAME::truth_, "Truth").provide(&JUDGE_NAME::out_, JUDGE_OUTPUT);
+  }
+  void update() override { out_->value = truth_->value; }
+
+ private:
+  fovea::In<Number> truth_;
+  fovea::Out<Number> out_;
 };
 FOVEA_MODULE(JUDGE_NAME, "Reads the ground truth")

@@ -13,7 +13,7 @@ struct ProducerParameters {
 class Producer : public fovea::Module<ProducerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.provide<Number>("Raw");
+    d.provide(&Producer::raw_, "Raw");
     d.parameter("step", &Params::step, "increment per cycle").withUnit("m").range(0.0, 100.0);
     d.parameter("repeat", &Params::repeat, "increments per cycle").range(1, 10);
     d.parameter("enabled", &Params::enabled, "whether to count at all");
@@ -21,7 +21,10 @@ class Producer : public fovea::Module<ProducerParameters> {
     d.parameter("weights", &Params::weights, "some weights").range(0.0, 10.0);
   }
   void update() override {
-    if (params.enabled) output<Number>("Raw").value += params.step * params.repeat;
+    if (params.enabled) raw_->value += params.step * params.repeat;
   }
+
+ private:
+  fovea::Out<Number> raw_;
 };
 FOVEA_MODULE(Producer, "Counts up by a step every cycle")

@@ -10,7 +10,7 @@ struct ThrowerParameters {
 class Thrower : public fovea::Module<ThrowerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.provide<Number>("Thrown");
+    d.provide(&Thrower::thrown_, "Thrown");
     d.parameter("failAtCycle", &Params::failAtCycle, "cycle in which update() throws").range(0, 1000000);
   }
   void initialize() override {
@@ -21,6 +21,7 @@ class Thrower : public fovea::Module<ThrowerParameters> {
   }
 
  private:
+  fovea::Out<Number> thrown_;
   int cycle_ = 0;
 };
 FOVEA_MODULE(Thrower, "Throws in a configured cycle")

@@ -6,7 +6,10 @@ void foveaTestFunctionThatDoesNotExist();
 
 class Unresolved : public fovea::Module<> {
  public:
-  static void declare(fovea::Declaration& d) { d.provide<Number>("Unresolved"); }
+  static void declare(fovea::Declaration& d) { d.provide(&Unresolved::out_, "Unresolved"); }
   void update() override { foveaTestFunctionThatDoesNotExist(); }
+
+ private:
+  fovea::Out<Number> out_;
 };
 FOVEA_MODULE(Unresolved, "Has an undefined symbol")

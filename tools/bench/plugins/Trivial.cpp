@@ -17,16 +17,16 @@ FOVEA_REPRESENTATION(Tick, 1);
 class TRIVIAL_NAME : public fovea::Module<> {
  public:
   static void declare(fovea::Declaration& d) {
-    if (TRIVIAL_INDEX > 0) d.require<Tick>("T" + std::to_string(TRIVIAL_INDEX - 1));
-    d.provide<Tick>("T" + std::to_string(TRIVIAL_INDEX));
+    if (TRIVIAL_INDEX > 0) d.require(&TRIVIAL_NAME::previous_, "T" + std::to_string(TRIVIAL_INDEX - 1));
+    d.provide(&TRIVIAL_NAME::tick_, "T" + std::to_string(TRIVIAL_INDEX));
   }
   void update() override {
-    const double previous = TRIVIAL_INDEX > 0 ? input<Tick>(input_).value : 0.0;
-    output<Tick>(output_).value = previous + 1.0;
+    const double previous = TRIVIAL_INDEX > 0 ? previous_->value : 0.0;
+    tick_->value = previous + 1.0;
   }
 
  private:
-  const std::string input_ = "T" + std::to_string(TRIVIAL_INDEX - 1);
-  const std::string output_ = "T" + std::to_string(TRIVIAL_INDEX);
+  fovea::In<Tick> previous_;
+  fovea::Out<Tick> tick_;
 };
 FOVEA_MODULE(TRIVIAL_NAME, "Trivial chain module for the scheduler benchmark")

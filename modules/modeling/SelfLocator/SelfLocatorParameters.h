@@ -1,0 +1,36 @@
+#pragma once
+
+#include <vector>
+
+/// The SelfLocator's parameters (declared and documented in SelfLocator.cpp), shared by the
+/// filter, its sensor model and the candidate pool.
+struct SelfLocatorParameters {
+  int particleCount = 150;
+  int seed = 1;
+  bool maturing = true;
+  int maturingLandmarks = 2;
+  int candidatePoolSize = 40;
+  int candidatesPerCycle = 4;
+  double candidateTimeout = 6.0;  ///< s
+  double consistencyGate = 3.0;   ///< Mahalanobis distance
+  double resetLikelihood = 0.3;
+  double maxResetShare = 0.1;
+  double likelihoodSmoothing = 0.1;
+  double outlierLikelihood = 0.05;
+  double minBearingDeviation = 0.05;       ///< rad
+  double minDistanceDeviation = 0.1;       ///< m
+  double relativeDistanceDeviation = 0.1;  ///< share of the distance
+  double mergeBearing = 0.1;               ///< rad
+  double translationNoise = 0.002;         ///< m per cycle
+  double rotationNoise = 0.004;            ///< rad per cycle
+  double maxOdometryStep = 0.5;            ///< m per cycle
+  double resampleThreshold = 0.5;
+  double resampleJitter = 0.02;                          ///< m
+  double resampleHeadingJitter = 0.01;                   ///< rad
+  std::vector<double> startPose;                         ///< x m, y m, theta rad; empty: unknown
+  std::vector<double> startDeviation = {0.2, 0.2, 0.2};  ///< m, m, rad
+  double observationTimeout = 5.0;                       ///< s
+  double minValidity = 0.5;
+  double maxPositionDeviation = 0.5;  ///< m
+  double maxHeadingDeviation = 0.5;   ///< rad
+};

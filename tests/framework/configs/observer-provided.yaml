@@ -1,0 +1,3 @@
+extends: base.yaml
+providers:
+  Observed: Observer

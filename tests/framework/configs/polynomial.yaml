@@ -1,0 +1,6 @@
+extends: base.yaml
+providers:
+  Polynomial: Polynomial
+parameters:
+  Polynomial:
+    digits: [Doubled, Raw]
