@@ -2,6 +2,10 @@
 # Builds one module plugin: a MODULE library named <Name>.so in the plugin directory, which the
 # fovea program scans. AREA defaults to the name of the folder above the module's folder
 # (modules/<area>/<Name>/), and decides which representations the module may require.
+# A module sees the framework, fovea_math, the representations and its own folder (its sources
+# include their neighbours by name); nothing else of the source tree is on its include path, so
+# including another module or a tool fails to compile. LIBS adds what it needs beyond that
+# (fovea::net, fovea::opencv, a codec library).
 function(fovea_add_module name)
   cmake_parse_arguments(ARG "" "AREA" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_AREA)
@@ -9,7 +13,7 @@ function(fovea_add_module name)
     get_filename_component(ARG_AREA ${parent} NAME)
   endif()
   add_library(${name} MODULE ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE fovea::fovea ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE fovea::fovea fovea::representations ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE FOVEA_MODULE_AREA="${ARG_AREA}")
   if(DEFINED FOVEA_WARNINGS)
     target_compile_options(${name} PRIVATE ${FOVEA_WARNINGS})

@@ -2,7 +2,7 @@ file(GLOB FOVEA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The figures are a library of their own so that tests/figures can draw without the program.
 list(REMOVE_ITEM FOVEA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/Figures.cpp)
 add_library(fovea_figures STATIC Figures.cpp)
-target_link_libraries(fovea_figures PUBLIC fovea::fovea fovea::opencv)
+target_link_libraries(fovea_figures PUBLIC fovea::fovea fovea::representations fovea::opencv)
 target_include_directories(fovea_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fovea_figures PRIVATE ${FOVEA_WARNINGS})
 add_executable(fovea ${FOVEA_CLI_SOURCES})

@@ -8,7 +8,7 @@
 #include <cereal/archives/binary.hpp>
 #include <cereal/archives/json.hpp>
 
-#include "fovea/Serialization.h"
+#include "fovea/math/Serialization.h"
 
 namespace fovea {
 

@@ -5,4 +5,4 @@ target_link_libraries(fovea_gamecontroller_codec PRIVATE nlohmann_json::nlohmann
 target_compile_options(fovea_gamecontroller_codec PRIVATE ${FOVEA_WARNINGS})
 set_target_properties(fovea_gamecontroller_codec PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-fovea_add_module(GameControllerReceiver SOURCES GameControllerReceiver.cpp LIBS fovea_gamecontroller_codec)
+fovea_add_module(GameControllerReceiver SOURCES GameControllerReceiver.cpp LIBS fovea_gamecontroller_codec fovea::net)

@@ -16,5 +16,5 @@ set_source_files_properties(TeamMessage.cpp PROPERTIES COMPILE_OPTIONS "${FOVEA_
 set_target_properties(fovea_teamcomm_codec PROPERTIES FOVEA_PROTO_SOURCES "${TEAMCOMM_PROTO_SOURCES}")
 install(TARGETS fovea_teamcomm_codec LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-fovea_add_module(TeamCommunication SOURCES TeamCommunication.cpp LIBS fovea_teamcomm_codec)
+fovea_add_module(TeamCommunication SOURCES TeamCommunication.cpp LIBS fovea_teamcomm_codec fovea::net)
 # Installed plugins live in lib/fovea/plugins; the codec library two levels up, in lib/.

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <cereal/cereal.hpp>
 
-#include "fovea/Serialization.h"
+#include "fovea/math/Serialization.h"
 
 namespace fovea {
 
