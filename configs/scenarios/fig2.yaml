@@ -42,5 +42,3 @@ robots:
 ball:
   position: [0.1, 0.55]
 obstacles: []
-gameController:
-  - {time: 0.0, state: playing}

@@ -32,5 +32,3 @@ ball:
   position: [0.0, 0.0]
 obstacles:
   - {position: [-1.2, 2.25], radius: 0.1, height: 0.9}
-gameController:
-  - {time: 0.0, state: playing}

@@ -31,5 +31,3 @@ ball:
   velocity: [-0.6, -0.2]
 obstacles:
   - {position: [-1.2, 1.2], radius: 0.1, height: 0.9}
-gameController:
-  - {time: 0.0, state: playing}

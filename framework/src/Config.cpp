@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 
-#include "fovea/Text.h"
+#include "fovea/YamlMap.h"
 
 namespace fovea {
 
@@ -25,17 +24,56 @@ Location locationOf(const YAML::Node& node, const std::string& file) {
   return {file, m.line + 1, m.column + 1};
 }
 
-YAML::Node loadYamlFile(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = fs::exists(file, ec);
-    throw ConfigError(file.string() + ": " + (exists ? "cannot read file" : "no such file"));
+namespace {
+
+/// What a path that is not a regular file is, for the message.
+std::string kindOf(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::directory:
+      return "a directory";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "of an unknown type";
   }
-  std::stringstream text;
-  text << in.rdbuf();
+}
+
+/// `size` is the file's size, or what was read of it before it passed the limit.
+ConfigError tooLarge(const fs::path& file, std::uintmax_t size, bool complete) {
+  return ConfigError(file.string() + ": too large for a YAML file (" + (complete ? "" : "over ") +
+                     std::to_string(size) + " bytes; at most " + std::to_string(kMaxYamlFileSize / (1024 * 1024)) +
+                     " MiB)");
+}
+
+}  // namespace
+
+YAML::Node loadYamlFile(const fs::path& file) {
+  // Checked before opening: opening a FIFO blocks until a writer comes, and /dev/zero never ends.
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (status.type() == fs::file_type::not_found) throw ConfigError(file.string() + ": no such file");
+  if (!ec && status.type() != fs::file_type::regular) {
+    throw ConfigError(file.string() + ": is " + kindOf(status.type()) + "; a YAML file must be a regular file");
+  }
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (!ec && size > kMaxYamlFileSize) throw tooLarge(file, size, true);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file.string() + ": cannot read file");
+  // Bounded even so: a regular file may grow while it is read, and some (in /proc) report size 0.
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlFileSize) throw tooLarge(file, kMaxYamlFileSize, false);
+  }
   try {
-    return YAML::Load(text.str());
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(Location{file.string(), e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
   }
@@ -73,17 +111,10 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
     stack.pop_back();
     return;
   }
-  if (!root.IsMap()) throw ConfigError(locationOf(root, name), "a pipeline file must be a YAML map");
-
   std::vector<std::string> known = kFrameworkKeys;
   known.insert(known.end(), schema.pathKeys.begin(), schema.pathKeys.end());
   known.insert(known.end(), schema.valueKeys.begin(), schema.valueKeys.end());
-  for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
-      throw ConfigError(locationOf(kv.first, name), "unknown key '" + key + "'" + didYouMean(key, known));
-    }
-  }
+  YamlMap(root, name, "", known);  // a map of known keys, else a located error
 
   if (const YAML::Node ext = root["extends"]) {
     std::vector<YAML::Node> bases;

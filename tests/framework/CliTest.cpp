@@ -57,7 +57,7 @@ TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
       "cycle.yaml", "unknown-parameter.yaml", "wrong-type.yaml", "out-of-range.yaml", "list-out-of-range.yaml",
       "missing-file.yaml", "malformed.yaml", "unknown-key.yaml", "switched-off.yaml", "type-mismatch.yaml",
       "unknown-parameter-module.yaml", "bad-cycle-time.yaml", "summer-missing.yaml", "initialize-fails.yaml",
-      "nothing-here.yaml"};
+      "nothing-here.yaml", "robot-key.yaml"};
   for (const auto& file : bad) {
     const Result r = runFovea("check " + config(file));
     EXPECT_EQ(r.status, 1) << file;
@@ -68,12 +68,20 @@ TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
   }
   EXPECT_EQ(runFovea("check " + config("cycle.yaml")).err,
             config("cycle.yaml") + ": cyclic dependency: CycleA.A -> CycleB.B -> CycleA.A\n");
+  EXPECT_EQ(runFovea("check " + config("robot-key.yaml")).err,
+            config("robot-key.yaml") + ":2:1: unknown key 'robot'\n");
 }
 
 TEST(Cli, CheckLoadsTheScenarioToo) {
   const Result r = runFovea("check " + config("bad-scenario.yaml"));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, config("broken-scenario.txt") + ":1:1: missing key 'field'\n");
+}
+
+TEST(Cli, CheckRefusesADeviceAsScenario) {
+  const Result r = runFovea("check " + config("dev-zero-scenario.yaml"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "/dev/zero: is a character device; a YAML file must be a regular file\n");
 }
 
 TEST(Cli, ScenarioRobotParametersAreChecked) {

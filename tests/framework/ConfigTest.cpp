@@ -1,5 +1,10 @@
 // Every configuration error a user can make, each pinned to its one-line message.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "TestRepresentations.h"
 #include "TestSupport.h"
@@ -136,4 +141,32 @@ TEST(Config, OverlaysMergePerKeyAndResolvePathsAgainstTheIncludingFile) {
   EXPECT_EQ(config.parameters.at("Producer").at("step").node.Scalar(), "1.5");
   EXPECT_EQ(config.parameters.at("Producer").at("repeat").node.Scalar(), "2");
   EXPECT_DOUBLE_EQ(config.cycleTime, 0.033);
+}
+
+TEST(YamlFile, OnlyRegularFilesUpToTheLimitAreRead) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fovea-yaml-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto errorOf = [](const fs::path& file) {
+    try {
+      fovea::loadYamlFile(file);
+    } catch (const fovea::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(errorOf(dir), dir.string() + ": is a directory; a YAML file must be a regular file");
+  // Reading either would never end: /dev/zero has no end, a FIFO blocks until a writer comes.
+  EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: is a character device; a YAML file must be a regular file");
+  const fs::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf(fifo), fifo.string() + ": is a FIFO; a YAML file must be a regular file");
+  // Sparse: no disk space, and refused from its size before a byte is read.
+  const fs::path big = dir / "big.yaml";
+  std::ofstream(big) << "name: big\n";
+  fs::resize_file(big, fovea::kMaxYamlFileSize + 1);
+  EXPECT_EQ(errorOf(big), big.string() + ": too large for a YAML file (16777217 bytes; at most 16 MiB)");
+  fs::resize_file(big, 10);
+  EXPECT_EQ(fovea::loadYamlFile(big)["name"].as<std::string>(), "big");
+  fs::remove_all(dir);
 }

@@ -162,8 +162,6 @@ TEST(ScenarioFile, Fig2) {
   EXPECT_GT(ball.y(), 0.0);
   EXPECT_EQ(s.fieldFile, fs::path("configs/fields/kidsize-2011.yaml"));
   EXPECT_EQ(s.robots[0].robotFile, fs::path("robots/dd2010.yaml"));
-  ASSERT_EQ(s.gameController.size(), 1u);
-  EXPECT_EQ(s.gameController[0].state, "playing");
 }
 
 TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
@@ -191,5 +189,8 @@ TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
   EXPECT_EQ(errorOf(load, writeFile("s6.yaml", "field: nowhere.yaml\n")),
             "F:1:8: 'field': no such file " + (scratchDir() / "nowhere.yaml").string() +
                 " (paths are relative to the scenario file)");
+  // Scripted GameController states are not simulated yet; the key is refused, not silently kept.
+  EXPECT_EQ(errorOf(load, writeFile("s7.yaml", "gameController: [{time: 0.0, state: playing}]\n")),
+            "F:1:1: unknown key 'gameController'");
   fs::remove_all(scratchDir());
 }

@@ -8,8 +8,8 @@ namespace fovea::cli {
 
 ConfigSchema pipelineSchema() {
   ConfigSchema schema;
-  schema.pathKeys = {"robot", "field", "scenario"};
-  schema.valueKeys = {"simulation", "log"};
+  schema.pathKeys = {"field", "scenario"};
+  schema.valueKeys = {"log"};
   return schema;
 }
 

@@ -2,9 +2,8 @@
 
 #include <cmath>
 
-#include "YamlReader.h"
-
 #include "fovea/Text.h"
+#include "fovea/YamlMap.h"
 
 namespace fovea {
 
@@ -12,12 +11,12 @@ namespace {
 
 const char* const kRequiredColours[] = {"carpet", "line", "ball", "robot", "background", "floor"};
 
-FieldColour readColour(const YamlReader& colours, const std::string& key) {
+FieldColour readColour(const YamlMap& colours, const std::string& key) {
   const Eigen::Vector3d rgb = colours.vector3(key, {0.0, 255.0, false, "(0-255)"});
   return {static_cast<std::uint8_t>(rgb.x()), static_cast<std::uint8_t>(rgb.y()), static_cast<std::uint8_t>(rgb.z())};
 }
 
-void requireColour(const FieldDimensions& field, const YamlReader& reader, const std::string& key) {
+void requireColour(const FieldDimensions& field, const YamlMap& reader, const std::string& key) {
   const std::string name = reader.text(key);
   if (!field.colours.count(name)) {
     std::vector<std::string> names;
@@ -36,7 +35,7 @@ void addRectangleLines(FieldDimensions& f, double xLine, double depth, double wi
   f.lines.push_back({{xLine, -0.5 * width}, {xLine + inward, -0.5 * width}});
 }
 
-FieldGoal readGoal(const FieldDimensions& field, const YamlReader& g, bool opponent) {
+FieldGoal readGoal(const FieldDimensions& field, const YamlMap& g, bool opponent) {
   FieldGoal goal;
   requireColour(field, g, "colour");
   goal.colour = g.text("colour");
@@ -57,9 +56,9 @@ FieldGoal readGoal(const FieldDimensions& field, const YamlReader& g, bool oppon
 
 FieldDimensions loadField(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlReader r = YamlReader::file(file, {"name", "length", "width", "lineWidth", "borderStripWidth",
-                                               "centreCircleDiameter", "goalArea", "penaltyArea", "penaltyMarkDistance",
-                                               "ball", "colours", "goals", "poles", "obstacles"});
+  const YamlMap r = YamlMap::file(
+      file, {"name", "length", "width", "lineWidth", "borderStripWidth", "centreCircleDiameter", "goalArea",
+             "penaltyArea", "penaltyMarkDistance", "ball", "colours", "goals", "poles", "obstacles"});
   FieldDimensions f;
   f.name = r.text("name");
   f.length = r.number("length", Range::positive("m", 50.0));
@@ -68,20 +67,20 @@ FieldDimensions loadField(const std::filesystem::path& path) {
   f.borderStripWidth = r.number("borderStripWidth", Range::nonNegative("m", 10.0));
   f.centreCircleDiameter = r.number("centreCircleDiameter", Range::nonNegative("m", f.width));
 
-  const YamlReader goalArea = r.map("goalArea", {"length", "width"});
+  const YamlMap goalArea = r.map("goalArea", {"length", "width"});
   f.goalAreaLength = goalArea.number("length", Range::nonNegative("m", 0.5 * f.length), 0.0);
   f.goalAreaWidth = goalArea.number("width", Range::nonNegative("m", f.width), 0.0);
-  const YamlReader penaltyArea = r.map("penaltyArea", {"length", "width"});
+  const YamlMap penaltyArea = r.map("penaltyArea", {"length", "width"});
   f.penaltyAreaLength = penaltyArea.number("length", Range::nonNegative("m", 0.5 * f.length), 0.0);
   f.penaltyAreaWidth = penaltyArea.number("width", Range::nonNegative("m", f.width), 0.0);
   f.penaltyMarkDistance = r.number("penaltyMarkDistance", Range::nonNegative("m", 0.5 * f.length), 0.0);
 
-  const YamlReader ball = r.map("ball", {"diameter", "rollingDeceleration", "restitution"});
+  const YamlMap ball = r.map("ball", {"diameter", "rollingDeceleration", "restitution"});
   f.ballDiameter = ball.number("diameter", Range::positive("m", 1.0));
   f.ballRollingDeceleration = ball.number("rollingDeceleration", Range::nonNegative("m/s^2", 10.0));
   f.ballRestitution = ball.number("restitution", {0.0, 1.0, false, ""});
 
-  const YamlReader colours = r.openMap("colours");
+  const YamlMap colours = r.openMap("colours");
   for (const auto& name : colours.keys()) f.colours[name] = readColour(colours, name);
   for (const char* name : kRequiredColours) {
     if (!f.colours.count(name)) {
@@ -90,8 +89,8 @@ FieldDimensions loadField(const std::filesystem::path& path) {
     }
   }
 
-  const YamlReader goals = r.map("goals", {"own", "opponent"});
-  const std::initializer_list<const char*> goalKeys = {"colour", "width", "postDiameter", "crossbarHeight", "depth"};
+  const YamlMap goals = r.map("goals", {"own", "opponent"});
+  const std::vector<std::string> goalKeys = {"colour", "width", "postDiameter", "crossbarHeight", "depth"};
   f.goals.push_back(readGoal(f, goals.map("own", goalKeys), false));
   f.goals.push_back(readGoal(f, goals.map("opponent", goalKeys), true));
 

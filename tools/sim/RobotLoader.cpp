@@ -1,21 +1,21 @@
 #include "RobotLoader.h"
 
-#include "YamlReader.h"
+#include "fovea/YamlMap.h"
 
 namespace fovea {
 
 RobotDescription loadRobot(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlReader r = YamlReader::file(file, {"name", "body", "head", "walk", "camera", "noise", "angularUncertainty"});
+  const YamlMap r = YamlMap::file(file, {"name", "body", "head", "walk", "camera", "noise", "angularUncertainty"});
   RobotDescription d;
   d.name = r.text("name");
 
-  const YamlReader body = r.map("body", {"height", "radius"});
+  const YamlMap body = r.map("body", {"height", "radius"});
   d.body.height = body.number("height", Range::positive("m", 2.0));
   d.body.radius = body.number("radius", Range::positive("m", 1.0));
 
-  const YamlReader head = r.map("head", {"neckOffset", "cameraOffset", "cameraPitch", "panMin", "panMax", "tiltMin",
-                                         "tiltMax", "maxSpeed", "maxAcceleration"});
+  const YamlMap head = r.map("head", {"neckOffset", "cameraOffset", "cameraPitch", "panMin", "panMax", "tiltMin",
+                                      "tiltMax", "maxSpeed", "maxAcceleration"});
   d.head.neckOffset = head.vector3("neckOffset", {-1.0, 2.0, false, "m"});
   if (d.head.neckOffset.z() <= 0.0 || d.head.neckOffset.z() >= d.body.height) {
     throw ConfigError(head.where("neckOffset"), "'head.neckOffset' must put the neck above the ground and below "
@@ -30,9 +30,9 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
   d.head.maxSpeed = head.number("maxSpeed", Range::positive("rad/s", 50.0));
   d.head.maxAcceleration = head.number("maxAcceleration", Range::positive("rad/s^2", 1000.0));
 
-  const YamlReader walk = r.map("walk", {"maxForwardSpeed", "maxBackwardSpeed", "maxSidewaysSpeed", "maxTurnSpeed",
-                                         "maxAcceleration", "maxAngularAcceleration", "swayRollAmplitude",
-                                         "swayPitchAmplitude", "stepFrequency"});
+  const YamlMap walk =
+      r.map("walk", {"maxForwardSpeed", "maxBackwardSpeed", "maxSidewaysSpeed", "maxTurnSpeed", "maxAcceleration",
+                     "maxAngularAcceleration", "swayRollAmplitude", "swayPitchAmplitude", "stepFrequency"});
   d.walk.maxForwardSpeed = walk.number("maxForwardSpeed", Range::nonNegative("m/s", 5.0));
   d.walk.maxBackwardSpeed = walk.number("maxBackwardSpeed", Range::nonNegative("m/s", 5.0));
   d.walk.maxSidewaysSpeed = walk.number("maxSidewaysSpeed", Range::nonNegative("m/s", 5.0));
@@ -43,15 +43,15 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
   d.walk.swayPitchAmplitude = walk.number("swayPitchAmplitude", Range::nonNegative("rad", 0.5));
   d.walk.stepFrequency = walk.number("stepFrequency", Range::positive("Hz", 10.0));
 
-  const YamlReader camera = r.map("camera", {"width", "height", "horizontalFov", "pixelNoise", "exposureTime"});
+  const YamlMap camera = r.map("camera", {"width", "height", "horizontalFov", "pixelNoise", "exposureTime"});
   d.camera.width = camera.integer("width", 16, 8192);
   d.camera.height = camera.integer("height", 16, 8192);
   d.camera.horizontalFov = camera.number("horizontalFov", {0.0, 3.1, true, "rad"});
   d.camera.pixelNoise = camera.number("pixelNoise", Range::nonNegative("intensity levels (0-255)", 100.0), 0.0);
   d.camera.exposureTime = camera.number("exposureTime", Range::nonNegative("s", 0.1), 0.0);
 
-  const YamlReader noise = r.map("noise", {"jointAngle", "imuAngle", "gyro", "acc", "odometryTranslation",
-                                           "odometryRotation", "odometryRotationPerMetre"});
+  const YamlMap noise = r.map("noise", {"jointAngle", "imuAngle", "gyro", "acc", "odometryTranslation",
+                                        "odometryRotation", "odometryRotationPerMetre"});
   d.noise.jointAngle = noise.number("jointAngle", Range::nonNegative("rad", 0.5));
   d.noise.imuAngle = noise.number("imuAngle", Range::nonNegative("rad", 0.5));
   d.noise.gyro = noise.number("gyro", Range::nonNegative("rad/s", 5.0));
@@ -60,7 +60,7 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
   d.noise.odometryRotation = noise.number("odometryRotation", Range::nonNegative("(share of the angle)", 1.0));
   d.noise.odometryRotationPerMetre = noise.number("odometryRotationPerMetre", Range::nonNegative("rad/m", 1.0));
 
-  const YamlReader u = r.map("angularUncertainty", {"standingTilt", "standingPan", "walkingTilt", "walkingPan"});
+  const YamlMap u = r.map("angularUncertainty", {"standingTilt", "standingPan", "walkingTilt", "walkingPan"});
   d.angularUncertainty.standingTilt = u.number("standingTilt", Range::nonNegative("rad", 0.5));
   d.angularUncertainty.standingPan = u.number("standingPan", Range::nonNegative("rad", 0.5));
   d.angularUncertainty.walkingTilt = u.number("walkingTilt", Range::nonNegative("rad", 0.5));

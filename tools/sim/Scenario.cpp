@@ -1,27 +1,27 @@
 #include "Scenario.h"
 
-#include <algorithm>
 #include <set>
 
-#include "YamlReader.h"
+#include "fovea/YamlMap.h"
 
 namespace fovea {
 
 namespace {
 
-std::filesystem::path resolveFile(const YamlReader& r, const std::string& key, const std::filesystem::path& scenario) {
+std::filesystem::path resolveFile(const YamlMap& r, const std::string& key, const std::filesystem::path& scenario) {
   std::filesystem::path p = r.text(key);
   if (p.is_relative()) p = scenario.parent_path() / p;
   p = p.lexically_normal();
+  // Only whether it is there: loading it says precisely what is wrong with something that is.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec)) {
+  if (!std::filesystem::exists(p, ec)) {
     throw ConfigError(r.where(key), "'" + r.keyPath(key) + "': no such file " + p.string() +
                                         " (paths are relative to the scenario file)");
   }
   return p;
 }
 
-std::vector<Waypoint> readWaypoints(const YamlReader& r) {
+std::vector<Waypoint> readWaypoints(const YamlMap& r) {
   std::vector<Waypoint> points;
   for (const auto& w : r.list("waypoints", {"position", "theta", "speed"})) {
     Waypoint p;
@@ -37,7 +37,7 @@ std::vector<Waypoint> readWaypoints(const YamlReader& r) {
 
 Scenario loadScenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlReader r = YamlReader::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController"});
+  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles"});
   Scenario s;
   s.file = path;
   s.description = r.text("description", "");
@@ -84,7 +84,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
   if (s.robots.empty()) throw ConfigError(r.where(), "'robots' must list at least one robot");
   if (!anyCognition) throw ConfigError(r.where("robots"), "no robot has 'controller: cognition'; at least one must run the pipeline");
 
-  const YamlReader ball = r.map("ball", {"position", "velocity"});
+  const YamlMap ball = r.map("ball", {"position", "velocity"});
   s.ball.position = ball.vector2("position", Range::any("m"));
   if (ball.has("velocity")) s.ball.velocity = ball.vector2("velocity", {-20.0, 20.0, false, "m/s"});
 
@@ -97,18 +97,6 @@ Scenario loadScenario(const std::filesystem::path& path) {
     obstacle.loop = o.flag("loop", false);
     s.obstacles.push_back(obstacle);
   }
-
-  for (const auto& g : r.list("gameController", {"time", "state", "setPlay", "kickingTeam"})) {
-    GameControllerEntry entry;
-    entry.time = g.number("time", Range::nonNegative("s"));
-    entry.state = g.choice("state", {"initial", "ready", "set", "playing", "finished"});
-    entry.setPlay = g.choice("setPlay", {"none", "direct-free-kick", "indirect-free-kick", "penalty-kick", "throw-in",
-                                         "goal-kick", "corner-kick"}, "none");
-    entry.kickingTeam = g.choice("kickingTeam", {"own", "opponent", "none"}, "none");
-    s.gameController.push_back(entry);
-  }
-  std::stable_sort(s.gameController.begin(), s.gameController.end(),
-                   [](const auto& a, const auto& b) { return a.time < b.time; });
   return s;
 }
 

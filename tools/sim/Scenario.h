@@ -54,15 +54,6 @@ struct ScenarioObstacle {
   bool loop = false;
 };
 
-/// A GameController state change the scenario asks a sender to broadcast; parsed and stored,
-/// the simulator itself does not act on it.
-struct GameControllerEntry {
-  double time = 0.0;           ///< s since the start of the run
-  std::string state;           ///< initial, ready, set, playing, finished
-  std::string setPlay = "none";  ///< none, direct-free-kick, indirect-free-kick, penalty-kick, throw-in, goal-kick, corner-kick
-  std::string kickingTeam = "none";  ///< own, opponent, none
-};
-
 /// A scenario file (configs/scenarios/*.yaml, schema in docs/scenarios.md) with its file paths
 /// resolved relative to the scenario file.
 struct Scenario {
@@ -73,7 +64,6 @@ struct Scenario {
   std::vector<ScenarioRobot> robots;
   ScenarioBall ball;
   std::vector<ScenarioObstacle> obstacles;
-  std::vector<GameControllerEntry> gameController;  ///< sorted by time
 };
 
 Scenario loadScenario(const std::filesystem::path& file);

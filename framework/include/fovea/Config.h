@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -58,7 +59,13 @@ struct PipelineConfig {
 /// malformed YAML, unknown top-level keys and values of the wrong shape.
 PipelineConfig loadConfig(const std::filesystem::path& file, const ConfigSchema& schema = {});
 
-/// Loads a YAML file, turning yaml-cpp's exceptions into ConfigError with file:line:column.
+/// Largest YAML file loadYamlFile() reads, bytes: thousands of times the largest pipeline, field,
+/// robot or scenario file, small enough that naming a wrong file fails at once.
+inline constexpr std::uintmax_t kMaxYamlFileSize = 16 * 1024 * 1024;
+
+/// Loads a YAML file, turning yaml-cpp's exceptions into ConfigError with file:line:column. Only
+/// regular files of at most kMaxYamlFileSize bytes are read: a directory, a device (/dev/zero), a
+/// FIFO or a larger file is a ConfigError before anything is read.
 YAML::Node loadYamlFile(const std::filesystem::path& file);
 
 Location locationOf(const YAML::Node& node, const std::string& file);

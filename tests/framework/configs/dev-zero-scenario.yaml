@@ -1,0 +1,3 @@
+# `fovea check` used to read this scenario forever.
+scenario: /dev/zero
+providers: {}
