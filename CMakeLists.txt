@@ -69,6 +69,7 @@ include(FoveaOpenCV)
 include(FoveaHelpers)
 
 add_subdirectory(framework)
+add_subdirectory(framework/testing)
 add_subdirectory(representations)
 
 # Every module folder carries its own CMakeLists.txt; adding a module never touches this file.
