@@ -1,10 +1,10 @@
 fovea_add_test(comm_codec_test SOURCES GameControllerPacketTest.cpp TeamMessageTest.cpp
                LIBS fovea_teamcomm_codec fovea_gamecontroller_codec nlohmann_json::nlohmann_json)
 # Drives the module plugins through real pipelines over loopback UDP.
-fovea_add_test(comm_modules_test SOURCES CommModulesTest.cpp LIBS fovea_teamcomm_codec fovea_gamecontroller_codec)
+fovea_add_test(comm_modules_test SOURCES CommModulesTest.cpp LIBS fovea_teamcomm_codec fovea_gamecontroller_codec fovea::testing)
 add_dependencies(comm_modules_test TeamCommunication GameControllerReceiver)
 
 # `fovea inspect` as a user runs it, on packets written byte by byte.
-fovea_add_test(inspect_cli_tests SOURCES InspectCliTest.cpp LIBS fovea_teamcomm_codec nlohmann_json::nlohmann_json)
+fovea_add_test(inspect_cli_tests SOURCES InspectCliTest.cpp LIBS fovea_teamcomm_codec nlohmann_json::nlohmann_json fovea::testing)
 add_dependencies(inspect_cli_tests fovea)
 target_compile_definitions(inspect_cli_tests PRIVATE FOVEA_EXECUTABLE="$<TARGET_FILE:fovea>")

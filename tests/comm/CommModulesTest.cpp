@@ -1,9 +1,8 @@
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <memory>
@@ -12,8 +11,7 @@
 #include "GameControllerPacket.h"
 #include "GameControllerReturnPacket.h"
 #include "TeamMessage.h"
-#include "fovea/Pipeline.h"
-#include "fovea/Registry.h"
+#include "fovea/testing/Harness.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
 #include "representations/modeling/RobotPose.h"
@@ -27,38 +25,15 @@ int basePort() { return 20000 + static_cast<int>(::getpid() % 4000) * 10; }
 
 const char* kLoopbackBroadcast = "127.255.255.255";
 
-const fovea::Registry& registry() {
-  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
-  return reg;
-}
-
 // One robot: a pipeline with a single module, fed by a platform that writes FrameInfo and,
-// standing in for the localization, RobotPose and BallModel.
-class Robot {
+// standing in for the localization, RobotPose and BallModel (which the modules only use).
+class Robot : public fovea::testing::ModuleHarness {
  public:
-  Robot(const std::string& representation, const std::string& module, const std::map<std::string, YAML::Node>& parameters) {
-    fovea::PipelineConfig config;
-    config.providers[representation] = fovea::Located{YAML::Node(module), {}};
-    for (const auto& [name, value] : parameters) config.parameters[module][name] = fovea::Located{value, {}};
-    fovea::PlatformSpec platform;
-    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
-                         {"RobotPose", &fovea::typeOps<RobotPose>()},
-                         {"BallModel", &fovea::typeOps<BallModel>()}};
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
-  }
-  RobotPose& pose() { return pipeline_->blackboard().get<RobotPose>(); }
-  BallModel& ball() { return pipeline_->blackboard().get<BallModel>(); }
-  template <class T>
-  const T& get() {
-    return pipeline_->blackboard().get<T>();
-  }
-  void step(double time) {
-    pipeline_->blackboard().get<FrameInfo>().time = time;
-    pipeline_->runCycle();
-  }
-
- private:
-  std::unique_ptr<fovea::Pipeline> pipeline_;
+  Robot(const std::string& module, const std::map<std::string, YAML::Node>& parameters)
+      : ModuleHarness(module, parameters,
+                      fovea::testing::Platform().clock(&FrameInfo::time).provide<RobotPose>().provide<BallModel>()) {}
+  RobotPose& pose() { return get<RobotPose>(); }
+  BallModel& ball() { return get<BallModel>(); }
 };
 
 std::map<std::string, YAML::Node> teamParameters(int player, int port, const std::string& colour = "unknown") {
@@ -76,7 +51,7 @@ std::map<std::string, YAML::Node> teamParameters(int player, int port, const std
 template <class Condition>
 bool stepUntil(Robot& robot, double time, Condition condition) {
   for (int i = 0; i < 200; ++i) {
-    robot.step(time);
+    robot.cycle(time);
     if (condition()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
@@ -122,8 +97,8 @@ class TestSocket {
 
 TEST(TeamCommunication, TwoRobotsExchangePosesOverLoopbackUdp) {
   const int port = basePort();
-  Robot one("TeammateData", "TeamCommunication", teamParameters(1, port));
-  Robot two("TeammateData", "TeamCommunication", teamParameters(2, port));
+  Robot one("TeamCommunication", teamParameters(1, port));
+  Robot two("TeamCommunication", teamParameters(2, port));
   one.pose().x = 1.25;
   one.pose().y = -0.5;
   one.pose().theta = 0.3;
@@ -133,7 +108,7 @@ TEST(TeamCommunication, TwoRobotsExchangePosesOverLoopbackUdp) {
   one.ball().covariance(0, 0) = 0.05;
   two.pose().x = -2.0;
 
-  one.step(0.0);
+  one.cycle(0.0);
   ASSERT_TRUE(stepUntil(two, 0.0, [&] { return !two.get<TeammateData>().teammates.empty(); }));
   const auto& heard = two.get<TeammateData>().teammates;
   ASSERT_EQ(heard.size(), 1U);
@@ -159,21 +134,21 @@ TEST(TeamCommunication, TwoRobotsExchangePosesOverLoopbackUdp) {
 
 TEST(TeamCommunication, SilentTeammatesAgeAndAreDropped) {
   const int port = basePort() + 1;
-  Robot one("TeammateData", "TeamCommunication", teamParameters(1, port));
-  Robot two("TeammateData", "TeamCommunication", teamParameters(2, port));
-  one.step(10.0);
+  Robot one("TeamCommunication", teamParameters(1, port));
+  Robot two("TeamCommunication", teamParameters(2, port));
+  one.cycle(10.0);
   ASSERT_TRUE(stepUntil(two, 10.0, [&] { return !two.get<TeammateData>().teammates.empty(); }));
-  two.step(11.5);
+  two.cycle(11.5);
   ASSERT_EQ(two.get<TeammateData>().teammates.size(), 1U);
   EXPECT_DOUBLE_EQ(two.get<TeammateData>().teammates[0].age, 1.5);
-  two.step(12.1);
+  two.cycle(12.1);
   EXPECT_TRUE(two.get<TeammateData>().teammates.empty());
 }
 
 TEST(TeamCommunication, BadDatagramsAreCountedNotFatal) {
   const int port = basePort() + 2;
-  Robot robot("TeammateData", "TeamCommunication", teamParameters(1, port, "blue"));
-  robot.step(0.0);
+  Robot robot("TeamCommunication", teamParameters(1, port, "blue"));
+  robot.cycle(0.0);
   TestSocket raw;
   const std::vector<std::uint8_t> garbage = {0xFF, 0xFF, 0xFF, 0x01};
   raw.send(kLoopbackBroadcast, port, garbage);
@@ -206,7 +181,7 @@ TEST(TeamCommunication, BadDatagramsAreCountedNotFatal) {
 TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
   const int port = basePort() + 3;
   TestSocket listener;
-  Robot robot("TeammateData", "TeamCommunication", teamParameters(5, port, "red"));
+  Robot robot("TeamCommunication", teamParameters(5, port, "red"));
   // The listener is a second socket on the robot's port, like a teammate.
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   const int on = 1;
@@ -217,9 +192,9 @@ TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
   const sockaddr_in local = TestSocket::address(kLoopbackBroadcast, port);
   ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof local), 0);
   robot.pose().x = 3.0;
-  robot.step(0.0);
-  robot.step(0.2);  // within sendInterval: nothing sent
-  robot.step(0.5);
+  robot.cycle(0.0);
+  robot.cycle(0.2);  // within sendInterval: nothing sent
+  robot.cycle(0.5);
   std::vector<std::uint8_t> buffer(2048);
   int messages = 0;
   for (;;) {
@@ -241,10 +216,10 @@ TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
 namespace {
 
 std::map<std::string, YAML::Node> gameControllerParameters(int port, int returnPort) {
-  return {{"teamNumber", YAML::Node(7)},         {"playerNumber", YAML::Node(2)},
-          {"bindAddress", YAML::Node("127.0.0.1")}, {"port", YAML::Node(port)},
-          {"returnPort", YAML::Node(returnPort)},   {"returnInterval", YAML::Node(1.0)},
-          {"timeout", YAML::Node(2.0)}};
+  return {
+      {"teamNumber", YAML::Node(7)}, {"playerNumber", YAML::Node(2)},        {"bindAddress", YAML::Node("127.0.0.1")},
+      {"port", YAML::Node(port)},    {"returnPort", YAML::Node(returnPort)}, {"returnInterval", YAML::Node(1.0)},
+      {"timeout", YAML::Node(2.0)}};
 }
 
 GameControllerPacket playingPacket() {
@@ -269,7 +244,7 @@ TEST(GameControllerReceiver, ProvidesGameStateAndAnswersWithReturnPackets) {
   const int port = basePort() + 4;
   const int returnPort = basePort() + 5;
   TestSocket gameController(returnPort);
-  Robot robot("GameState", "GameControllerReceiver", gameControllerParameters(port, returnPort));
+  Robot robot("GameControllerReceiver", gameControllerParameters(port, returnPort));
   robot.pose().x = 1.5;
   robot.pose().y = -0.25;
   robot.pose().theta = 0.5;
@@ -277,7 +252,7 @@ TEST(GameControllerReceiver, ProvidesGameStateAndAnswersWithReturnPackets) {
   robot.ball().timeSinceLastSeen = 0.75;
   robot.ball().relativePosition = {0.8, -0.1};
 
-  robot.step(0.0);
+  robot.cycle(0.0);
   EXPECT_FALSE(robot.get<GameState>().connected);
   gameController.send("127.0.0.1", port, buildGameControllerPacket(playingPacket()));
   ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsReceived == 1; }));
@@ -312,15 +287,15 @@ TEST(GameControllerReceiver, ProvidesGameStateAndAnswersWithReturnPackets) {
   EXPECT_FLOAT_EQ(r.ball[0], 800.0F);
   EXPECT_FLOAT_EQ(r.ball[1], -100.0F);
 
-  robot.step(2.2);  // more than the timeout after the last packet
+  robot.cycle(2.2);  // more than the timeout after the last packet
   EXPECT_FALSE(robot.get<GameState>().connected);
 }
 
 TEST(GameControllerReceiver, RejectsBadPacketsWithACounter) {
   const int port = basePort() + 6;
   TestSocket gameController(basePort() + 7);
-  Robot robot("GameState", "GameControllerReceiver", gameControllerParameters(port, basePort() + 7));
-  robot.step(0.0);
+  Robot robot("GameControllerReceiver", gameControllerParameters(port, basePort() + 7));
+  robot.cycle(0.0);
   auto packet = buildGameControllerPacket(playingPacket());
   auto header = packet;
   header[2] = 'x';

@@ -1,66 +1,48 @@
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
 #include "TeamMessage.h"
+#include "fovea/testing/Program.h"
 
 namespace {
 
+using Result = fovea::testing::ProgramResult;
+
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-inspect-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  static const fovea::testing::TemporaryDirectory directory("fovea-inspect");
+  return directory / name;
 }
 
 void writeBytes(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes) {
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
 Result inspect(const std::string& arguments) {
-  const auto out = scratch("out");
-  const auto err = scratch("err");
-  const std::string command = std::string(FOVEA_EXECUTABLE) + " inspect " + arguments + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  auto slurp = [](const std::filesystem::path& f) {
-    std::ifstream in(f);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+  return fovea::testing::runProgram(std::string(FOVEA_EXECUTABLE) + " inspect " + arguments);
 }
 
 // A version-19 packet written offset by offset from the published layout.
 std::vector<std::uint8_t> handMadeGameControllerPacket() {
   std::vector<std::uint8_t> b(198, 0);
   b[0] = 'R', b[1] = 'G', b[2] = 'm', b[3] = 'e';
-  b[4] = 19;   // version
-  b[5] = 42;   // packetNumber
-  b[6] = 4;    // playersPerTeam
-  b[9] = 0;    // gamePhase normal
-  b[10] = 2;   // state set
-  b[11] = 3;   // setPlay penalty kick
-  b[12] = 1;   // firstHalf
-  b[13] = 7;   // kickingTeam
-  b[14] = 0x58, b[15] = 0x02;  // secsRemaining 600, little-endian
-  b[18] = 7;   // teams[0].teamNumber
-  b[18 + 4] = 3;  // teams[0].score
-  b[18 + 10 + 4 * 1] = 1;  // teams[0].players[1].penalty
+  b[4] = 19;                    // version
+  b[5] = 42;                    // packetNumber
+  b[6] = 4;                     // playersPerTeam
+  b[9] = 0;                     // gamePhase normal
+  b[10] = 2;                    // state set
+  b[11] = 3;                    // setPlay penalty kick
+  b[12] = 1;                    // firstHalf
+  b[13] = 7;                    // kickingTeam
+  b[14] = 0x58, b[15] = 0x02;   // secsRemaining 600, little-endian
+  b[18] = 7;                    // teams[0].teamNumber
+  b[18 + 4] = 3;                // teams[0].score
+  b[18 + 10 + 4 * 1] = 1;       // teams[0].players[1].penalty
   b[18 + 10 + 4 * 1 + 1] = 25;  // teams[0].players[1].secsTillUnpenalised
-  b[108] = 9;  // teams[1].teamNumber
+  b[108] = 9;                   // teams[1].teamNumber
   return b;
 }
 

@@ -1,28 +1,27 @@
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <string>
-
-#include <unistd.h>
-
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <string>
+
+#include "fovea/testing/Program.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-/// Runs `fovea run CONFIG --snapshots DIR` for `cycles` cycles, a snapshot every 30; returns DIR.
-fs::path runWithSnapshots(const std::string& config, int cycles, const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("fovea-figures-" + tag + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  const std::string command = std::string(FOVEA_EXECUTABLE) + " run " + config + " --cycles " + std::to_string(cycles) +
-                              " --snapshot-every 30 --snapshots " + dir.string() + " > " + dir.string() + ".log 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  fs::remove(dir.string() + ".log");
+/// Runs `fovea run CONFIG --snapshots DIR` for `cycles` cycles, a snapshot every 30, into a
+/// directory of its own that goes with the returned object.
+std::unique_ptr<fovea::testing::TemporaryDirectory> runWithSnapshots(const std::string& config, int cycles) {
+  auto dir = std::make_unique<fovea::testing::TemporaryDirectory>("fovea-figures");
+  const fovea::testing::ProgramResult r = fovea::testing::runProgram(
+      std::string(FOVEA_EXECUTABLE) + " run " + config + " --cycles " + std::to_string(cycles) +
+      " --snapshot-every 30 --snapshots " + (*dir / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
   return dir;
 }
 
@@ -33,7 +32,8 @@ cv::Mat readPng(const fs::path& file) {
 }
 
 TEST(RunSnapshots, FullPipelineWritesEveryFigureAndTheAnimation) {
-  const fs::path dir = runWithSnapshots("tests/figures/figures.yaml", 61, "full");
+  const auto run = runWithSnapshots("tests/figures/figures.yaml", 61);
+  const fs::path dir = *run / "out";
   for (const char* cycle : {"000000", "000030", "000060"}) {
     for (const char* stem : {"camera", "vision", "sensor", "fig4", "top"}) {
       const fs::path file = dir / (std::string(stem) + "_" + cycle + ".png");
@@ -65,31 +65,30 @@ TEST(RunSnapshots, FullPipelineWritesEveryFigureAndTheAnimation) {
   cv::Mat frame;
   ASSERT_TRUE(video.read(frame));
   EXPECT_EQ(frame.size(), top.size());
-  fs::remove_all(dir);
 }
 
 TEST(RunSnapshots, AreDeterministic) {
-  const fs::path first = runWithSnapshots("tests/figures/figures.yaml", 31, "first");
-  const fs::path second = runWithSnapshots("tests/figures/figures.yaml", 31, "second");
+  const auto firstRun = runWithSnapshots("tests/figures/figures.yaml", 31);
+  const auto secondRun = runWithSnapshots("tests/figures/figures.yaml", 31);
+  const fs::path first = *firstRun / "out";
+  const fs::path second = *secondRun / "out";
   for (const char* file : {"sensor_000030.png", "fig4_000030.png", "top_000030.png"}) {
     const cv::Mat a = readPng(first / file);
     const cv::Mat b = readPng(second / file);
     ASSERT_EQ(a.size(), b.size()) << file;
     EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << file;
   }
-  fs::remove_all(first);
-  fs::remove_all(second);
 }
 
 TEST(RunSnapshots, PipelineWithoutMapsGetsCameraAndTopViewsOnly) {
-  const fs::path dir = runWithSnapshots("tests/figures/camera-only.yaml", 31, "camera");
+  const auto run = runWithSnapshots("tests/figures/camera-only.yaml", 31);
+  const fs::path dir = *run / "out";
   EXPECT_TRUE(fs::exists(dir / "camera_000030.png"));
   EXPECT_TRUE(fs::exists(dir / "top_000030.png"));
   EXPECT_TRUE(fs::exists(dir / "sensor_000030.png"));  // true pose and camera matrix suffice
   EXPECT_FALSE(fs::exists(dir / "vision_000030.png"));
   EXPECT_FALSE(fs::exists(dir / "fig4_000030.png"));
   EXPECT_FALSE(fs::exists(dir / "fig4_a_vision.png"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

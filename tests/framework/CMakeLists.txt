@@ -18,7 +18,8 @@ fovea_add_module(Unresolved SOURCES plugins/Unresolved.cpp AREA modeling)
 list(APPEND test_plugins Judge Cheater StaleAbi Unresolved)
 
 fovea_add_test(framework_tests
-  SOURCES BlackboardTest.cpp RegistryTest.cpp ConfigTest.cpp SchedulerTest.cpp StatisticsTest.cpp CliTest.cpp LogTest.cpp UdpSocketTest.cpp)
+  SOURCES BlackboardTest.cpp RegistryTest.cpp ConfigTest.cpp SchedulerTest.cpp StatisticsTest.cpp CliTest.cpp LogTest.cpp UdpSocketTest.cpp
+  LIBS fovea::testing)
 add_dependencies(framework_tests ${test_plugins} fovea)
 target_compile_definitions(framework_tests PRIVATE
   FOVEA_TEST_PLUGIN_DIR="${FOVEA_TEST_PLUGINS}"

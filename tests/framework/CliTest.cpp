@@ -1,43 +1,22 @@
 // The fovea program as a user runs it: exit codes and one-line messages.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <filesystem>
+#include <algorithm>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
 #include "TestSupport.h"
+#include "fovea/testing/Program.h"
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using fovea::testing::ProgramResult;
+using fovea::testing::readFile;
 
-std::string slurp(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result runFovea(const std::string& arguments, const std::string& pluginPath = testPlugins().string()) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-cli-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string out = (dir / "out").string();
-  const std::string err = (dir / "err").string();
-  // From the source tree, as a user would type the commands, whatever the test's own directory.
-  const std::string command = std::string("cd '") + FOVEA_SOURCE_DIR + "' && FOVEA_PLUGIN_PATH='" + pluginPath + "' " + FOVEA_EXECUTABLE + " " + arguments + " >" +
-                              out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  Result r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-  std::filesystem::remove_all(dir);  // one directory per test process, so nothing else is in it
-  return r;
+/// From the source tree, as a user would type the commands, whatever the test's own directory.
+ProgramResult runFovea(const std::string& arguments, const std::string& pluginPath = testPlugins().string()) {
+  return fovea::testing::runProgram("FOVEA_PLUGIN_PATH='" + pluginPath + "' " + FOVEA_EXECUTABLE + " " + arguments,
+                                    FOVEA_SOURCE_DIR);
 }
 
 std::string config(const std::string& name) { return "tests/framework/configs/" + name; }
@@ -45,21 +24,22 @@ std::string config(const std::string& name) { return "tests/framework/configs/" 
 }  // namespace
 
 TEST(Cli, CheckPrintsTheExecutionOrder) {
-  const Result r = runFovea("check " + config("base.yaml"));
+  const ProgramResult r = runFovea("check " + config("base.yaml"));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("1. Echo"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3. Doubler"), std::string::npos) << r.out;
 }
 
 TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
-  const std::vector<std::string> bad = {
-      "unknown-module.yaml", "wrong-provider.yaml", "provided-twice.yaml", "missing-provider.yaml",
-      "cycle.yaml", "unknown-parameter.yaml", "wrong-type.yaml", "out-of-range.yaml", "list-out-of-range.yaml",
-      "missing-file.yaml", "malformed.yaml", "unknown-key.yaml", "switched-off.yaml", "type-mismatch.yaml",
-      "unknown-parameter-module.yaml", "bad-cycle-time.yaml", "summer-missing.yaml", "initialize-fails.yaml",
-      "nothing-here.yaml"};
+  const std::vector<std::string> bad = {"unknown-module.yaml",   "wrong-provider.yaml", "provided-twice.yaml",
+                                        "missing-provider.yaml", "cycle.yaml",          "unknown-parameter.yaml",
+                                        "wrong-type.yaml",       "out-of-range.yaml",   "list-out-of-range.yaml",
+                                        "missing-file.yaml",     "malformed.yaml",      "unknown-key.yaml",
+                                        "switched-off.yaml",     "type-mismatch.yaml",  "unknown-parameter-module.yaml",
+                                        "bad-cycle-time.yaml",   "summer-missing.yaml", "initialize-fails.yaml",
+                                        "nothing-here.yaml"};
   for (const auto& file : bad) {
-    const Result r = runFovea("check " + config(file));
+    const ProgramResult r = runFovea("check " + config(file));
     EXPECT_EQ(r.status, 1) << file;
     EXPECT_EQ(r.out, "") << file;
     ASSERT_FALSE(r.err.empty()) << file;
@@ -71,26 +51,28 @@ TEST(Cli, CheckRejectsEachMalformedConfigWithOneLine) {
 }
 
 TEST(Cli, CheckLoadsTheScenarioToo) {
-  const Result r = runFovea("check " + config("bad-scenario.yaml"));
+  const ProgramResult r = runFovea("check " + config("bad-scenario.yaml"));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, config("broken-scenario.txt") + ":1:1: missing key 'field'\n");
 }
 
 TEST(Cli, ScenarioRobotParametersAreChecked) {
-  const Result r = runFovea("run " + config("robot-parameters.yaml") + " --cycles 1");
+  const ProgramResult r = runFovea("run " + config("robot-parameters.yaml") + " --cycles 1");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, config("robot-parameters-scenario.txt") + ":10:35: parameter 'Producer.step' value 500 is out of range [0, 100]\n");
+  EXPECT_EQ(r.err, config("robot-parameters-scenario.txt") +
+                       ":10:35: parameter 'Producer.step' value 500 is out of range [0, 100]\n");
 }
 
 TEST(Cli, CheckReportsPluginLoadFailure) {
-  const Result r = runFovea("check " + config("base.yaml"), testPlugins().string() + ":" + testPlugins("broken").string());
+  const ProgramResult r =
+      runFovea("check " + config("base.yaml"), testPlugins().string() + ":" + testPlugins("broken").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("Unresolved.so: cannot load plugin: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("undefined symbol"), std::string::npos) << r.err;
 }
 
 TEST(Cli, ModulesJsonListsEveryPlugin) {
-  const Result r = runFovea("modules --json");
+  const ProgramResult r = runFovea("modules --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   bool sawDoubler = false;
@@ -111,35 +93,32 @@ TEST(Cli, ModulesJsonListsEveryPlugin) {
 }
 
 TEST(Cli, RunWritesSummary) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-run-" + std::to_string(::getpid()));
-  const Result r = runFovea("run " + config("base.yaml") + " --cycles 50 --out " + dir.string());
+  const fovea::testing::TemporaryDirectory dir("fovea-run");
+  const ProgramResult r = runFovea("run " + config("base.yaml") + " --cycles 50 --out " + dir.path().string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto summary = nlohmann::json::parse(slurp((dir / "summary.json").string()));
+  const auto summary = nlohmann::json::parse(readFile(dir / "summary.json"));
   EXPECT_EQ(summary["cycles"], 50);
   EXPECT_EQ(summary["overruns"], 0);
   EXPECT_GT(summary["cycleTime"]["max"].get<double>(), 0.0);
   EXPECT_TRUE(summary["modules"].contains("Doubler"));
   EXPECT_TRUE(summary["metrics"].is_object());
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(runFovea("check").status, 2);
   EXPECT_EQ(runFovea("frobnicate").status, 2);
-  const Result policy = runFovea("experiment gaze-coverage --policies ActiveGazeControl,LookAtTheSky");
+  const ProgramResult policy = runFovea("experiment gaze-coverage --policies ActiveGazeControl,LookAtTheSky");
   EXPECT_EQ(policy.status, 2);
   EXPECT_NE(policy.err.find("LookAtTheSky"), std::string::npos) << policy.err;
-  const Result help = runFovea("--help");
+  const ProgramResult help = runFovea("--help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("Exit codes"), std::string::npos);
 }
 
 TEST(Cli, ModuleFailureAtRunTimeExitsThree) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-fail-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const fovea::testing::TemporaryDirectory dir("fovea-fail");
   std::ofstream(dir / "thrower.yaml") << "providers: {Thrown: Thrower}\n";
-  const Result r = runFovea("run " + (dir / "thrower.yaml").string() + " --cycles 5");
+  const ProgramResult r = runFovea("run " + (dir / "thrower.yaml").string() + " --cycles 5");
   EXPECT_EQ(r.status, 3);
   EXPECT_EQ(r.err, "module 'Thrower' failed in cycle 1: sensor exploded\n");
-  std::filesystem::remove_all(dir);
 }

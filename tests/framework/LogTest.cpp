@@ -1,19 +1,17 @@
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 
 #include "TestRepresentations.h"
 #include "fovea/Log.h"
+#include "fovea/testing/Program.h"
 
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fovea-log-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  static const fovea::testing::TemporaryDirectory directory("fovea-log");
+  return directory / name;
 }
 
 // Three frames of two entries each.

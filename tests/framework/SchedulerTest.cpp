@@ -4,12 +4,8 @@
 #include "TestSupport.h"
 
 namespace {
-fovea::Registry& registry() {
-  static fovea::Registry r({testPlugins()});
-  return r;
-}
 std::unique_ptr<fovea::Pipeline> pipeline(const std::string& file) {
-  return std::make_unique<fovea::Pipeline>(fovea::loadConfig(testConfig(file)), registry());
+  return std::make_unique<fovea::Pipeline>(fovea::loadConfig(testConfig(file)), testRegistry());
 }
 }  // namespace
 
@@ -63,7 +59,7 @@ TEST(Scheduler, InputsNamedByParameters) {
 TEST(Scheduler, TimesModulesAndCountsOverrunsNamingTheSlowest) {
   auto config = fovea::loadConfig(testConfig("base.yaml"));
   config.cycleTime = 1e-12;  // every cycle overruns
-  fovea::Pipeline p(config, registry());
+  fovea::Pipeline p(config, testRegistry());
   std::vector<std::string> warnings;
   p.setWarningHandler([&](const std::string& w) { warnings.push_back(w); });
   for (int i = 0; i < 25; ++i) p.runCycle();
@@ -85,13 +81,10 @@ TEST(Scheduler, NoOverrunWithinBudget) {
 }
 
 TEST(Scheduler, ModuleExceptionNamesModuleAndCycle) {
-  fovea::PipelineConfig config;
-  config.file = "inline.yaml";
-  config.providers["Thrown"] = {YAML::Node("Thrower"), {}};
-  fovea::Pipeline p(config, registry());
-  p.runCycle();
+  auto p = fovea::testing::PipelineHarness::fromYaml("providers: {Thrown: Thrower}\n", {}, testRegistry());
+  p.cycle();
   try {
-    p.runCycle();
+    p.cycle();
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "module 'Thrower' failed in cycle 1: sensor exploded");

@@ -3,9 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "fovea/Config.h"
-#include "fovea/Pipeline.h"
-#include "fovea/Registry.h"
+#include "fovea/testing/Harness.h"
 
 inline std::filesystem::path testPlugins(const std::string& kind = "good") {
   return std::filesystem::path(FOVEA_TEST_PLUGIN_DIR) / kind;
@@ -13,14 +11,11 @@ inline std::filesystem::path testPlugins(const std::string& kind = "good") {
 inline std::filesystem::path testConfig(const std::string& name) {
   return std::filesystem::path(FOVEA_TEST_CONFIG_DIR) / name;
 }
+/// The test plugins of tests/framework/plugins (a registry of their own, never the real modules).
+inline const fovea::Registry& testRegistry() { return fovea::testing::plugins({testPlugins()}); }
 
-/// The message of the ConfigError thrown while loading and building `file`, or "" if none.
+/// The message of the ConfigError thrown while loading and building configs/`file`, or "" if none.
 inline std::string configError(const std::string& file, const fovea::Registry& registry,
                                const fovea::PlatformSpec& platform = {}) {
-  try {
-    fovea::Pipeline pipeline(fovea::loadConfig(testConfig(file)), registry, platform);
-  } catch (const fovea::ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return fovea::testing::configError(testConfig(file), platform, {}, registry);
 }

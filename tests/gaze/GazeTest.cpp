@@ -8,11 +8,10 @@
 #include <vector>
 
 #include "SimulatedWorld.h"
-#include "fovea/Pipeline.h"
-#include "fovea/Registry.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
 #include "fovea/math/HeadKinematics.h"
+#include "fovea/testing/Harness.h"
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/HeadMotionRequest.h"
@@ -31,45 +30,12 @@
 
 namespace {
 
-const fovea::Registry& registry() {
-  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
-  return reg;
-}
+using fovea::testing::ModuleHarness;
+using fovea::testing::Platform;
+using Values = std::map<std::string, YAML::Node>;
 
-template <class T>
-fovea::Dependency dependency(const std::string& name) {
-  return {name, &fovea::typeOps<T>()};
-}
-
-using Parameters = std::map<std::string, std::map<std::string, YAML::Node>>;
-
-/// A pipeline over the given providers; the test writes everything else as the platform would.
-class Harness {
- public:
-  Harness(const std::map<std::string, std::string>& providers, const std::vector<fovea::Dependency>& platformProvides,
-          const Parameters& parameters = {}) {
-    fovea::PipelineConfig config;
-    config.file = "t";
-    for (const auto& [representation, module] : providers) config.providers[representation] = {YAML::Node(module), {}};
-    for (const auto& [module, values] : parameters)
-      for (const auto& [name, value] : values) config.parameters[module][name] = {value, {}};
-    fovea::PlatformSpec platform;
-    platform.provides = platformProvides;
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
-  }
-  fovea::Blackboard& bb() { return pipeline_->blackboard(); }
-  template <class T>
-  T& get() {
-    return bb().get<T>();
-  }
-  void step(double time) {
-    get<FrameInfo>().time = time;
-    pipeline_->runCycle();
-  }
-
- private:
-  std::unique_ptr<fovea::Pipeline> pipeline_;
-};
+/// The test sets FrameInfo's time each cycle, as the platform would.
+Platform clocked() { return Platform().clock(&FrameInfo::time); }
 
 /// A 9 x 6 m field's carpet (1 m border) at 5 cm, every cell at probability p.
 ObstacleMap uniformMap(float p) {
@@ -91,15 +57,8 @@ RobotPose certainPose(double x = 0.0, double y = 0.0, double theta = 0.0) {
   return pose;
 }
 
-std::vector<fovea::Dependency> entropyInputs() {
-  return {dependency<ObstacleMap>("ObstacleMap"),
-          dependency<RobotPose>("RobotPose"),
-          dependency<FieldDimensions>("FieldDimensions"),
-          dependency<RobotDescription>("RobotDescription"),
-          dependency<JointAngles>("JointAngles"),
-          dependency<FrameInfo>("FrameInfo"),
-          dependency<CameraInfo>("CameraInfo")};
-}
+/// Beyond what EntropyMapProvider requires, the camera's size it uses.
+Platform entropyInputs() { return clocked().provide<CameraInfo>(); }
 
 TEST(Entropy, EquationTwo) {
   EXPECT_DOUBLE_EQ(shannonEntropy(0.5), 1.0);
@@ -111,14 +70,13 @@ TEST(Entropy, EquationTwo) {
 }
 
 /// The occupancy entropy alone: striker factors 1 and no front term.
-Parameters occupancyOnly() {
-  return {{"EntropyMapProvider",
-           {{"frontGain", YAML::Node(0.0)},
-            {"roleFactors", YAML::Load("{goalie: [0.6, 0.6, 1.5], striker: [1, 1, 1], defender: [1.2, 0.8, 0.8]}")}}}};
+Values occupancyOnly() {
+  return {{"frontGain", YAML::Node(0.0)},
+          {"roleFactors", YAML::Load("{goalie: [0.6, 0.6, 1.5], striker: [1, 1, 1], defender: [1.2, 0.8, 0.8]}")}};
 }
 
 TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), occupancyOnly());
+  ModuleHarness h("EntropyMapProvider", occupancyOnly(), entropyInputs());
   ObstacleMap map = uniformMap(0.5f);
   const fovea::CellIndex free(10, 10), occupied(20, 10), quarter(30, 10), corrupt(40, 10);
   map.probability[map.geometry.index(free)] = 0.0f;
@@ -127,7 +85,7 @@ TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
   map.probability[map.geometry.index(corrupt)] = std::nanf("");
   h.get<ObstacleMap>() = map;
   h.get<RobotPose>() = certainPose();
-  h.step(0.0);
+  h.cycle(0.0);
   const EntropyMap& e = h.get<EntropyMap>();
   ASSERT_EQ(e.entropy.size(), map.geometry.cellCount());
   EXPECT_EQ(e.role, "striker");
@@ -140,7 +98,7 @@ TEST(EntropyMapProvider, OccupancyEntropyPerCell) {
 }
 
 TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs());
+  ModuleHarness h("EntropyMapProvider", {}, entropyInputs());
   h.get<ObstacleMap>() = uniformMap(0.0f);
   FieldDimensions field;
   FieldPole ahead, aside;
@@ -154,7 +112,7 @@ TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
   pose.positionEigenvalues = {0.16, 0.0025};
   pose.positionEigenvectors = Eigen::Matrix2d::Identity();
   h.get<RobotPose>() = pose;
-  h.step(0.0);
+  h.cycle(0.0);
   const EntropyMap& e = h.get<EntropyMap>();
   ASSERT_EQ(e.sources.size(), 2u);
   EXPECT_GT(e.sources[0].weight, 3.0 * e.sources[1].weight);
@@ -166,15 +124,12 @@ TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
   // The same covariance turned by 90 degrees reverses the order.
   pose.positionEigenvectors << 0.0, 1.0, 1.0, 0.0;
   h.get<RobotPose>() = pose;
-  h.step(0.033);
+  h.cycle(0.033);
   EXPECT_LT(h.get<EntropyMap>().sources[0].weight, h.get<EntropyMap>().sources[1].weight);
 }
 
 TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
-  std::vector<fovea::Dependency> inputs = entropyInputs();
-  inputs.push_back(dependency<BallModel>("BallModel"));
-  inputs.push_back(dependency<RobotRole>("RobotRole"));
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, inputs);
+  ModuleHarness h("EntropyMapProvider", {}, entropyInputs().provide<BallModel>().provide<RobotRole>());
   h.get<ObstacleMap>() = uniformMap(0.0f);
   h.get<RobotPose>() = certainPose();
   BallModel ball;
@@ -184,35 +139,32 @@ TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
   ball.covariance = Eigen::Vector4d(0.01, 0.01, 0.1, 0.1).asDiagonal();
   ball.timeSinceLastSeen = 0.0;
   h.get<BallModel>() = ball;
-  h.step(0.0);
+  h.cycle(0.0);
   const double fresh = h.get<EntropyMap>().sources.at(0).weight;
   ball.timeSinceLastSeen = 1.0;
   h.get<BallModel>() = ball;
-  h.step(0.033);
+  h.cycle(0.033);
   const double older = h.get<EntropyMap>().sources.at(0).weight;
   EXPECT_GT(older, 2.0 * fresh);
   EXPECT_GT(h.get<EntropyMap>().entropyAt(h.get<EntropyMap>().geometry.cellOf(ball.position)), 0.9 * older);
 
   h.get<RobotRole>().role = RobotRole::Role::goalie;
-  h.step(0.066);
+  h.cycle(0.066);
   EXPECT_EQ(h.get<EntropyMap>().role, "goalie");
   EXPECT_NEAR(h.get<EntropyMap>().sources.at(0).weight, 1.5 * older, 1e-9);  // default factors 1.5 vs 1.0
   EXPECT_NEAR(h.get<EntropyMap>().occupancyFactor, 0.6, 1e-12);
 
   ball.everSeen = false;
   h.get<BallModel>() = ball;
-  h.step(0.1);
+  h.cycle(0.1);
   EXPECT_TRUE(h.get<EntropyMap>().sources.empty());
 }
 
 TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWidensTheFront) {
-  std::vector<fovea::Dependency> inputs = entropyInputs();
-  inputs.push_back(dependency<CameraMatrix>("CameraMatrix"));
-  inputs.push_back(dependency<WalkRequest>("WalkRequest"));
-  Harness h(
-      {{"EntropyMap", "EntropyMapProvider"}}, inputs,
-      {{"EntropyMapProvider",
-        {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}}}});
+  ModuleHarness h(
+      "EntropyMapProvider",
+      {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}},
+      entropyInputs().provide<CameraMatrix>().provide<WalkRequest>());
   h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the front term
   h.get<RobotPose>() = certainPose();
   h.get<CameraInfo>().width = 640;
@@ -230,41 +182,42 @@ TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWiden
   const fovea::CellIndex left = g.cellOf({1.2 * std::cos(1.4), 1.2 * std::sin(1.4)});  // 80 deg
 
   look(-2.0, 0.5);  // behind to the right: nothing of the front in view
-  h.step(0.0);
+  h.cycle(0.0);
   EXPECT_NEAR(e.entropyAt(ahead), 1.0, 1e-6) << "never seen: the full gain";
   EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
   EXPECT_NEAR(e.entropyAt(left), 0.0, 1e-6) << "outside the +-45 deg front";
 
   look(0.0, 0.5);  // straight ahead: the optical axis meets the ground about 1 m away
-  h.step(1.0);
+  h.cycle(1.0);
   EXPECT_NEAR(e.entropyAt(ahead), 0.0, 1e-6) << "in view now";
 
   look(-2.0, 0.5);
-  h.step(2.0);
+  h.cycle(2.0);
   EXPECT_NEAR(e.entropyAt(ahead), 0.5, 1e-3) << "out of view for 1 s of the 2 s window";
 
   h.get<WalkRequest>().mode = WalkRequest::Mode::velocity;
   h.get<WalkRequest>().vtheta = 1.0;  // turning left: the front of the next second counts
-  h.step(2.1);
+  h.cycle(2.1);
   EXPECT_NEAR(e.entropyAt(left), 1.0, 1e-6);
   EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
 }
 
 TEST(EntropyMapProvider, RejectsIncompleteRoleFactors) {
-  Parameters p;
   YAML::Node factors;
   factors["goalie"] = std::vector<double>{1.0, 1.0, 1.0};
-  p["EntropyMapProvider"]["roleFactors"] = factors;
-  EXPECT_THROW(Harness({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p), std::exception);
+  EXPECT_EQ(fovea::testing::configError([&] {
+              ModuleHarness("EntropyMapProvider", {{"roleFactors", factors}}, entropyInputs());
+            }),
+            "test: module 'EntropyMapProvider': roleFactors: no entry for role 'striker'");
 }
 
 TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) {
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), occupancyOnly());
+  ModuleHarness h("EntropyMapProvider", occupancyOnly(), entropyInputs());
   h.get<ObstacleMap>() = uniformMap(0.5f);
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
   h.get<JointAngles>().headPan = 0.0;
   h.get<JointAngles>().headTilt = std::atan2(0.55, 0.8);
-  h.step(0.0);
+  h.cycle(0.0);
   const auto& list = h.get<GazeCandidates>().candidates;
   ASSERT_EQ(list.size(), 8u);
   const GazeCandidate& best = list.front();
@@ -275,17 +228,17 @@ TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) 
 
   // With the head turned left the best candidate moves to the left.
   h.get<JointAngles>().headPan = 1.2;
-  h.step(0.033);
+  h.cycle(0.033);
   const GazeCandidate& left = h.get<GazeCandidates>().candidates.front();
   EXPECT_GT(std::atan2(left.relative.y(), left.relative.x()), 0.25);  // optimum of the two triangles: 0.35 rad
 }
 
 TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {
-  Parameters p;
-  p["EntropyMapProvider"]["candidates"] = YAML::Node(6);
-  p["EntropyMapProvider"]["suppressionDistance"] = YAML::Node(0.8);
-  p["EntropyMapProvider"]["maxDistance"] = YAML::Node(3.0);
-  Harness h({{"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);
+  Values p;
+  p["candidates"] = YAML::Node(6);
+  p["suppressionDistance"] = YAML::Node(0.8);
+  p["maxDistance"] = YAML::Node(3.0);
+  ModuleHarness h("EntropyMapProvider", p, entropyInputs());
   ObstacleMap map = uniformMap(0.0f);
   // Unknown patches: a ring of small blobs, some closer to each other than the suppression distance.
   for (const Eigen::Vector2d& centre :
@@ -299,7 +252,7 @@ TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {
   }
   h.get<ObstacleMap>() = map;
   h.get<RobotPose>() = certainPose();
-  h.step(0.0);
+  h.cycle(0.0);
   const auto& list = h.get<GazeCandidates>().candidates;
   ASSERT_GE(list.size(), 4u);
   ASSERT_LE(list.size(), 6u);
@@ -330,10 +283,7 @@ EntropyMap halfKnownMap(bool leftUnknown) {
 }
 
 TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
-  Harness h({{"HeadMotionRequest", "ActiveGazeControl"}},
-            {dependency<GazeCandidates>("GazeCandidates"), dependency<EntropyMap>("EntropyMap"),
-             dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
-             dependency<CameraInfo>("CameraInfo"), dependency<FrameInfo>("FrameInfo")});
+  ModuleHarness h("ActiveGazeControl", {}, clocked());
   h.get<RobotPose>() = certainPose();
   // Two candidates of equal score, mirror images of each other; only the FOVE can tell them apart.
   GazeCandidates& candidates = h.get<GazeCandidates>();
@@ -347,30 +297,27 @@ TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
     candidates.candidates.push_back(c);
   }
   h.get<EntropyMap>() = halfKnownMap(false);  // the right (y < 0) is unknown
-  h.step(0.0);
+  h.cycle(0.0);
   ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9);
 
   h.get<EntropyMap>() = halfKnownMap(true);
-  h.step(0.1);
+  h.cycle(0.1);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9) << "kept before minHoldTime";
-  h.step(0.4);
+  h.cycle(0.4);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), 1.2, 1e-9);
 
   // The target is kept in the field frame: when the robot turns, the robot-frame gaze point turns back.
   RobotPose turned = certainPose(0.0, 0.0, std::numbers::pi / 2.0);
   h.get<RobotPose>() = turned;
-  h.step(0.5);
+  h.cycle(0.5);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.x(), 1.2, 1e-9);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.5, 1e-9);
 }
 
 TEST(ActiveGazeControl, WithoutCandidatesLooksAhead) {
-  Harness h({{"HeadMotionRequest", "ActiveGazeControl"}},
-            {dependency<GazeCandidates>("GazeCandidates"), dependency<EntropyMap>("EntropyMap"),
-             dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
-             dependency<CameraInfo>("CameraInfo"), dependency<FrameInfo>("FrameInfo")});
-  h.step(0.0);
+  ModuleHarness h("ActiveGazeControl", {}, clocked());
+  h.cycle(0.0);
   EXPECT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::panTilt);
   EXPECT_DOUBLE_EQ(h.get<HeadMotionRequest>().pan, 0.0);
 }
@@ -399,13 +346,8 @@ TEST(HeadKinematics, LookAtRoundTripsThroughTheSimulatorsCameraChain) {
   }
 }
 
-std::vector<fovea::Dependency> headInputs() {
-  return {dependency<HeadMotionRequest>("HeadMotionRequest"), dependency<RobotDescription>("RobotDescription"),
-          dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")};
-}
-
 TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
-  Harness h({{"HeadJointRequest", "HeadMotionController"}}, headInputs());
+  ModuleHarness h("HeadMotionController", {}, clocked());
   RobotDescription& robot = h.get<RobotDescription>();
   robot.head.maxSpeed = 6.0;
   robot.head.maxAcceleration = 14.0;
@@ -417,7 +359,7 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
   double previousPan = 0.0, previousSpeed = 0.0;
   double maxSpeed = 0.0;
   for (int i = 0; i < 60; ++i) {
-    h.step(0.033 * i);
+    h.cycle(0.033 * i);
     const HeadJointRequest& out = h.get<HeadJointRequest>();
     const double speed = (out.pan - previousPan) / 0.033;
     EXPECT_LE(std::abs(speed), 6.0 + 1e-9);
@@ -435,7 +377,7 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
   // A request beyond the joint range ends at the limit and never passes it.
   request.pan = 5.0;
   for (int i = 60; i < 90; ++i) {
-    h.step(0.033 * i);
+    h.cycle(0.033 * i);
     EXPECT_LE(h.get<HeadJointRequest>().pan, robot.head.panMax);
     h.get<JointAngles>().headPan = h.get<HeadJointRequest>().pan;
   }
@@ -445,7 +387,7 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
   request.mode = HeadMotionRequest::Mode::gazePoint;
   request.gazePoint = {1.0, -1.0};
   for (int i = 90; i < 180; ++i) {
-    h.step(0.033 * i);
+    h.cycle(0.033 * i);
     h.get<JointAngles>().headPan = h.get<HeadJointRequest>().pan;
     h.get<JointAngles>().headTilt = h.get<HeadJointRequest>().tilt;
   }
@@ -456,21 +398,19 @@ TEST(HeadMotionController, LimitsSpeedAccelerationAndJointRange) {
 }
 
 TEST(LookAtBall, PointsAtTheBallKeepsLookingThenSweepsWhenItIsLost) {
-  Harness h({{"HeadMotionRequest", "LookAtBall"}},
-            {dependency<BallModel>("BallModel"), dependency<JointAngles>("JointAngles"),
-             dependency<RobotDescription>("RobotDescription"), dependency<FrameInfo>("FrameInfo")});
+  ModuleHarness h("LookAtBall", {}, clocked());
   BallModel& ball = h.get<BallModel>();
   ball.valid = true;
   ball.everSeen = true;
   ball.relativePosition = {2.0, 0.7};
-  h.step(0.0);
+  h.cycle(0.0);
   ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
   EXPECT_EQ(h.get<HeadMotionRequest>().gazePoint, Eigen::Vector2d(2.0, 0.7));
 
   // Invalid (too uncertain), but seen 1.5 s ago: the head stays on the estimate (keepLooking 2 s).
   ball.valid = false;
   ball.timeSinceLastSeen = 1.5;
-  h.step(0.033);
+  h.cycle(0.033);
   ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
   EXPECT_EQ(h.get<HeadMotionRequest>().gazePoint, Eigen::Vector2d(2.0, 0.7));
 
@@ -480,7 +420,7 @@ TEST(LookAtBall, PointsAtTheBallKeepsLookingThenSweepsWhenItIsLost) {
   std::vector<double> targets;
   for (int i = 0; i < 200; ++i) {
     h.get<JointAngles>().headPan = pan;
-    h.step(0.033 * (i + 2));
+    h.cycle(0.033 * (i + 2));
     const HeadMotionRequest& r = h.get<HeadMotionRequest>();
     ASSERT_EQ(r.mode, HeadMotionRequest::Mode::panTilt);
     if (targets.empty() || targets.back() != r.pan) targets.push_back(r.pan);
@@ -493,15 +433,14 @@ TEST(LookAtBall, PointsAtTheBallKeepsLookingThenSweepsWhenItIsLost) {
 }
 
 TEST(ScanPattern, VisitsThePointsInOrder) {
-  Parameters p;
-  p["ScanPattern"]["pan"] = std::vector<double>{0.5, -0.5};
-  p["ScanPattern"]["tilt"] = std::vector<double>{0.2, 0.6};
-  p["ScanPattern"]["dwellTime"] = YAML::Node(0.1);
-  Harness h({{"HeadMotionRequest", "ScanPattern"}},
-            {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, p);
+  Values p;
+  p["pan"] = std::vector<double>{0.5, -0.5};
+  p["tilt"] = std::vector<double>{0.2, 0.6};
+  p["dwellTime"] = YAML::Node(0.1);
+  ModuleHarness h("ScanPattern", p, clocked());
   std::vector<std::pair<double, double>> visited;
   for (int i = 0; i < 100; ++i) {
-    h.step(0.033 * i);
+    h.cycle(0.033 * i);
     const HeadMotionRequest& r = h.get<HeadMotionRequest>();
     if (visited.empty() || visited.back().first != r.pan) visited.emplace_back(r.pan, r.tilt);
     h.get<JointAngles>().headPan = r.pan;  // jumps there at once
@@ -512,86 +451,88 @@ TEST(ScanPattern, VisitsThePointsInOrder) {
   EXPECT_EQ(visited[1], std::make_pair(-0.5, 0.6));
   EXPECT_EQ(visited[2], std::make_pair(0.5, 0.2));
 
-  Parameters bad;
-  bad["ScanPattern"]["tilt"] = std::vector<double>{0.2};
-  EXPECT_THROW(Harness({{"HeadMotionRequest", "ScanPattern"}},
-                       {dependency<JointAngles>("JointAngles"), dependency<FrameInfo>("FrameInfo")}, bad),
-               std::exception);
+  EXPECT_EQ(fovea::testing::configError([] {
+              ModuleHarness("ScanPattern", {{"tilt", YAML::Node(std::vector<double>{0.2})}});
+            }),
+            "test: module 'ScanPattern': tilt has 1 values but pan has 6; give one tilt per pan");
 }
 
 TEST(RoleProvider, SwitchesFromGoalieToStrikerAtTheConfiguredTime) {
-  Parameters p;
-  p["RoleProvider"]["initialRole"] = YAML::Node("goalie");
-  p["RoleProvider"]["switchTime"] = YAML::Node(160.0);
-  p["RoleProvider"]["laterRole"] = YAML::Node("striker");
-  Harness h({{"RobotRole", "RoleProvider"}}, {dependency<FrameInfo>("FrameInfo")}, p);
-  h.step(0.0);
+  Values p;
+  p["initialRole"] = YAML::Node("goalie");
+  p["switchTime"] = YAML::Node(160.0);
+  p["laterRole"] = YAML::Node("striker");
+  ModuleHarness h("RoleProvider", p, clocked());
+  h.cycle(0.0);
   EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::goalie);
-  h.step(159.9);
+  h.cycle(159.9);
   EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::goalie);
-  h.step(160.0);
+  h.cycle(160.0);
   EXPECT_EQ(h.get<RobotRole>().role, RobotRole::Role::striker);
   EXPECT_DOUBLE_EQ(h.get<RobotRole>().since, 160.0);
 
-  Parameters bad;
-  bad["RoleProvider"]["initialRole"] = YAML::Node("keeper");
-  EXPECT_THROW(Harness({{"RobotRole", "RoleProvider"}}, {dependency<FrameInfo>("FrameInfo")}, bad), std::exception);
+  EXPECT_EQ(fovea::testing::configError([] {
+              ModuleHarness("RoleProvider", {{"initialRole", YAML::Node("keeper")}});
+            }),
+            "test: module 'RoleProvider': initialRole: unknown role 'keeper' (expected goalie, striker or defender)");
 }
 
 TEST(RoleProvider, TheRoleReachesTheEntropyMap) {
-  Parameters p = occupancyOnly();
+  fovea::testing::Parameters p;
+  p["EntropyMapProvider"] = occupancyOnly();
   p["RoleProvider"]["initialRole"] = YAML::Node("goalie");
   p["RoleProvider"]["switchTime"] = YAML::Node(1.0);
-  Harness h({{"RobotRole", "RoleProvider"}, {"EntropyMap", "EntropyMapProvider"}}, entropyInputs(), p);
+  fovea::testing::PipelineHarness h(
+      fovea::testing::makeConfig({{"RobotRole", "RoleProvider"}, {"EntropyMap", "EntropyMapProvider"}}, p),
+      entropyInputs()
+          .provide<ObstacleMap>()
+          .provide<RobotPose>()
+          .provide<FieldDimensions>()
+          .provide<RobotDescription>()
+          .provide<JointAngles>());
   h.get<ObstacleMap>() = uniformMap(0.5f);
   h.get<RobotPose>() = certainPose();
   // EntropyMapProvider USES RobotRole (a role provider is optional), so a new role shows a cycle later.
-  h.step(0.5);
-  h.step(0.533);
+  h.cycle(0.5);
+  h.cycle(0.533);
   EXPECT_EQ(h.get<EntropyMap>().role, "goalie");
   EXPECT_NEAR(h.get<EntropyMap>().entropyAt({5, 5}), 0.6, 1e-6);
-  h.step(1.5);
-  h.step(1.533);
+  h.cycle(1.5);
+  h.cycle(1.533);
   EXPECT_EQ(h.get<EntropyMap>().role, "striker");
   EXPECT_NEAR(h.get<EntropyMap>().entropyAt({5, 5}), 1.0, 1e-6);
 }
 
 TEST(TrajectoryWalker, WalksTowardsTheWaypointsInTurn) {
-  Parameters p;
-  p["TrajectoryWalker"]["x"] = std::vector<double>{1.0, 1.0};
-  p["TrajectoryWalker"]["y"] = std::vector<double>{0.0, 1.0};
-  Harness h({{"WalkRequest", "TrajectoryWalker"}},
-            {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
-             dependency<FrameInfo>("FrameInfo")},
-            p);
+  Values p;
+  p["x"] = std::vector<double>{1.0, 1.0};
+  p["y"] = std::vector<double>{0.0, 1.0};
+  ModuleHarness h("TrajectoryWalker", p, clocked());
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
-  h.step(0.0);
+  h.cycle(0.0);
   const WalkRequest& w = h.get<WalkRequest>();
   EXPECT_EQ(w.mode, WalkRequest::Mode::velocity);
   EXPECT_GT(w.vx, 0.15);
   EXPECT_NEAR(w.vy, 0.0, 1e-9);
   h.get<RobotPose>() = certainPose(0.95, 0.0, 0.0);  // first waypoint reached
-  h.step(0.033);
+  h.cycle(0.033);
   // The second lies to the left: sideways at the engine's limit while turning to face it.
   EXPECT_NEAR(h.get<WalkRequest>().vy, h.get<RobotDescription>().walk.maxSidewaysSpeed, 1e-9);
   EXPECT_GT(h.get<WalkRequest>().vtheta, 1.0);
 }
 
 TEST(TrajectoryWalker, FacesTheGivenPointAndKeepsToTheLineWithinTheWalkLimits) {
-  Parameters p;
-  p["TrajectoryWalker"]["x"] = std::vector<double>{1.0};
-  p["TrajectoryWalker"]["y"] = std::vector<double>{1.0};
-  p["TrajectoryWalker"]["face"] = std::vector<double>{0.0, 2.0};
-  p["TrajectoryWalker"]["speed"] = 0.2;
-  Harness h({{"WalkRequest", "TrajectoryWalker"}},
-            {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
-             dependency<FrameInfo>("FrameInfo")},
-            p);
+  Values p;
+  p["x"] = std::vector<double>{1.0};
+  p["y"] = std::vector<double>{1.0};
+  p["face"] = std::vector<double>{0.0, 2.0};
+  p["speed"] = 0.2;
+  ModuleHarness h("TrajectoryWalker", p, clocked());
   RobotDescription& robot = h.get<RobotDescription>();
   robot.walk.maxForwardSpeed = 0.25;
   robot.walk.maxSidewaysSpeed = 0.1;
   h.get<RobotPose>() = certainPose(0.0, 0.0, 0.0);
-  h.step(0.0);
+  h.cycle(0.0);
   const WalkRequest& w = h.get<WalkRequest>();
   // The waypoint lies at 45 deg: 0.2 m/s along the diagonal needs 0.141 m/s sideways, more than
   // the engine's 0.1, so both axes are scaled to 0.1 and the robot stays on the diagonal.
@@ -600,25 +541,17 @@ TEST(TrajectoryWalker, FacesTheGivenPointAndKeepsToTheLineWithinTheWalkLimits) {
   // It turns towards (0, 2), straight to its left, not towards the waypoint.
   EXPECT_NEAR(w.vtheta, 1.5 * M_PI / 2.0, 1e-9);
   h.get<RobotPose>() = certainPose(0.5, 0.5, M_PI / 2.0);  // now facing +y: the waypoint is ahead-right
-  h.step(0.033);
+  h.cycle(0.033);
   EXPECT_NEAR(h.get<WalkRequest>().vx, 0.1, 1e-9);
   EXPECT_NEAR(h.get<WalkRequest>().vy, -0.1, 1e-9);
   EXPECT_NEAR(h.get<WalkRequest>().vtheta, 1.5 * (std::atan2(1.5, -0.5) - M_PI / 2.0), 1e-9);
 }
 
 TEST(TrajectoryWalker, RejectsAFacePointWithoutTwoCoordinates) {
-  Parameters p;
-  p["TrajectoryWalker"]["face"] = std::vector<double>{1.0};
-  try {
-    Harness h({{"WalkRequest", "TrajectoryWalker"}},
-              {dependency<RobotPose>("RobotPose"), dependency<RobotDescription>("RobotDescription"),
-               dependency<FrameInfo>("FrameInfo")},
-              p);
-    FAIL() << "a one-value face was accepted";
-  } catch (const fovea::ConfigError& e) {
-    EXPECT_STREQ(e.what(),
-                 "t: module 'TrajectoryWalker': face has 1 values; give none (face the direction of travel) or [x, y]");
-  }
+  EXPECT_EQ(fovea::testing::configError([] {
+              ModuleHarness("TrajectoryWalker", {{"face", YAML::Node(std::vector<double>{1.0})}});
+            }),
+            "test: module 'TrajectoryWalker': face has 1 values; give none (face the direction of travel) or [x, y]");
 }
 
 }  // namespace

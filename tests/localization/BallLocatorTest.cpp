@@ -1,12 +1,12 @@
 // BallLocator on percepts made from the simulator's ball (exact robot pose, noisy percepts), and in
 // closed loop behind ScanlineVision and SelfLocator.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "LocalizationRig.h"
 #include "representations/perception/BallPercept.h"
@@ -18,48 +18,39 @@ namespace {
 /// RobotPose) from a SimulatedWorld's ball and a robot standing at `robot`.
 class BallRig {
  public:
-  explicit BallRig(const fovea::Pose2& robot) : robot_(robot) {
-    world_ = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
-    fovea::PipelineConfig config;
-    config.file = "test";
-    config.providers["BallModel"] = {YAML::Node("BallLocator"), {}};
-    fovea::PlatformSpec platform;
-    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
-                         {"BallPercept", &fovea::typeOps<BallPercept>()},
-                         {"RobotPose", &fovea::typeOps<RobotPose>()}};
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, LocalizationRig::registry(), platform);
-  }
+  explicit BallRig(const fovea::Pose2& robot)
+      : robot_(robot),
+        world_(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1)),
+        pipeline_("BallLocator", {}, fovea::testing::Platform().clock(&FrameInfo::time)) {}
 
   fovea::SimulatedWorld& world() { return *world_; }
   /// One cycle; `percept` decides what the camera reports (default: the true ball with noise).
   template <class F>
   void step(F&& percept) {
-    fovea::Blackboard& bb = pipeline_->blackboard();
-    bb.get<FrameInfo>().time = world_->time();
-    RobotPose& pose = bb.get<RobotPose>();
+    RobotPose& pose = pipeline_.get<RobotPose>();
     pose.x = robot_.x;
     pose.y = robot_.y;
     pose.theta = robot_.theta;
     pose.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
-    BallPercept& p = bb.get<BallPercept>();
+    BallPercept& p = pipeline_.get<BallPercept>();
     p = BallPercept{};
     p.seen = true;
     p.position = robot_.inverse() * world_->ballPosition() + Eigen::Vector2d(noise_(rng_), noise_(rng_)) * 0.03;
     p.covariance = Eigen::Matrix2d::Identity() * 0.03 * 0.03;
     percept(p, pose);
-    pipeline_->runCycle();
+    pipeline_.cycle(world_->time());
     world_->step(0.033);
   }
   void step() {
     step([](BallPercept&, RobotPose&) {});
   }
-  const BallModel& ball() const { return pipeline_->blackboard().get<BallModel>(); }
+  const BallModel& ball() const { return pipeline_.get<BallModel>(); }
   double positionError() const { return (ball().position - world_->ballPosition()).norm(); }
 
  private:
   fovea::Pose2 robot_;
   std::unique_ptr<fovea::SimulatedWorld> world_;
-  std::unique_ptr<fovea::Pipeline> pipeline_;
+  fovea::testing::ModuleHarness pipeline_;
   std::mt19937_64 rng_{3};
   std::normal_distribution<double> noise_;
 };
@@ -137,7 +128,8 @@ TEST(BallLocator, FindsTheFig2BallBehindVisionAndSelfLocator) {
     ++valid;
     accurate += (rig.ball().position - rig.world().ballPosition()).norm() < 0.2 ? 1 : 0;
   });
-  std::printf("ball valid %.1f %% of cycles, within 0.2 m in %.1f %% of those\n", 100.0 * valid / cycles, 100.0 * accurate / std::max(valid, 1));
+  std::printf("ball valid %.1f %% of cycles, within 0.2 m in %.1f %% of those\n", 100.0 * valid / cycles,
+              100.0 * accurate / std::max(valid, 1));
   EXPECT_GT(valid, cycles / 3);
   EXPECT_GT(accurate, 0.95 * valid);
 }

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,14 +13,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <yaml-cpp/yaml.h>
-
 #include "SimulatedWorld.h"
 #include "SimulatorPlatform.h"
-#include "fovea/Pipeline.h"
-#include "fovea/Registry.h"
 #include "fovea/math/Angle.h"
+#include "fovea/testing/Harness.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/platform/HeadJointRequest.h"
@@ -43,37 +42,23 @@ class LocalizationRig {
     double tilt = 0.3;            ///< rad, looking down
   };
 
-  static const fovea::Registry& registry() {
-    static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
-    return reg;
-  }
-
   /// The walk the report and the tracking tests use on the 2011 field: a loop through all four
   /// quarters past fig2's robots, starting at fig2's start (-0.5, 0).
   static std::vector<Eigen::Vector2d> fieldLoop() {
     return {{1.6, 0.1}, {1.9, 1.3}, {0.2, 1.5}, {-0.3, 0.3}, {-1.9, -0.3}, {-1.4, -1.6}, {1.4, -1.5}, {0.3, -0.2}};
   }
 
-  explicit LocalizationRig(const Setup& setup) : setup_(setup) {
-    world_ = fovea::SimulatedWorld::fromFiles(setup.scenario, setup.worldSeed);
-    robot_ = world_->cognitionRobots().at(0);
-    fovea::PipelineConfig config;
-    config.file = "test";
-    config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
-    config.providers["ObstaclePercept"] = {YAML::Node("ScanlineVision"), {}};
-    config.providers["RobotPose"] = {YAML::Node("SelfLocator"), {}};
-    if (setup.withBallLocator) config.providers["BallModel"] = {YAML::Node("BallLocator"), {}};
-    for (const auto& [name, value] : setup.selfLocator) config.parameters["SelfLocator"][name] = {value, {}};
-    for (const auto& [name, value] : setup.ballLocator) config.parameters["BallLocator"][name] = {value, {}};
-    cycleTime_ = config.cycleTime;
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), fovea::simulatorPlatformSpec());
-  }
+  explicit LocalizationRig(const Setup& setup)
+      : setup_(setup),
+        world_(fovea::SimulatedWorld::fromFiles(setup.scenario, setup.worldSeed)),
+        pipeline_(config(setup), fovea::simulatorPlatformSpec()),
+        robot_(world_->cognitionRobots().at(0)) {}
 
   /// One cognition cycle and one world step.
   void step() {
-    fovea::Blackboard& bb = pipeline_->blackboard();
+    fovea::Blackboard& bb = pipeline_.blackboard();
     world_->fillInputs(robot_, bb);
-    pipeline_->runCycle();
+    pipeline_.cycle();
     HeadJointRequest& head = bb.get<HeadJointRequest>();
     head.pan = setup_.sweepAmplitude * std::sin(2.0 * std::numbers::pi * world_->time() / setup_.sweepPeriod);
     head.tilt = setup_.tilt;
@@ -81,15 +66,15 @@ class LocalizationRig {
     WalkRequest& walk = bb.get<WalkRequest>();
     walk = steer();
     world_->applyRequests(robot_, head, walk);
-    world_->step(cycleTime_);
+    world_->step(pipeline_.pipeline().cycleTime());
   }
 
   fovea::SimulatedWorld& world() { return *world_; }
   std::size_t robot() const { return robot_; }
   double time() const { return world_->time(); }
-  fovea::Pipeline& pipeline() { return *pipeline_; }
-  const RobotPose& pose() const { return pipeline_->blackboard().get<RobotPose>(); }
-  const BallModel& ball() const { return pipeline_->blackboard().get<BallModel>(); }
+  fovea::Pipeline& pipeline() { return pipeline_.pipeline(); }
+  const RobotPose& pose() const { return pipeline_.get<RobotPose>(); }
+  const BallModel& ball() const { return pipeline_.get<BallModel>(); }
   /// The true pose at the time the last cycle's inputs were taken.
   fovea::Pose2 truth() const { return truth_; }
 
@@ -107,6 +92,15 @@ class LocalizationRig {
   }
 
  private:
+  static fovea::PipelineConfig config(const Setup& setup) {
+    fovea::testing::Parameters parameters{{"SelfLocator", setup.selfLocator}, {"BallLocator", setup.ballLocator}};
+    std::erase_if(parameters, [](const auto& module) { return module.second.empty(); });
+    fovea::testing::Providers providers{
+        {"CameraMatrix", "CameraMatrixProvider"}, {"ObstaclePercept", "ScanlineVision"}, {"RobotPose", "SelfLocator"}};
+    if (setup.withBallLocator) providers["BallModel"] = "BallLocator";
+    return fovea::testing::makeConfig(providers, parameters);
+  }
+
   WalkRequest steer() {
     WalkRequest w;
     if (setup_.waypoints.empty()) return w;
@@ -126,10 +120,9 @@ class LocalizationRig {
 
   Setup setup_;
   std::unique_ptr<fovea::SimulatedWorld> world_;
-  std::unique_ptr<fovea::Pipeline> pipeline_;
+  fovea::testing::PipelineHarness pipeline_;
   std::size_t robot_ = 0;
   std::size_t waypoint_ = 0;
-  double cycleTime_ = 0.033;
   fovea::Pose2 truth_;
 };
 
@@ -170,7 +163,8 @@ class TrackingStatistics {
 /// `hold` s; nullopt if that never happened.
 class RecoveryTimer {
  public:
-  RecoveryTimer(double since, double threshold = 0.3, double hold = 1.0) : since_(since), threshold_(threshold), hold_(hold) {}
+  RecoveryTimer(double since, double threshold = 0.3, double hold = 1.0)
+      : since_(since), threshold_(threshold), hold_(hold) {}
   void add(double time, double positionError) {
     if (time < since_ || recovered_) return;
     if (positionError >= threshold_) {

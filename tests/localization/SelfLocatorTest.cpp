@@ -2,14 +2,14 @@
 // CameraMatrixProvider and ScanlineVision (LocalizationRig), and synthetic percepts for the
 // bad-input and determinism cases.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "LocalizationRig.h"
 #include "fovea/Config.h"
@@ -68,7 +68,8 @@ TEST(SelfLocator, TracksTheWalkingRobotInTheFig2Scene) {
     ASSERT_NEAR(major.dot(p.covariance.topLeftCorner<2, 2>() * major), p.positionEigenvalues.x(), 1e-9);
   });
   const TrackingFigures f = stats.figures();
-  std::printf("tracking: position RMSE %.3f m, heading RMSE %.3f rad, lost %.1f %%\n", f.positionRmse, f.headingRmse, 100.0 * f.lostShare);
+  std::printf("tracking: position RMSE %.3f m, heading RMSE %.3f rad, lost %.1f %%\n", f.positionRmse, f.headingRmse,
+              100.0 * f.lostShare);
   EXPECT_LT(f.positionRmse, 0.15);
   EXPECT_LT(f.headingRmse, 0.08);
   EXPECT_EQ(f.lostShare, 0.0);
@@ -112,7 +113,9 @@ TEST(SelfLocator, ColouredGoalsResolveTheMirroredStart) {
     stats.add(rig.time(), rig.positionError(), rig.headingError());
     const fovea::Pose2 t = rig.truth();
     const double mirrorError = std::hypot(rig.pose().x + t.x, rig.pose().y + t.y);
-    if (rig.time() >= 10.0 && mirrorError < 0.3 && std::abs(fovea::angleDifference(rig.pose().theta, t.theta + 3.14159)) < 0.3) ++nearMirror;
+    if (rig.time() >= 10.0 && mirrorError < 0.3 &&
+        std::abs(fovea::angleDifference(rig.pose().theta, t.theta + 3.14159)) < 0.3)
+      ++nearMirror;
   });
   EXPECT_EQ(nearMirror, 0);
   EXPECT_LT(stats.figures().positionRmse, 0.15);
@@ -131,8 +134,8 @@ TEST(SelfLocator, MaturingOnAndOffSideBySide) {
     TrackingStatistics stats;
     rig.runUntil(30.0, [&] { stats.add(rig.time(), rig.positionError(), rig.headingError()); });
     const TrackingFigures f = stats.figures();
-    std::printf("maturing %-3s: position RMSE %.3f m, heading RMSE %.3f rad, kidnap recovery %.2f s\n", maturing ? "on" : "off",
-                f.positionRmse, f.headingRmse, recovery.value_or(-1.0));
+    std::printf("maturing %-3s: position RMSE %.3f m, heading RMSE %.3f rad, kidnap recovery %.2f s\n",
+                maturing ? "on" : "off", f.positionRmse, f.headingRmse, recovery.value_or(-1.0));
     EXPECT_LT(f.positionRmse, 0.15);
     EXPECT_LT(f.headingRmse, 0.08);
     ASSERT_TRUE(recovery.has_value());
@@ -146,22 +149,21 @@ TEST(SelfLocator, MaturingOnAndOffSideBySide) {
 
 namespace {
 
+/// SelfLocator alone on the simulator's platform, with the test writing LandmarkPercept.
+fovea::testing::ModuleHarness selfLocator(const std::map<std::string, YAML::Node>& parameters) {
+  return fovea::testing::ModuleHarness(
+      "SelfLocator", parameters, fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>());
+}
+
 class SyntheticRig {
  public:
-  explicit SyntheticRig(std::map<std::string, YAML::Node> parameters) {
-    world_ = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
-    fovea::PipelineConfig config;
-    config.file = "test";
-    config.providers["RobotPose"] = {YAML::Node("SelfLocator"), {}};
-    for (const auto& [name, value] : parameters) config.parameters["SelfLocator"][name] = {value, {}};
-    fovea::PlatformSpec platform = fovea::simulatorPlatformSpec();
-    platform.provides.push_back({"LandmarkPercept", &fovea::typeOps<LandmarkPercept>()});
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, LocalizationRig::registry(), platform);
-  }
+  explicit SyntheticRig(const std::map<std::string, YAML::Node>& parameters)
+      : world_(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1)),
+        pipeline_(selfLocator(parameters)) {}
 
   /// One cycle with the true landmarks within 4 m and +-0.6 rad as percepts (noisy), plus `extra`.
   void step(double turnRate, const std::vector<PolePercept>& extra = {}) {
-    fovea::Blackboard& bb = pipeline_->blackboard();
+    fovea::Blackboard& bb = pipeline_.blackboard();
     world_->fillInputs(0, bb);
     LandmarkPercept& percept = bb.get<LandmarkPercept>();
     percept = LandmarkPercept{};
@@ -169,7 +171,8 @@ class SyntheticRig {
     truth_ = truth;
     for (const FieldPole& pole : world_->field().poles) addIfVisible(truth, pole.position, pole.bands, percept);
     for (const FieldGoal& goal : world_->field().goals) {
-      for (const auto& [post, side] : {std::pair{goal.leftPost, GoalPostPercept::Side::left}, std::pair{goal.rightPost, GoalPostPercept::Side::right}}) {
+      for (const auto& [post, side] : {std::pair{goal.leftPost, GoalPostPercept::Side::left},
+                                       std::pair{goal.rightPost, GoalPostPercept::Side::right}}) {
         PolePercept p;
         if (!addIfVisible(truth, post, {}, percept, &p)) continue;
         percept.goalPosts.push_back({goal.colour, side, p.observation});
@@ -177,7 +180,7 @@ class SyntheticRig {
       }
     }
     for (const PolePercept& p : extra) percept.poles.push_back(p);
-    pipeline_->runCycle();
+    pipeline_.cycle();
     WalkRequest walk;
     walk.mode = WalkRequest::Mode::velocity;
     walk.vx = 0.1;
@@ -186,12 +189,12 @@ class SyntheticRig {
     world_->step(0.033);
   }
 
-  const RobotPose& pose() const { return pipeline_->blackboard().get<RobotPose>(); }
+  const RobotPose& pose() const { return pipeline_.get<RobotPose>(); }
   double positionError() const { return std::hypot(pose().x - truth_.x, pose().y - truth_.y); }
 
  private:
-  bool addIfVisible(const fovea::Pose2& truth, const Eigen::Vector2d& where, const std::vector<std::string>& bands, LandmarkPercept& percept,
-                    PolePercept* out = nullptr) {
+  bool addIfVisible(const fovea::Pose2& truth, const Eigen::Vector2d& where, const std::vector<std::string>& bands,
+                    LandmarkPercept& percept, PolePercept* out = nullptr) {
     const Eigen::Vector2d rel = truth.inverse() * where;
     const double bearing = std::atan2(rel.y(), rel.x());
     if (rel.norm() > 4.0 || std::abs(bearing) > 0.6) return false;
@@ -199,7 +202,8 @@ class SyntheticRig {
     p.bands = bands;
     p.observation.distance = rel.norm() * (1.0 + 0.05 * noise_(rng_));
     p.observation.bearing = bearing + 0.01 * noise_(rng_);
-    p.observation.position = p.observation.distance * Eigen::Vector2d(std::cos(p.observation.bearing), std::sin(p.observation.bearing));
+    p.observation.position =
+        p.observation.distance * Eigen::Vector2d(std::cos(p.observation.bearing), std::sin(p.observation.bearing));
     p.observation.covariance = fovea::Gaussian2::covarianceFromAxes(bearing, 0.1 * rel.norm(), 0.04 * rel.norm());
     p.observation.footVisible = true;
     percept.poles.push_back(p);
@@ -208,7 +212,7 @@ class SyntheticRig {
   }
 
   std::unique_ptr<fovea::SimulatedWorld> world_;
-  std::unique_ptr<fovea::Pipeline> pipeline_;
+  fovea::testing::ModuleHarness pipeline_;
   fovea::Pose2 truth_;
   std::mt19937_64 rng_{7};
   std::normal_distribution<double> noise_;
@@ -220,10 +224,23 @@ PolePercept garbagePole(int k) {
   PolePercept p;
   p.bands = {"yellow", "blue", "yellow"};
   switch (k % 4) {
-    case 0: p.observation.bearing = nan; p.observation.distance = 1.0; break;
-    case 1: p.observation.bearing = 0.1; p.observation.distance = inf; break;
-    case 2: p.observation.bearing = 0.1; p.observation.distance = -2.0; break;
-    default: p.observation.bearing = 0.1; p.observation.distance = 1.0; p.observation.covariance(0, 1) = nan; break;
+    case 0:
+      p.observation.bearing = nan;
+      p.observation.distance = 1.0;
+      break;
+    case 1:
+      p.observation.bearing = 0.1;
+      p.observation.distance = inf;
+      break;
+    case 2:
+      p.observation.bearing = 0.1;
+      p.observation.distance = -2.0;
+      break;
+    default:
+      p.observation.bearing = 0.1;
+      p.observation.distance = 1.0;
+      p.observation.covariance(0, 1) = nan;
+      break;
   }
   return p;
 }
@@ -236,7 +253,9 @@ TEST(SelfLocator, NonFinitePerceptsNeverCorruptTheEstimate) {
   for (int k = 0; k < 300; ++k) {
     clean.step(0.4);
     dirty.step(0.4, {garbagePole(k), garbagePole(k + 1)});
-    ASSERT_TRUE(std::isfinite(dirty.pose().x) && std::isfinite(dirty.pose().theta) && dirty.pose().covariance.allFinite()) << "cycle " << k;
+    ASSERT_TRUE(std::isfinite(dirty.pose().x) && std::isfinite(dirty.pose().theta) &&
+                dirty.pose().covariance.allFinite())
+        << "cycle " << k;
     // The garbage is skipped, so both filters see the same evidence and draw the same numbers.
     ASSERT_EQ(dirty.pose().x, clean.pose().x) << "cycle " << k;
   }
@@ -261,16 +280,8 @@ TEST(SelfLocator, SameSeedSameEstimateOtherSeedOtherSamples) {
 }
 
 TEST(SelfLocator, RejectsAMalformedStartPose) {
-  fovea::PipelineConfig config;
-  config.file = "test";
-  config.providers["RobotPose"] = {YAML::Node("SelfLocator"), {}};
-  config.parameters["SelfLocator"]["startPose"] = {YAML::Load("[1.0, 2.0]"), {}};
-  fovea::PlatformSpec platform = fovea::simulatorPlatformSpec();
-  platform.provides.push_back({"LandmarkPercept", &fovea::typeOps<LandmarkPercept>()});
-  try {
-    fovea::Pipeline p(config, LocalizationRig::registry(), platform);
-    FAIL() << "a two-element start pose was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("startPose must be [x, y, theta] or empty"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(fovea::testing::configError([] {
+              selfLocator({{"startPose", YAML::Load("[1.0, 2.0]")}});
+            }),
+            "test: module 'SelfLocator': startPose must be [x, y, theta] or empty");
 }

@@ -1,15 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <string>
 
-#include <Eigen/LU>
-
-#include "fovea/Pipeline.h"
-#include "fovea/Registry.h"
+#include "fovea/testing/Harness.h"
 #include "representations/modeling/ObstacleList.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/OccupancyLayer.h"
@@ -20,11 +18,6 @@
 #include "representations/platform/FrameInfo.h"
 
 namespace {
-
-const fovea::Registry& registry() {
-  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
-  return reg;
-}
 
 // A KidSize 2011 field (6 x 4 m, 0.7 m border) with its goal posts and landmark poles.
 FieldDimensions testField() {
@@ -45,41 +38,31 @@ FieldDimensions testField() {
   return f;
 }
 
-using Providers = std::map<std::string, std::string>;
+using fovea::testing::Parameters;
+using fovea::testing::Providers;
 
-// One pipeline over the mapping modules; the test stands in for the platform, perception,
-// localization and team communication.
-class Harness {
+// What the test writes in place of the platform, perception, localization and team communication.
+fovea::testing::Platform inputs() {
+  return fovea::testing::Platform()
+      .clock(&FrameInfo::time)
+      .provide<FieldDimensions>()
+      .provide<ObstaclePercept>()
+      .provide<RobotPose>()
+      .provide<TeammateData>();
+}
+
+// A pipeline over the mapping modules on the 2011 field, with an exactly known pose.
+class Harness : public fovea::testing::PipelineHarness {
  public:
-  explicit Harness(const std::map<std::string, std::string>& providers,
-                   const std::map<std::string, std::map<std::string, YAML::Node>>& parameters = {}) {
-    fovea::PipelineConfig config;
-    for (const auto& [representation, module] : providers) config.providers[representation] = {YAML::Node(module), {}};
-    for (const auto& [module, values] : parameters)
-      for (const auto& [name, value] : values) config.parameters[module][name] = {value, {}};
-    fovea::PlatformSpec platform;
-    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
-                         {"FieldDimensions", &fovea::typeOps<FieldDimensions>()},
-                         {"ObstaclePercept", &fovea::typeOps<ObstaclePercept>()},
-                         {"RobotPose", &fovea::typeOps<RobotPose>()},
-                         {"TeammateData", &fovea::typeOps<TeammateData>()}};
-    pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
-    blackboard().get<FieldDimensions>() = testField();
-    RobotPose& pose = blackboard().get<RobotPose>();
-    pose.valid = true;
-    pose.covariance.setZero();
+  explicit Harness(const Providers& providers, const Parameters& parameters = {})
+      : PipelineHarness(fovea::testing::makeConfig(providers, parameters), inputs()) {
+    get<FieldDimensions>() = testField();
+    pose().valid = true;
+    pose().covariance.setZero();
   }
-  fovea::Blackboard& blackboard() { return pipeline_->blackboard(); }
-  ObstaclePercept& percept() { return blackboard().get<ObstaclePercept>(); }
-  RobotPose& pose() { return blackboard().get<RobotPose>(); }
-  const OccupancyLayer& layer(const std::string& name) { return blackboard().get<OccupancyLayer>(name); }
-  void step(double time) {
-    blackboard().get<FrameInfo>().time = time;
-    pipeline_->runCycle();
-  }
-
- private:
-  std::unique_ptr<fovea::Pipeline> pipeline_;
+  ObstaclePercept& percept() { return get<ObstaclePercept>(); }
+  RobotPose& pose() { return get<RobotPose>(); }
+  const OccupancyLayer& layer(const std::string& name) { return get<OccupancyLayer>(name); }
 };
 
 ObstacleScanline scanline(Eigen::Vector2d start, Eigen::Vector2d end, bool obstacle = false,
@@ -96,11 +79,11 @@ double probabilityAt(const OccupancyLayer& layer, const Eigen::Vector2d& p, doub
   return layer.probability(layer.geometry.index(layer.geometry.cellOf(p)), now);
 }
 
-const std::map<std::string, std::string> kVisionOnly = {{"VisionObstacleLayer", "VisionObstacleMapper"}};
+const Providers kVisionOnly = {{"VisionObstacleLayer", "VisionObstacleMapper"}};
 
 TEST(VisionObstacleMapper, GridCoversFieldAndBorder) {
   Harness h(kVisionOnly);
-  h.step(0.0);
+  h.cycle(0.0);
   const fovea::GridGeometry& g = h.layer("VisionObstacleLayer").geometry;
   EXPECT_TRUE(g.origin().isApprox(Eigen::Vector2d(-3.7, -2.7)));
   EXPECT_EQ(g.columns(), 148);
@@ -111,7 +94,7 @@ TEST(VisionObstacleMapper, GridCoversFieldAndBorder) {
 TEST(VisionObstacleMapper, MarksTheCellsAlongAFreeRay) {
   Harness h(kVisionOnly);
   h.percept().scanlines = {scanline({0.22, 0.01}, {2.02, 0.01})};
-  h.step(1.0);
+  h.cycle(1.0);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   const fovea::GridGeometry& g = layer.geometry;
   const int row = g.cellOf(Eigen::Vector2d(0.0, 0.01)).y();
@@ -144,7 +127,7 @@ TEST(VisionObstacleMapper, ObstacleGaussianLandsInFieldCoordinatesForARotatedPos
   // radial axis now points along field y.
   const Eigen::Matrix2d robotCovariance = Eigen::Vector2d(0.01, 0.0025).asDiagonal();
   h.percept().scanlines = {scanline({0.2, 0.0}, {2.0, 0.0}, true, robotCovariance)};
-  h.step(1.0);
+  h.cycle(1.0);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   const fovea::GridGeometry& g = layer.geometry;
   const Eigen::Vector2d mean(1.0, 1.5);
@@ -164,7 +147,8 @@ TEST(VisionObstacleMapper, ObstacleGaussianLandsInFieldCoordinatesForARotatedPos
   }
   EXPECT_GT(occupiedCells, 30);
   // Elongated along field y: 0.1 m along y is 1 sigma, along x 2 sigma.
-  EXPECT_GT(probabilityAt(layer, mean + Eigen::Vector2d(0.0, 0.1), 1.0), probabilityAt(layer, mean + Eigen::Vector2d(0.1, 0.0), 1.0) + 0.1);
+  EXPECT_GT(probabilityAt(layer, mean + Eigen::Vector2d(0.0, 0.1), 1.0),
+            probabilityAt(layer, mean + Eigen::Vector2d(0.1, 0.0), 1.0) + 0.1);
   // The free part of the ray runs along field y from (1.0, -0.3); near the robot it is free.
   EXPECT_DOUBLE_EQ(probabilityAt(layer, {1.0, 0.2}, 1.0), 0.0);
   EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(2.0, 0.2))), 1.0));
@@ -177,11 +161,12 @@ TEST(VisionObstacleMapper, PoseCovarianceWidensTheEndpoint) {
   const Eigen::Vector2d end(2.01, 0.01);
   for (Harness* h : {&narrow, &wide}) {
     h->percept().scanlines = {scanline({0.2, 0.01}, end, true, Eigen::Matrix2d::Identity() * 0.0004)};
-    h->step(1.0);
+    h->cycle(1.0);
   }
   // The heading error moves the endpoint sideways by theta * range: J = (-y, x) = (-0.01, 2.01).
   const Eigen::Vector2d jacobian(-0.01, 2.01);
-  const Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * (0.0004 + 0.05 * 0.05 / 12.0) + 0.01 * jacobian * jacobian.transpose();
+  const Eigen::Matrix2d covariance =
+      Eigen::Matrix2d::Identity() * (0.0004 + 0.05 * 0.05 / 12.0) + 0.01 * jacobian * jacobian.transpose();
   const Eigen::Vector2d side(2.01, 0.16);  // beyond 3 sigma without the heading noise
   const OccupancyLayer& n = narrow.layer("VisionObstacleLayer");
   EXPECT_FALSE(n.known(n.geometry.index(n.geometry.cellOf(side)), 1.0));
@@ -199,7 +184,7 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
       scanline({0.225, 0.025}, {3.025, 0.025}),  // a ray passing through the obstacle cell
       scanline({0.225, 0.025}, {3.025, 0.025}),  // and the same ray again
   };
-  h.step(1.0);
+  h.cycle(1.0);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   const fovea::GridGeometry& g = layer.geometry;
   const std::size_t obstacle = g.index(g.cellOf(Eigen::Vector2d(2.025, 0.025)));
@@ -209,7 +194,7 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
   EXPECT_FLOAT_EQ(layer.cells[beyond].free, 1.0f);
   EXPECT_FLOAT_EQ(layer.cells[beyond].occupied, 0.0f);
   // Next cycle: the obstacle is seen again and accumulates.
-  h.step(1.033);
+  h.cycle(1.033);
   EXPECT_FLOAT_EQ(layer.cells[obstacle].free + layer.cells[obstacle].occupied, 2.0f);
 }
 
@@ -224,9 +209,9 @@ TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {
       scanline({inf, 0.01}, {1.0, 0.01}),
       scanline({0.2, 0.01}, {1.0, 0.5}, true, badCovariance),
       scanline({0.2, 0.01}, {1.0, 0.5}, true, Eigen::Matrix2d::Identity() * 4.0),  // 2 m sigma: implausible
-      scanline({0.21, -1.01}, {1.01, -1.01}),  // the one good scanline
+      scanline({0.21, -1.01}, {1.01, -1.01}),                                      // the one good scanline
   };
-  h.step(1.0);
+  h.cycle(1.0);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   EXPECT_EQ(layer.rejectedObservations, 4u);
   std::size_t observed = 0;
@@ -241,41 +226,40 @@ TEST(VisionObstacleMapper, InvalidPoseChangesNothing) {
   Harness h(kVisionOnly);
   h.pose().valid = false;
   h.percept().scanlines = {scanline({0.21, 0.01}, {2.01, 0.01})};
-  h.step(1.0);
+  h.cycle(1.0);
   h.pose().valid = true;
   h.pose().x = std::nan("");
-  h.step(1.033);
+  h.cycle(1.033);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   for (std::size_t i = 0; i < layer.cells.size(); ++i) ASSERT_FALSE(layer.observed(i));
 }
 
 TEST(VisionObstacleMapper, OctoMapRuleVariant) {
-  Harness h(kVisionOnly, {{"VisionObstacleMapper", {{"updateRule", YAML::Node("octomap")}, {"reliabilityTimeout", YAML::Node(0.0)}}}});
+  Harness h(kVisionOnly, {{"VisionObstacleMapper",
+                           {{"updateRule", YAML::Node("octomap")}, {"reliabilityTimeout", YAML::Node(0.0)}}}});
   h.percept().scanlines = {scanline({0.21, 0.01}, {2.01, 0.01}, true, Eigen::Matrix2d::Identity() * 1e-4)};
-  h.step(1.0);
+  h.cycle(1.0);
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   EXPECT_EQ(layer.model, OccupancyLayer::Model::logOdds);
   EXPECT_NEAR(probabilityAt(layer, {1.0, 0.01}, 1.0), 0.4, 1e-6);  // one miss
-  for (int k = 1; k < 20; ++k) h.step(1.0 + 0.033 * k);
+  for (int k = 1; k < 20; ++k) h.cycle(1.0 + 0.033 * k);
   EXPECT_NEAR(probabilityAt(layer, {1.0, 0.01}, 100.0), 0.12, 1e-5);  // clamped, never decays
   EXPECT_GT(probabilityAt(layer, {2.01, 0.01}, 100.0), 0.95);
 }
 
 TEST(VisionObstacleMapper, RejectsAnUnknownUpdateRule) {
-  try {
-    Harness h(kVisionOnly, {{"VisionObstacleMapper", {{"updateRule", YAML::Node("bayes")}}}});
-    FAIL() << "expected a ConfigError";
-  } catch (const fovea::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("updateRule 'bayes' is unknown (expected 'counting' or 'octomap')"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(fovea::testing::configError([] {
+              Harness(kVisionOnly, {{"VisionObstacleMapper", {{"updateRule", YAML::Node("bayes")}}}});
+            }),
+            "test: module 'VisionObstacleMapper': updateRule 'bayes' is unknown (expected 'counting' or 'octomap')");
 }
 
 TEST(StaticObstacleMapper, MarksPostsAndPolesAndNothingElse) {
   Harness h(Providers{{"StaticObstacleLayer", "StaticObstacleMapper"}});
-  h.step(0.0);
+  h.cycle(0.0);
   const OccupancyLayer& layer = h.layer("StaticObstacleLayer");
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-3.0, 0.75), Eigen::Vector2d(3.0, -0.75), Eigen::Vector2d(0.0, 2.4)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(-3.0, 0.75), Eigen::Vector2d(3.0, -0.75), Eigen::Vector2d(0.0, 2.4)}) {
     EXPECT_DOUBLE_EQ(probabilityAt(layer, p, 1e4), 1.0) << p.transpose();  // never decays
   }
   EXPECT_FALSE(layer.known(layer.geometry.index(layer.geometry.cellOf(Eigen::Vector2d(0.0, 0.0))), 0.0));
@@ -296,33 +280,33 @@ TEST(TeammateObstacleMapper, FootprintFadesWithMessageAge) {
   t.x = 1.025;
   t.y = 1.025;
   t.timeOfLastMessage = 10.0;
-  h.blackboard().get<TeammateData>().teammates = {t};
-  h.step(10.0);
+  h.get<TeammateData>().teammates = {t};
+  h.cycle(10.0);
   const OccupancyLayer& layer = h.layer("TeammateObstacleLayer");
   EXPECT_DOUBLE_EQ(probabilityAt(layer, {1.025, 1.025}, 10.0), 1.0);
   // 0.1 m away with footprint sigma 0.1 m: w = exp(-0.5), p = 0.5 + w / 2.
   EXPECT_NEAR(probabilityAt(layer, {1.125, 1.025}, 10.0), 0.5 + 0.5 * std::exp(-0.5), 1e-5);
   EXPECT_FALSE(layer.known(layer.geometry.index(layer.geometry.cellOf(Eigen::Vector2d(1.3, 1.025))), 10.0));
   // One second later (half the 2 s fade): p = 0.5 + w / 2 * r.
-  h.step(11.0);
+  h.cycle(11.0);
   EXPECT_NEAR(probabilityAt(layer, {1.025, 1.025}, 11.0), 0.75, 1e-6);
   // A moved, penalised teammate leaves nothing behind.
-  h.blackboard().get<TeammateData>().teammates[0].state = TeammateData::State::penalised;
-  h.step(11.033);
+  h.get<TeammateData>().teammates[0].state = TeammateData::State::penalised;
+  h.cycle(11.033);
   for (std::size_t i = 0; i < layer.cells.size(); ++i) ASSERT_FALSE(layer.observed(i));
 }
 
-const std::map<std::string, std::string> kFused = {{"VisionObstacleLayer", "VisionObstacleMapper"},
-                                                   {"StaticObstacleLayer", "StaticObstacleMapper"},
-                                                   {"ObstacleMap", "ObstacleMapFusion"},
-                                                   {"ObstacleList", "ObstacleMapFusion"}};
+const Providers kFused = {{"VisionObstacleLayer", "VisionObstacleMapper"},
+                          {"StaticObstacleLayer", "StaticObstacleMapper"},
+                          {"ObstacleMap", "ObstacleMapFusion"},
+                          {"ObstacleList", "ObstacleMapFusion"}};
 
 TEST(ObstacleMapFusion, MaximumOverKnownCellsAndUnknownNeverOverrides) {
   Harness h(kFused);
   // Vision sees free space straight through the right goal post at (3.0, -0.75) and beyond.
   h.percept().scanlines = {scanline({2.0, -0.7}, {3.5, -0.7})};
-  h.step(1.0);
-  const ObstacleMap& map = h.blackboard().get<ObstacleMap>();
+  h.cycle(1.0);
+  const ObstacleMap& map = h.get<ObstacleMap>();
   auto at = [&](double x, double y) { return map.geometry.index(map.geometry.cellOf(Eigen::Vector2d(x, y))); };
   EXPECT_EQ(map.geometry, h.layer("VisionObstacleLayer").geometry);
   // Static post (p = 1) against vision's free (p = 0): the maximum.
@@ -336,7 +320,7 @@ TEST(ObstacleMapFusion, MaximumOverKnownCellsAndUnknownNeverOverrides) {
   EXPECT_EQ(map.known[at(0.0, 0.0)], 0);
   // After the vision evidence expired, the post is still there.
   h.percept().scanlines.clear();
-  h.step(6.0);
+  h.cycle(6.0);
   EXPECT_FLOAT_EQ(map.probability[at(2.5, -0.7)], 0.5f);
   EXPECT_FLOAT_EQ(map.probability[at(2.975, -0.725)], 1.0f);
 }
@@ -346,8 +330,8 @@ TEST(ObstacleMapFusion, ExtractsConnectedObstacles) {
   const Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.0009;  // 3 cm sigma
   h.percept().scanlines = {scanline({0.2, 0.0}, {1.513, 0.412}, true, covariance),
                            scanline({0.2, 0.0}, {1.0, -1.2}, true, covariance)};
-  for (int k = 0; k < 5; ++k) h.step(1.0 + 0.033 * k);
-  const ObstacleList& list = h.blackboard().get<ObstacleList>();
+  for (int k = 0; k < 5; ++k) h.cycle(1.0 + 0.033 * k);
+  const ObstacleList& list = h.get<ObstacleList>();
   // 4 goal posts, 2 poles, 2 vision obstacles.
   ASSERT_EQ(list.obstacles.size(), 8u);
   int found = 0;
@@ -376,28 +360,31 @@ TEST(ObstacleMapFusion, ExtractsConnectedObstacles) {
 TEST(ObstacleMapFusion, RequiresOneGeometry) {
   Harness h(kFused, {{"StaticObstacleMapper", {{"cellSize", YAML::Node(0.1)}}}});
   try {
-    h.step(0.0);
+    h.cycle(0.0);
     FAIL() << "expected an error";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("layer 'StaticObstacleLayer' has 74 x 54 cells of 0.1 m from (-3.7, -2.7), but "
-                                         "'VisionObstacleLayer' has 148 x 108 cells of 0.05 m from (-3.7, -2.7); fused "
-                                         "layers need the same field and cellSize"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("layer 'StaticObstacleLayer' has 74 x 54 cells of 0.1 m from (-3.7, -2.7), but "
+                                   "'VisionObstacleLayer' has 148 x 108 cells of 0.05 m from (-3.7, -2.7); fused "
+                                   "layers need the same field and cellSize"),
+        std::string::npos)
         << e.what();
   }
 }
 
 TEST(ObstacleMapFusion, LayersComeFromTheParameter) {
-  Harness h(Providers{{"TeammateObstacleLayer", "TeammateObstacleMapper"}, {"ObstacleMap", "ObstacleMapFusion"}, {"ObstacleList", "ObstacleMapFusion"}},
+  Harness h(Providers{{"TeammateObstacleLayer", "TeammateObstacleMapper"},
+                      {"ObstacleMap", "ObstacleMapFusion"},
+                      {"ObstacleList", "ObstacleMapFusion"}},
             {{"ObstacleMapFusion", {{"layers", YAML::Load("[TeammateObstacleLayer]")}}}});
   TeammateData::Teammate t;
   t.poseKnown = true;
   t.x = -1.0;
   t.y = 0.5;
   t.timeOfLastMessage = 0.0;
-  h.blackboard().get<TeammateData>().teammates = {t};
-  h.step(0.0);
-  const ObstacleList& list = h.blackboard().get<ObstacleList>();
+  h.get<TeammateData>().teammates = {t};
+  h.cycle(0.0);
+  const ObstacleList& list = h.get<ObstacleList>();
   ASSERT_EQ(list.obstacles.size(), 1u);
   EXPECT_LT((list.obstacles[0].centroid - Eigen::Vector2d(-1.0, 0.5)).norm(), 0.01);
 }
