@@ -44,21 +44,21 @@ Platform& Platform::restrictTo(std::string representation, std::string area) {
   return *this;
 }
 
-PipelineHarness::PipelineHarness(const PipelineConfig& config, Platform platform, const Registry& registry)
+PipelineHarness::PipelineHarness(const PipelineConfig& config, const Platform& platform, const Registry& registry)
     : pipeline_(std::make_unique<Pipeline>(config, registry, platform.spec())), clock_(platform.clock()) {}
 
-PipelineHarness PipelineHarness::fromFile(const std::filesystem::path& file, Platform platform,
+PipelineHarness PipelineHarness::fromFile(const std::filesystem::path& file, const Platform& platform,
                                           const ConfigSchema& schema, const Registry& registry) {
-  return PipelineHarness(loadConfig(file, schema), std::move(platform), registry);
+  return PipelineHarness(loadConfig(file, schema), platform, registry);
 }
 
-PipelineHarness PipelineHarness::fromYaml(const std::string& yaml, Platform platform, const Registry& registry,
+PipelineHarness PipelineHarness::fromYaml(const std::string& yaml, const Platform& platform, const Registry& registry,
                                           const std::string& name) {
   // Through a file, so that the text meets the same loader, checks and locations as a user's file.
   const TemporaryDirectory directory("fovea-yaml");
   std::ofstream(directory / name) << yaml;
   try {
-    return fromFile(directory / name, std::move(platform), {}, registry);
+    return fromFile(directory / name, platform, {}, registry);
   } catch (const ConfigError& e) {
     std::string message = e.what();
     const std::string prefix = (directory / "").string();
@@ -84,7 +84,7 @@ PipelineHarness harnessOf(const std::string& module, const std::map<std::string,
   for (const Dependency& d : info->provides) providers[d.name] = module;
   for (const Dependency& d : info->requires_) platform.provide(d.name, *d.type);
   const Parameters values = parameters.empty() ? Parameters{} : Parameters{{module, parameters}};
-  return PipelineHarness(makeConfig(providers, values), std::move(platform), registry);
+  return PipelineHarness(makeConfig(providers, values), platform, registry);
 }
 
 }  // namespace

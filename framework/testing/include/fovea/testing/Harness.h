@@ -39,8 +39,9 @@ PipelineConfig makeConfig(const Providers& providers, const Parameters& paramete
 class Platform {
  public:
   Platform() = default;
-  /// Starts from a platform's own description, e.g. the simulator's.
-  Platform(PlatformSpec spec) : spec_(std::move(spec)) {}  // NOLINT(google-explicit-constructor)
+  /// Starts from a platform's own description, e.g. the simulator's; implicit, so that such a
+  /// description stands wherever a Platform is expected.
+  Platform(PlatformSpec spec) : spec_(std::move(spec)) {}
 
   template <class T>
   Platform& provide(std::string name = std::string(RepresentationTraits<T>::name)) {
@@ -74,14 +75,15 @@ class Platform {
 /// throws ConfigError; the platform's entries exist (default-constructed) before the first cycle.
 class PipelineHarness {
  public:
-  explicit PipelineHarness(const PipelineConfig& config, Platform platform = {}, const Registry& registry = plugins());
+  explicit PipelineHarness(const PipelineConfig& config, const Platform& platform = {},
+                           const Registry& registry = plugins());
   /// The pipeline of a configuration file and its overlays.
-  static PipelineHarness fromFile(const std::filesystem::path& file, Platform platform = {},
+  static PipelineHarness fromFile(const std::filesystem::path& file, const Platform& platform = {},
                                   const ConfigSchema& schema = {}, const Registry& registry = plugins());
   /// The pipeline of YAML text, read as the file `name` would be: errors say `name:line:column`.
   /// Relative paths in the text (extends, scenario) are not supported.
-  static PipelineHarness fromYaml(const std::string& yaml, Platform platform = {}, const Registry& registry = plugins(),
-                                  const std::string& name = "inline.yaml");
+  static PipelineHarness fromYaml(const std::string& yaml, const Platform& platform = {},
+                                  const Registry& registry = plugins(), const std::string& name = "inline.yaml");
 
   Pipeline& pipeline() { return *pipeline_; }
   const Pipeline& pipeline() const { return *pipeline_; }
