@@ -1,21 +1,19 @@
-# Table II experiment (fovea experiment gaze-coverage, docs/gaze.md): the default pipeline on the
-# gaze-coverage scenario, the robot walking a loop 0.8 m inside the field's lines. The experiment
-# swaps HeadMotionRequest between ActiveGazeControl, LookAtBall and ScanPattern.
-extends: ../default.yaml
-scenario: ../scenarios/gaze-coverage.yaml
-providers:
-  WalkRequest: TrajectoryWalker
-parameters:
-  # Anticlockwise round the ball, keeping it in view: the body turns towards the ball by up to
-  # 60 deg from the direction of travel (docs/experiments.md has the study that chose 60 deg; the
-  # paper gives no trajectory).
-  TrajectoryWalker:
-    x: [2.0, 2.0, -2.0, -2.0]
-    y: [-1.2, 1.2, 1.2, -1.2]
-    speed: 0.2
-    face: [0.0, 0.0]
-    maxFaceOffset: 1.0472
-  RoleProvider: { initialRole: striker }
-  # The robot is placed at the loop's start, as robots are placed on the field before a match:
-  # the experiment measures gaze, not global localization (SelfLocator's own tests cover that).
-  SelfLocator: { startPose: [-2.0, -1.2, 0.5404], startDeviation: [0.1, 0.1, 0.1] }
+# Table II (paper VII-C, docs/gaze.md): ball model validity, field and front coverage of active
+# gaze, look-at-ball and the scan pattern, the robot walking a loop round the ball. A run is 120 s:
+# the 10 s the Evaluator skips, then about one loop. Schema: docs/experiments.md.
+description: "Table II: observation coverage of active gaze, look-at-ball and scan pattern"
+report: gaze-coverage
+pipeline: pipelines/gaze-coverage.yaml
+seeds: 3
+duration: 120.0
+metrics: [ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization.positionRmse]
+variants:
+  # reference: the paper's Table II, %.
+  - name: ActiveGazeControl
+    providers: { HeadMotionRequest: ActiveGazeControl }
+    reference: { ballValidity: 79.96, fieldObserved: 75.31, frontObserved: 100.00 }
+  - name: LookAtBall
+    providers: { HeadMotionRequest: LookAtBall }
+    reference: { ballValidity: 97.01, fieldObserved: 53.33, frontObserved: 45.02 }
+  - name: ScanPattern
+    providers: { HeadMotionRequest: ScanPattern }

@@ -1,20 +1,26 @@
-# Table I experiment (fovea experiment obstacle-accuracy; docs/evaluation.md): the real pipeline on
-# rendered images, the grid map (vision + static layers, fused) beside the sector baseline, scored
-# by the Evaluator every 500 ms. The experiment moves the pole per distance and, when SelfLocator
-# is not installed, replaces the RobotPose provider by the true pose ("known pose" mode).
-scenario: ../scenarios/obstacle-accuracy.yaml
-providers:
-  CameraMatrix: CameraMatrixProvider
-  ObstaclePercept: ScanlineVision
-  RobotPose: SelfLocator
-  VisionObstacleLayer: VisionObstacleMapper
-  StaticObstacleLayer: StaticObstacleMapper
-  ObstacleMap: ObstacleMapFusion
-  SectorObstacleModel: SectorObstacleModel
-  EvaluationMetrics: Evaluator
-parameters:
-  # The maps need a few seconds to converge and the localization to settle.
-  Evaluator: { warmup: 5.0, sampleInterval: 0.5 }
-  # The robot is placed at its start position, as before a kick-off: localization tracks from
-  # there (the paper maps "with known poses", taking the localization's estimate for granted).
-  SelfLocator: { startPose: [-1.5, 0.0, 0.0] }
+# Table I (paper VII-B): the obstacle position error of the grid map and the sector model, a single
+# pole 1, 2 and 3 m ahead of the robot, which walks in place with its head tilted towards the pole.
+# Schema: docs/experiments.md.
+description: "Table I: obstacle position error, grid map against sector model, pole at 1, 2, 3 m"
+report: obstacle-accuracy
+pipeline: pipelines/obstacle-accuracy.yaml
+seeds: 5
+duration: 20.0
+metrics: [obstacleErrors.grid.std, obstacleErrors.sector.std, localization.positionRmse]
+variants:
+  # reference: the paper's Table I standard deviations, m (experiments 1-3).
+  - name: 1m
+    label: { distance: 1.0 }
+    scenario: { obstacles: [{ ahead: [1.0, 0.0] }] }
+    parameters: { FixedHead: { distance: 1.0 } }
+    reference: { obstacleErrors.sector.std: 0.22792, obstacleErrors.grid.std: 0.0330 }
+  - name: 2m
+    label: { distance: 2.0 }
+    scenario: { obstacles: [{ ahead: [2.0, 0.0] }] }
+    parameters: { FixedHead: { distance: 2.0 } }
+    reference: { obstacleErrors.sector.std: 0.2272, obstacleErrors.grid.std: 0.05069 }
+  - name: 3m
+    label: { distance: 3.0 }
+    scenario: { obstacles: [{ ahead: [3.0, 0.0] }] }
+    parameters: { FixedHead: { distance: 3.0 } }
+    reference: { obstacleErrors.sector.std: 0.3830, obstacleErrors.grid.std: 0.19255 }

@@ -1,5 +1,5 @@
 # Table II (fovea experiment gaze-coverage, docs/gaze.md): the cognition robot walks a fixed loop
-# around the field, turned towards the ball (TrajectoryWalker in configs/experiments/gaze-coverage.yaml;
+# around the field, turned towards the ball (TrajectoryWalker in configs/experiments/pipelines/gaze-coverage.yaml;
 # it starts facing the ball, 31 deg left of the first leg) while the ball lies at the centre mark.
 # Obstacles: two standing robots and a pole, and one robot walking to and fro along the lower side,
 # all 0.25 m beyond the field's lines (where robots wait when taken out of play), so that the map

@@ -1,5 +1,5 @@
 # Fig. 6 (fovea experiment timing, docs/gaze.md): a simulated match situation. The cognition robot
-# starts as goalie in front of its goal and walks (configs/experiments/gaze-timing.yaml) between
+# starts as goalie in front of its goal and walks (configs/experiments/pipelines/timing.yaml) between
 # the goal and the centre circle; opponents and a teammate move, the ball starts rolling.
 description: Fig. 6 timing - a match situation, goalie then striker
 field: ../fields/kidsize-2011.yaml

@@ -1,20 +1,19 @@
 #pragma once
 
-#include <cstdint>
-#include <map>
-#include <string>
-
 #include <cereal/details/traits.hpp>
 #include <cereal/types/map.hpp>
 #include <cereal/types/string.hpp>
+#include <cstdint>
+#include <map>
+#include <string>
 
 #include "fovea/Representation.h"
 
 /// Distribution of error samples (population statistics, so that several runs' figures pool
 /// exactly: variance = sum n_i (std_i^2 + mean_i^2) / N - mean^2).
 struct ErrorStatistics {
-  double std = 0.0;   ///< m, standard deviation (divided by count, not count - 1)
-  double mean = 0.0;  ///< m
+  double std = 0.0;         ///< m, standard deviation (divided by count, not count - 1)
+  double mean = 0.0;        ///< m
   std::uint64_t count = 0;  ///< samples
 
   template <class Archive>
@@ -53,6 +52,27 @@ struct MapMetrics {
   }
 };
 
+/// How the vision layer forgets (the ghost experiment, docs/experiments.md): a target obstacle
+/// moves through the view, then the head turns away at a set time. A ghost is a cell that stayed
+/// occupied (p above the threshold) after the target left it although the camera saw it again;
+/// the reset time is how long a cell known when the head turned away takes to become unknown.
+struct GhostMetrics {
+  std::uint64_t ghostCells = 0;     ///< cells that became ghosts while in view
+  double lifetimeMean = 0.0;        ///< s, from the target leaving a ghost until it was free (or the head turned away)
+  double lifetimeMax = 0.0;         ///< s
+  std::uint64_t stillOccupied = 0;  ///< ghosts still occupied when the head turned away
+  std::uint64_t knownCells = 0;     ///< cells known when the head turned away
+  double resetMean = 0.0;           ///< s, from a known cell's last observation until it was unknown
+  double resetMax = 0.0;            ///< s
+  std::uint64_t neverReset = 0;     ///< of the known cells, those still known now
+
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(ghostCells), CEREAL_NVP(lifetimeMean), CEREAL_NVP(lifetimeMax), CEREAL_NVP(stillOccupied),
+       CEREAL_NVP(knownCells), CEREAL_NVP(resetMean), CEREAL_NVP(resetMax), CEREAL_NVP(neverReset));
+  }
+};
+
 /// Per-model obstacle position errors (Table I), keyed by model name ("grid", "sector"). Its
 /// JSON is an object with one member per model, not cereal's default list of key/value pairs.
 struct ObstacleErrorTable {
@@ -68,7 +88,8 @@ struct ObstacleErrorTable {
   }
   template <class Archive>
   void load(Archive& ar) {
-    static_assert(!cereal::traits::is_text_archive<Archive>::value, "ObstacleErrorTable loads from binary archives only");
+    static_assert(!cereal::traits::is_text_archive<Archive>::value,
+                  "ObstacleErrorTable loads from binary archives only");
     ar(models);
   }
 };
@@ -89,9 +110,11 @@ struct EvaluationMetrics {
   LocalizationMetrics localization;
   MapMetrics map;
   ObstacleErrorTable obstacleErrors;  ///< Table I samples per model
-  bool hasBall = false;          ///< BallModel had a provider: ballValidity* are meaningful
-  bool hasLocalization = false;  ///< RobotPose had a provider
-  bool hasMap = false;           ///< ObstacleList had a provider
+  GhostMetrics ghosts;                ///< with the Evaluator's ghostTarget set
+  bool hasBall = false;               ///< BallModel had a provider: ballValidity* are meaningful
+  bool hasLocalization = false;       ///< RobotPose had a provider
+  bool hasMap = false;                ///< ObstacleList had a provider
+  bool hasGhosts = false;             ///< the ghost metric ran (ghostTarget set, VisionObstacleLayer provided)
 
   template <class Archive>
   void save(Archive& ar) const {
@@ -102,17 +125,19 @@ struct EvaluationMetrics {
       if (hasLocalization) ar(CEREAL_NVP(localization));
       if (hasMap) ar(CEREAL_NVP(map));
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
+      if (hasGhosts) ar(CEREAL_NVP(ghosts));
     } else {
       ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
-         obstacleErrors, hasBall, hasLocalization, hasMap);
+         obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
     }
   }
   /// Binary only: the JSON form leaves out what was not computed and cannot be read back.
   template <class Archive>
   void load(Archive& ar) {
-    static_assert(!cereal::traits::is_text_archive<Archive>::value, "EvaluationMetrics loads from binary archives only");
+    static_assert(!cereal::traits::is_text_archive<Archive>::value,
+                  "EvaluationMetrics loads from binary archives only");
     ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
-       obstacleErrors, hasBall, hasLocalization, hasMap);
+       obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
   }
 };
-FOVEA_REPRESENTATION(EvaluationMetrics, 2);
+FOVEA_REPRESENTATION(EvaluationMetrics, 3);

@@ -5,18 +5,29 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace {
 
+std::filesystem::path scratch(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("fovea-" + name + "-" + std::to_string(::getpid()));
+}
+
+std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 // `fovea experiment ARGUMENTS --out DIR` in a fresh temporary DIR, removed again at the end.
 class ExperimentRun {
  public:
-  ExperimentRun(const std::string& name, const std::string& arguments)
-      : dir_(std::filesystem::temp_directory_path() / ("fovea-" + name + "-" + std::to_string(::getpid()))) {
+  ExperimentRun(const std::string& name, const std::string& arguments) : dir_(scratch(name)) {
     std::filesystem::remove_all(dir_);
-    command_ = std::string(FOVEA_EXECUTABLE) + " experiment " + name + " " + arguments + " --out " + dir_.string() +
-               " > " + log() + " 2>&1";
+    command_ = std::string(FOVEA_EXECUTABLE) + " experiment " + arguments + " --out " + dir_.string() + " > " + log() +
+               " 2>&1";
     status_ = std::system(command_.c_str());
   }
   ~ExperimentRun() {
@@ -26,13 +37,14 @@ class ExperimentRun {
   ExperimentRun(const ExperimentRun&) = delete;
   ExperimentRun& operator=(const ExperimentRun&) = delete;
 
-  /// Fails the test unless the run exited with 0 and wrote results.json.
-  nlohmann::json results() const {
-    EXPECT_EQ(status_, 0) << command_;
-    std::ifstream in(dir_ / "results.json");
-    EXPECT_TRUE(in) << "no results.json";
+  /// Fails the test unless the run exited with 0 and wrote `file`.
+  nlohmann::json results(const std::string& file = "results.json") const {
+    EXPECT_EQ(status_, 0) << command_ << "\n" << slurp(log());
+    std::ifstream in(dir_ / file);
+    EXPECT_TRUE(in) << "no " << file;
     return in ? nlohmann::json::parse(in) : nlohmann::json::object();
   }
+  std::string text(const std::string& file = "results.json") const { return slurp(dir_ / file); }
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
@@ -43,31 +55,99 @@ class ExperimentRun {
   int status_ = -1;
 };
 
-// A short Table I run through the fovea program: one seed, one distance, 8 simulated seconds
-// (5 s warm-up, so about 6 samples per model).
-TEST(ObstacleAccuracyExperiment, WritesResultsJsonInTheReferenceFormat) {
-  const ExperimentRun run("obstacle-accuracy", "--seeds 1 --distances 1.5 --duration 8");
-  const nlohmann::json r = run.results();
+struct Output {
+  int status;
+  std::string text;
+};
+
+Output fovea(const std::string& arguments) {
+  const std::filesystem::path log = scratch("output");
+  const std::string command = std::string(FOVEA_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  Output o{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+  std::filesystem::remove(log);
+  return o;
+}
+
+// An experiment file with `body`, next to nothing: errors must name its lines.
+class ExperimentFile {
+ public:
+  explicit ExperimentFile(const std::string& body) : file_(scratch("experiment").string() + ".yaml") {
+    std::ofstream(file_) << body;
+  }
+  ~ExperimentFile() { std::filesystem::remove(file_); }
+  std::string path() const { return file_.string(); }
+
+ private:
+  std::filesystem::path file_;
+};
+
+TEST(ExperimentList, ShowsThePapersExperimentsFromTheSourceTree) {
+  const Output o = fovea("experiment list");
+  ASSERT_EQ(o.status, 0) << o.text;
+  for (const char* name : {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing"}) {
+    EXPECT_NE(o.text.find(std::string(name) + " "), std::string::npos) << name << " missing from\n" << o.text;
+  }
+}
+
+const std::string kHead = "report: obstacle-accuracy\npipeline: pipelines/obstacle-accuracy.yaml\nduration: 8.0\n";
+
+std::string errorOf(const std::string& body) {
+  const ExperimentFile file(body);
+  const Output o = fovea("experiment run " + file.path());
+  EXPECT_EQ(o.status, 1) << o.text;
+  const std::string prefix = file.path() + ":";
+  EXPECT_EQ(o.text.rfind(prefix, 0), 0u) << o.text;
+  return o.text.substr(std::min(o.text.size(), prefix.size()));
+}
+
+TEST(ExperimentSchema, ErrorsNameTheLineAndColumn) {
+  EXPECT_EQ(errorOf(kHead + "metrics: [ballValidty]\nvariants: [{name: a}]\n"),
+            "4:11: unknown metric 'ballValidty' (did you mean 'ballValidity'?)\n");
+  EXPECT_EQ(errorOf(kHead + "seed: 3\nvariants: [{name: a}]\n"),
+            "4:1: unknown key 'seed' in an experiment file (did you mean 'seeds'?)\n");
+  EXPECT_EQ(errorOf("report: table-one\npipeline: p.yaml\nduration: 1\nvariants: [{name: a}]\n"),
+            "1:9: unknown report 'table-one'\n");
+  EXPECT_EQ(errorOf(kHead + "variants: [{name: a}, {name: a}]\n"), "4:30: variant 'a' is named twice\n");
+  EXPECT_EQ(errorOf(kHead + "metrics: [ballValidity]\nvariants: [{name: a, reference: {fieldObserved: 75}}]\n"),
+            "5:34: reference for 'fieldObserved', which is not in 'metrics'\n");
+  EXPECT_EQ(errorOf(kHead + "variants: [{name: a, scenario: {obstacles: [{ahead: [1, 0], position: [0, 0]}]}}]\n"),
+            "4:45: an obstacle edit needs exactly one of 'position' (field frame) and 'ahead' (robot frame)\n");
+  EXPECT_EQ(errorOf("report: ghosts\npipeline: p.yaml\nduration: -1\nvariants: [{name: a}]\n"),
+            "3:11: 'duration' must be a number in [0.001, 36000]\n");
+}
+
+// Table I, short: one seed, the 1 m and 3 m poles, 8 simulated seconds each (5 s warm-up, so
+// about 6 samples per model), once with two jobs and once with one: the same results.json.
+TEST(ObstacleAccuracyExperiment, GridBeatsSectorAndJobsDoNotChangeTheResults) {
+  const std::string arguments = "obstacle-accuracy --seeds 1 --variants 1m,3m --duration 8";
+  const ExperimentRun parallel("oa-jobs2", arguments + " --jobs 2");
+  const ExperimentRun serial("oa-jobs1", arguments + " --jobs 1");
+  const nlohmann::json r = parallel.results();
   ASSERT_FALSE(r.empty());
+  EXPECT_EQ(parallel.text(), serial.text()) << "--jobs 2 and --jobs 1 differ";
   EXPECT_EQ(r.at("mode"), "image");
   EXPECT_EQ(r.at("seeds"), 1);
-  ASSERT_EQ(r.at("experiments").size(), 1u);
-  const auto& e = r["experiments"][0];
-  EXPECT_DOUBLE_EQ(e.at("distance").get<double>(), 1.5);
-  for (const char* model : {"grid", "sector"}) {
-    EXPECT_GT(e.at(model).at("count").get<int>(), 0) << model;
-    // Each model sees the pole: its estimates lie within half a metre of it on average.
-    EXPECT_LT(e.at(model).at("mean").get<double>(), 0.5) << model;
-    EXPECT_GE(e.at(model).at("std").get<double>(), 0.0) << model;
+  EXPECT_EQ(r.at("pose"), "localized (SelfLocator)");
+  ASSERT_EQ(r.at("experiments").size(), 2u);
+  for (const auto& e : r["experiments"]) {
+    const double distance = e.at("distance").get<double>();
+    for (const char* model : {"grid", "sector"})
+      EXPECT_GT(e.at(model).at("count").get<int>(), 0) << model << " at " << distance;
+    // The paper's result: the grid map places the pole more precisely and closer to the truth
+    // than the sector model, at every distance.
+    EXPECT_LT(e["grid"]["std"].get<double>(), e["sector"]["std"].get<double>()) << distance << " m";
+    EXPECT_LT(e["grid"]["mean"].get<double>(), e["sector"]["mean"].get<double>()) << distance << " m";
+    // The target of Table I's grid row: within the paper's worst figure (0.19 m at 3 m).
+    EXPECT_LT(e["grid"]["mean"].get<double>(), 0.19) << distance << " m";
   }
 }
 
 // Table II end to end, one seed: the full pipeline on rendered images, active gaze and look-at-ball
 // (the scan pattern is left out, and the run cut to 40 s, the first 30 s of the loop, to save time
-// under the sanitizers). On seed 1 active gaze reaches 100 / 87.4 / 99.3 % (ball / field / front)
-// and look-at-ball 100 / 52.8 / 36.1 %; the test asks the targets of the mean over seeds.
+// under the sanitizers); the targets are those of the mean over seeds.
 TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront) {
-  const ExperimentRun run("gaze-coverage", "--seeds 1 --duration 40 --policies ActiveGazeControl,LookAtBall");
+  const ExperimentRun run("gaze", "gaze-coverage --seeds 1 --duration 40 --variants ActiveGazeControl,LookAtBall");
   const nlohmann::json r = run.results();
   ASSERT_FALSE(r.empty());
   const nlohmann::json& policies = r.at("policies");
@@ -84,7 +164,7 @@ TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront)
   // The body turns towards the ball, so looking at it sees part of the front (the paper's 45 %);
   // facing the direction of travel it saw 11 %.
   EXPECT_GT(metric("LookAtBall", "frontObserved"), 25.0);
-  EXPECT_FALSE(policies.contains("ScanPattern")) << "--policies left it out";
+  EXPECT_FALSE(policies.contains("ScanPattern")) << "--variants left it out";
   for (const char* policy : {"ActiveGazeControl", "LookAtBall"}) {
     EXPECT_LE(metric(policy, "frontObserved"), metric(policy, "frontObservable"))
         << policy << ": observed above its ceiling";

@@ -10,4 +10,6 @@ add_executable(fovea ${FOVEA_CLI_SOURCES})
 target_link_libraries(fovea PRIVATE fovea::fovea fovea_sim fovea_figures fovea_teamcomm_codec fovea_gamecontroller_codec
                                     CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(fovea PRIVATE ${FOVEA_WARNINGS})
+# A fovea that runs from this build tree also finds the source tree's experiment files.
+target_compile_definitions(fovea PRIVATE FOVEA_BUILD_DIR="${CMAKE_BINARY_DIR}" FOVEA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 install(TARGETS fovea RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -53,10 +53,7 @@ void addReplayCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
-/// The `experiment` command (created on first use) and its obstacle-accuracy and ghosts experiments.
-CLI::App* experimentCommand(CLI::App& app);
+/// `experiment list`, `experiment run NAME|FILE` and the paper's experiments by name.
 void addExperimentCommand(CLI::App& app);
-/// `experiment gaze-coverage` and `experiment timing` (GazeExperiments.cpp).
-void addGazeExperiments(CLI::App& app);
 
 }  // namespace fovea::cli

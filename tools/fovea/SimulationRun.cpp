@@ -4,6 +4,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "FieldLoader.h"
+#include "RobotLoader.h"
 #include "SimulatorPlatform.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
@@ -21,7 +23,8 @@ int freeUdpPort() {
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   socklen_t length = sizeof a;
   int port = 0;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &length) == 0) {
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &length) == 0) {
     port = ntohs(a.sin_port);
   }
   ::close(fd);
@@ -33,7 +36,8 @@ int freeUdpPort() {
 /// (ctest -j, two terminals) never hear each other's team messages.
 void separateTeamTraffic(PipelineConfig& config) {
   bool used = false;
-  for (const auto& provider : config.providers) used |= provider.second.node.IsScalar() && provider.second.node.as<std::string>() == "TeamCommunication";
+  for (const auto& provider : config.providers)
+    used |= provider.second.node.IsScalar() && provider.second.node.as<std::string>() == "TeamCommunication";
   const auto parameters = config.parameters.find("TeamCommunication");
   if (!used || (parameters != config.parameters.end() && parameters->second.count("port"))) return;
   if (const int port = freeUdpPort()) config.parameters["TeamCommunication"]["port"] = {YAML::Node(port), {}};
@@ -51,10 +55,25 @@ SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& regis
     : cycleTime_(config.cycleTime) {
   const std::filesystem::path scenarioFile = scenarioOf(config, scenario);
   if (scenarioFile.empty()) throw ConfigError(config.file.string() + ": no 'scenario' to simulate");
-  const std::filesystem::path fieldFile = !field.empty() ? field : (config.has("field") ? config.path("field") : std::filesystem::path());
+  const std::filesystem::path fieldFile =
+      !field.empty() ? field : (config.has("field") ? config.path("field") : std::filesystem::path());
   world_ = SimulatedWorld::fromFiles(scenarioFile, seed, fieldFile);
+  build(config, registry);
+}
+
+SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& registry, std::uint64_t seed,
+                             const Scenario& scenario)
+    : cycleTime_(config.cycleTime) {
+  const FieldDimensions field = loadField(config.has("field") ? config.path("field") : scenario.fieldFile);
+  std::vector<RobotDescription> robots;
+  for (const ScenarioRobot& r : scenario.robots) robots.push_back(loadRobot(r.robotFile));
+  world_ = std::make_unique<SimulatedWorld>(scenario, field, robots, seed);
+  build(config, registry);
+}
+
+void SimulationRun::build(const PipelineConfig& config, const Registry& registry) {
   robots_ = world_->cognitionRobots();
-  if (robots_.empty()) throw ConfigError(scenarioFile.string() + ": no robot has controller 'cognition'");
+  if (robots_.empty()) throw ConfigError(world_->scenario().file.string() + ": no robot has controller 'cognition'");
   const PlatformSpec platform = simulatorPlatformSpec();
   PipelineConfig shared = config;
   separateTeamTraffic(shared);
@@ -66,9 +85,11 @@ SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& regis
     const std::string file = world_->scenario().file.string();
     for (const auto& module : setup.parameters) {
       const std::string name = module.first.as<std::string>();
-      if (!module.second.IsMap()) throw ConfigError(locationOf(module.second, file), "parameters of '" + name + "' must be a map");
+      if (!module.second.IsMap())
+        throw ConfigError(locationOf(module.second, file), "parameters of '" + name + "' must be a map");
       own.parameterModules[name] = locationOf(module.first, file);
-      for (const auto& p : module.second) own.parameters[name][p.first.as<std::string>()] = {p.second, locationOf(p.first, file)};
+      for (const auto& p : module.second)
+        own.parameters[name][p.first.as<std::string>()] = {p.second, locationOf(p.first, file)};
     }
     pipelines_.push_back(std::make_unique<Pipeline>(own, registry, platform));
   }

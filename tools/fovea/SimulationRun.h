@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "Scenario.h"
 #include "SimulatedWorld.h"
 #include "fovea/Config.h"
 #include "fovea/Pipeline.h"
@@ -22,6 +23,9 @@ class SimulationRun {
   /// `scenario` and `field`, if not empty, override the configuration's.
   SimulationRun(const PipelineConfig& config, const Registry& registry, std::uint64_t seed,
                 const std::filesystem::path& scenario = {}, const std::filesystem::path& field = {});
+  /// On a scenario already loaded (an experiment's variant edits it); the configuration's
+  /// `field:` still overrides the scenario's.
+  SimulationRun(const PipelineConfig& config, const Registry& registry, std::uint64_t seed, const Scenario& scenario);
 
   void runCycle();
 
@@ -32,6 +36,8 @@ class SimulationRun {
   const std::string& robotName(std::size_t i) const { return world_->robotSetup(robots_.at(i)).name; }
 
  private:
+  void build(const PipelineConfig& config, const Registry& registry);
+
   std::unique_ptr<SimulatedWorld> world_;
   std::vector<std::size_t> robots_;  ///< world indices of the cognition robots
   std::vector<std::unique_ptr<Pipeline>> pipelines_;

@@ -16,7 +16,6 @@ int main(int argc, char** argv) {
   fovea::cli::addRunCommand(app);
   fovea::cli::addInspectCommand(app);
   fovea::cli::addExperimentCommand(app);
-  fovea::cli::addGazeExperiments(app);
   fovea::cli::addReplayCommand(app);
   try {
     app.parse(argc, argv);

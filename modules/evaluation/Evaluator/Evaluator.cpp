@@ -33,6 +33,8 @@
 //    reported position to its true obstacle: the nearest true object (as for the map); with
 //    errorTarget naming a GroundTruth object, only positions whose nearest true object is that
 //    one are sampled (others belong to other objects). Population std, mean and count.
+//  - ghosts: with ghostTarget naming a GroundTruth obstacle, how VisionObstacleLayer forgets it
+//    (GhostMetric.h); from the first cycle, not after the warm-up.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -42,6 +44,8 @@
 #include <string>
 #include <vector>
 
+#include "GhostMetric.h"
+#include "Scoring.h"
 #include "fovea/Module.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
@@ -51,6 +55,7 @@
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/SectorObstacleModel.h"
 #include "representations/platform/CameraInfo.h"
@@ -72,47 +77,18 @@ struct EvaluatorParameters {
   double matchRadius = 0.3;                      ///< m
   double sampleInterval = 0.5;                   ///< s
   std::string errorTarget;                       ///< GroundTruth object name, or empty: the nearest
+  std::string ghostTarget;                       ///< GroundTruth object name, or empty: no ghost metric
+  double ghostMargin = 0.15;                     ///< m
+  double ghostThreshold = 0.7;                   ///< ObstacleMapFusion's default occupied threshold
+  double ghostAwayAt = 22.0;                     ///< s
 };
-
-namespace {
-
-/// Sums of error samples, turned into population statistics on demand.
-struct Accumulator {
-  double sum = 0.0;
-  double sumSquares = 0.0;
-  std::uint64_t count = 0;
-
-  void add(double v) {
-    sum += v;
-    sumSquares += v * v;
-    ++count;
-  }
-  ErrorStatistics statistics() const {
-    ErrorStatistics s;
-    s.count = count;
-    if (count == 0) return s;
-    s.mean = sum / static_cast<double>(count);
-    s.std = std::sqrt(std::max(0.0, sumSquares / static_cast<double>(count) - s.mean * s.mean));
-    return s;
-  }
-};
-
-struct TrueObject {
-  std::string name;
-  Eigen::Vector2d position;
-};
-
-double percent(std::uint64_t part, std::uint64_t whole) {
-  return whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
-}
-
-}  // namespace
 
 class Evaluator : public fovea::Module<EvaluatorParameters> {
  public:
   static void declare(fovea::Declaration& d) {
     d.require(&Evaluator::truth_).require(&Evaluator::frame_).require(&Evaluator::field_).require(&Evaluator::camera_);
     d.use(&Evaluator::pose_).use(&Evaluator::ball_).use(&Evaluator::obstacles_).use(&Evaluator::sectors_);
+    d.use(&Evaluator::visionLayer_, "VisionObstacleLayer");
     d.provide(&Evaluator::metrics_);
     d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
         .withUnit("s")
@@ -152,6 +128,16 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.parameter("errorTarget", &Params::errorTarget,
                 "GroundTruth robot or obstacle the position errors are measured to; empty: each position's nearest "
                 "true object");
+    d.parameter("ghostTarget", &Params::ghostTarget,
+                "GroundTruth obstacle whose ghosts in VisionObstacleLayer are measured; empty: no ghost metric");
+    d.parameter("ghostMargin", &Params::ghostMargin, "distance beyond the target's radius that is still the target")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("ghostThreshold", &Params::ghostThreshold, "occupancy probability above which a cell is occupied")
+        .range(0.0, 1.0);
+    d.parameter("ghostAwayAt", &Params::ghostAwayAt, "time the head turns away from the ghost target")
+        .withUnit("s")
+        .range(0.0, 3600.0);
   }
 
   void initialize() override {
@@ -166,6 +152,12 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     const double now = frame_->time;
     prepare(field);
     observe(truth, *camera_, now);
+    // From the start, not after the warm-up: a ghost's life begins when the target first passes.
+    if (!params.ghostTarget.empty() && visionLayer_.provided()) {
+      ghosts_.update(*visionLayer_, truth, params.ghostTarget, now,
+                     {params.ghostMargin, params.ghostThreshold, params.ghostAwayAt}, metrics_->ghosts);
+      metrics_->hasGhosts = true;
+    }
     if (now < params.warmup) return;
 
     EvaluationMetrics& m = *metrics_;
@@ -215,7 +207,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       for (const GroundTruthObject& o : *list) occluders_.push_back(o);
     findFrontCells(truth.robotPose);
     for (const std::size_t i : frontCells_) {
-      if (!occluded(eye, eyeHeight, grid_.centreOf(grid_.cellAt(i)))) lastVisible_[i] = now;
+      if (!occluded(occluders_, eye, eyeHeight, grid_.centreOf(grid_.cellAt(i)))) lastVisible_[i] = now;
     }
 
     const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
@@ -223,31 +215,9 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     for (const fovea::CellSpan& span : spans_) {
       for (int column = span.first; column <= span.last; ++column) {
         const Eigen::Vector2d centre = grid_.centreOf({column, span.row});
-        if (!occluded(eye, eyeHeight, centre)) lastSeen_[grid_.index(column, span.row)] = now;
+        if (!occluded(occluders_, eye, eyeHeight, centre)) lastSeen_[grid_.index(column, span.row)] = now;
       }
     }
-  }
-
-  bool occluded(const Eigen::Vector2d& eye, double eyeHeight, const Eigen::Vector2d& cell) const {
-    const Eigen::Vector2d ray = cell - eye;
-    const double length2 = ray.squaredNorm();
-    for (const GroundTruthObject& o : occluders_) {
-      const Eigen::Vector2d toCentre = o.position - eye;
-      if ((cell - o.position).squaredNorm() <= o.radius * o.radius) return true;
-      if (length2 <= 0.0) continue;
-      // Entry parameter t of the segment eye + t * ray into the circle.
-      const double along = toCentre.dot(ray) / length2;
-      const double distance2 = (toCentre - along * ray).squaredNorm();
-      const double r2 = o.radius * o.radius;
-      if (distance2 >= r2) continue;
-      const double halfChord = std::sqrt((r2 - distance2) / length2);
-      if (along + halfChord <= 0.0) continue;  // the circle lies behind the eye
-      // Clamped at 0 when the eye stands inside the circle: blocked from the start.
-      const double t = std::max(0.0, along - halfChord);
-      if (t >= 1.0) continue;  // the circle begins beyond the cell
-      if (eyeHeight * (1.0 - t) < o.height) return true;
-    }
-    return false;
   }
 
   /// frontCells_: the coverage cells in front of the robot (frontBearing, frontMinDistance -
@@ -310,18 +280,6 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     m.localization.positionRmse = std::sqrt(positionSquares_ / n);
     m.localization.headingRmse = std::sqrt(headingSquares_ / n);
     m.localization.lostShare = static_cast<double>(lost_) / n;
-  }
-
-  std::vector<TrueObject> trueObjects(const GroundTruth& truth, const FieldDimensions& field) const {
-    std::vector<TrueObject> objects;
-    for (const auto* list : {&truth.robots, &truth.obstacles})
-      for (const GroundTruthObject& o : *list) objects.push_back({o.name, o.position});
-    for (const FieldGoal& g : field.goals) {
-      objects.push_back({"post", g.leftPost});
-      objects.push_back({"post", g.rightPost});
-    }
-    for (const FieldPole& p : field.poles) objects.push_back({"pole", p.position});
-    return objects;
   }
 
   void scoreMap(const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
@@ -389,6 +347,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   fovea::In<BallModel> ball_;
   fovea::In<ObstacleList> obstacles_;
   fovea::In<SectorObstacleModel> sectors_;
+  fovea::In<OccupancyLayer> visionLayer_;
   fovea::Out<EvaluationMetrics> metrics_;
 
   fovea::GridGeometry grid_;
@@ -418,6 +377,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   double nextSample_ = -std::numeric_limits<double>::infinity();
   Accumulator gridErrors_;
   Accumulator sectorErrors_;
+  GhostMetric ghosts_;
 };
 
 FOVEA_MODULE(Evaluator, "Scores ball, coverage, localization and obstacle models against the simulator's ground truth")

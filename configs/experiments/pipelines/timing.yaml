@@ -1,7 +1,7 @@
 # Fig. 6 experiment (fovea experiment timing, docs/gaze.md): the default pipeline in a match
 # situation; the experiment sets RoleProvider to goalie, then striker from --switch seconds.
-extends: ../default.yaml
-scenario: ../scenarios/timing.yaml
+extends: ../../default.yaml
+scenario: ../../scenarios/timing.yaml
 providers:
   WalkRequest: TrajectoryWalker
 parameters:

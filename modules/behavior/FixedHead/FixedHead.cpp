@@ -1,0 +1,52 @@
+// A head that holds still, for experiments that measure a model rather than a gaze (Table I, the
+// ghost experiment): the camera looks at the ground `distance` ahead (tilt = atan2(camera height,
+// distance), the camera height taken at pan and tilt 0, where the head starts), turned by `pan`.
+// From `awayAt` seconds on the head turns to `awayPan` instead, so that an experiment can look
+// away from what it watched and see how long the maps remember it.
+
+#include <cmath>
+
+#include "fovea/Module.h"
+#include "fovea/math/HeadKinematics.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/HeadJointRequest.h"
+#include "representations/platform/RobotDescription.h"
+
+struct FixedHeadParameters {
+  double distance = 1.5;  ///< m
+  double pan = 0.0;       ///< rad
+  double awayAt = -1.0;   ///< s, negative: never
+  double awayPan = 0.0;   ///< rad
+};
+
+class FixedHead : public fovea::Module<FixedHeadParameters> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require(&FixedHead::frame_).require(&FixedHead::robot_);
+    d.provide(&FixedHead::request_);
+    d.parameter("distance", &Params::distance, "ground distance ahead of the robot the camera looks at")
+        .withUnit("m")
+        .range(0.05, 100.0);
+    d.parameter("pan", &Params::pan, "head pan, positive to the left").withUnit("rad").range(-3.2, 3.2);
+    d.parameter("awayAt", &Params::awayAt, "time from which the head turns to awayPan; negative: never")
+        .withUnit("s")
+        .range(-1.0, 1e6);
+    d.parameter("awayPan", &Params::awayPan, "head pan from awayAt on").withUnit("rad").range(-3.2, 3.2);
+  }
+
+  void update() override {
+    const double height = fovea::cameraInRobot(robot_->head.chain(), 0.0, 0.0, 0.0, 0.0).translation.z();
+    request_->tilt = std::atan2(height, params.distance);
+    request_->pan = params.awayAt >= 0.0 && frame_->time >= params.awayAt ? params.awayPan : params.pan;
+    request_->maxSpeed = 0.0;
+  }
+
+ private:
+  fovea::In<FrameInfo> frame_;
+  fovea::In<RobotDescription> robot_;
+  fovea::Out<HeadJointRequest> request_;
+};
+
+FOVEA_MODULE(
+    FixedHead,
+    "Holds the head still: looks at the ground a given distance ahead, optionally turning away at a given time")

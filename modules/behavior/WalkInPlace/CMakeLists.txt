@@ -1,0 +1,1 @@
+fovea_add_module(WalkInPlace SOURCES WalkInPlace.cpp)
