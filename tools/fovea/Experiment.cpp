@@ -279,4 +279,11 @@ fs::path findExperiment(const std::string& nameOrFile) {
                     " (fovea experiment list shows them)");
 }
 
+fs::path pipelineFile(const std::string& fileOrExperiment) {
+  const fs::path given(fileOrExperiment);
+  std::error_code ec;
+  if (fs::exists(given, ec) || given.has_extension() || given.has_parent_path()) return given;
+  return loadExperiment(findExperiment(fileOrExperiment)).pipeline;
+}
+
 }  // namespace fovea::cli

@@ -59,6 +59,10 @@ std::vector<std::filesystem::path> experimentDirectories();
 /// An experiment file from a name (searched in experimentDirectories()) or a path to a file.
 std::filesystem::path findExperiment(const std::string& nameOrFile);
 
+/// A pipeline file for `fovea run` and `check`: the file if it exists, else the pipeline of the
+/// experiment of that name (`fovea run gaze-coverage`).
+std::filesystem::path pipelineFile(const std::string& fileOrExperiment);
+
 /// The pipeline of one variant: the experiment's pipeline with the variant's providers and
 /// parameters overlaid.
 PipelineConfig variantConfig(const PipelineConfig& base, const ExperimentVariant& variant);

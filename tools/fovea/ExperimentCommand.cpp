@@ -47,8 +47,12 @@ std::string providerOf(const PipelineConfig& config, const std::string& represen
 }
 
 /// One run: the variant's pipeline on the variant's scenario with one seed.
-RunResult runOne(const RunPlan& plan, const Registry& registry, const ExperimentOptions& o) {
+/// `building` is held while the run is built: SimulationRun picks a free team-communication port
+/// and TeamCommunication binds it then, so two runs built at once could pick the same one.
+RunResult runOne(const RunPlan& plan, const Registry& registry, const ExperimentOptions& o, std::mutex& building) {
+  std::unique_lock<std::mutex> lock(building);
   SimulationRun run(plan.config, registry, plan.seed, plan.scenario);
+  lock.unlock();
   Pipeline& pipeline = run.pipeline(0);
   const double dt = plan.config.cycleTime;
   const auto cycles = static_cast<std::uint64_t>(std::lround(plan.duration / dt));
@@ -97,6 +101,7 @@ std::vector<RunResult> runAll(const std::vector<RunPlan>& plans, const Registry&
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::mutex print;
+  std::mutex building;
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   auto report = [&] {
@@ -113,7 +118,7 @@ std::vector<RunResult> runAll(const std::vector<RunPlan>& plans, const Registry&
   auto worker = [&] {
     for (std::size_t i = next++; i < plans.size(); i = next++) {
       try {
-        results[i] = runOne(plans[i], registry, o);
+        results[i] = runOne(plans[i], registry, o, building);
       } catch (...) {
         errors[i] = std::current_exception();
       }

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "Cli.h"
+#include "Experiment.h"
 #include "SimulationRun.h"
 #include "fovea/Text.h"
 
@@ -74,9 +75,9 @@ void addModulesCommand(CLI::App& app) {
 void addCheckCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "Validate a pipeline configuration and print its execution order");
   auto file = std::make_shared<std::string>();
-  cmd->add_option("config", *file, "pipeline file (YAML)")->required();
+  cmd->add_option("config", *file, "pipeline file (YAML), or an experiment name for its pipeline")->required();
   cmd->callback([file] {
-    const auto config = loadConfig(*file, pipelineSchema());
+    const auto config = loadConfig(pipelineFile(*file), pipelineSchema());
     auto registry = makeRegistry(&config);
     Pipeline pipeline(config, *registry, platformFor(config));
     // The scenario, field and robot files are inputs too: load them as a run would.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "Cli.h"
+#include "Experiment.h"
 #include "Figures.h"
 #include "GazeFigures.h"
 #include "SimulationRun.h"
@@ -79,7 +80,7 @@ void addRunCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Run a pipeline (on the simulator if it names a scenario) and write DIR/summary.json");
-  cmd->add_option("config", o->config, "pipeline file (YAML)")->required();
+  cmd->add_option("config", o->config, "pipeline file (YAML), or an experiment name for its pipeline")->required();
   cmd->add_option("--cycles", o->cycles, "number of cycles (default: one simulated minute)");
   cmd->add_option("--seed", o->seed, "random seed of the simulation")->capture_default_str();
   cmd->add_option("--out", o->out, "directory for summary.json");
@@ -90,7 +91,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--log", o->log, "record the configuration's `log:` representations (default: the platform's inputs) of the first robot");
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
   cmd->callback([o] {
-    const auto config = loadConfig(o->config, pipelineSchema());
+    const auto config = loadConfig(pipelineFile(o->config), pipelineSchema());
     auto registry = makeRegistry(&config);
     const std::uint64_t cycles = o->cycles ? o->cycles : static_cast<std::uint64_t>(std::lround(60.0 / config.cycleTime));
     const bool terminal = ::isatty(STDOUT_FILENO) != 0;
