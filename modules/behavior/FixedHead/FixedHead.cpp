@@ -1,10 +1,10 @@
 // A head that holds still, for experiments that measure a model rather than a gaze (Table I, the
-// ghost experiment): the camera looks at the ground `distance` ahead (tilt = atan2(camera height,
-// distance), the camera height taken at pan and tilt 0, where the head starts), turned by `pan`.
+// ghost experiment): the optical axis meets the ground `distance` ahead of the upright robot
+// (fovea::lookAt, which allows for the camera sitting off the tilt axis), the head turned by `pan`.
 // From `awayAt` seconds on the head turns to `awayPan` instead, so that an experiment can look
 // away from what it watched and see how long the maps remember it.
 
-#include <cmath>
+#include <Eigen/Core>
 
 #include "fovea/Module.h"
 #include "fovea/math/HeadKinematics.h"
@@ -35,8 +35,7 @@ class FixedHead : public fovea::Module<FixedHeadParameters> {
   }
 
   void update() override {
-    const double height = fovea::cameraInRobot(robot_->head.chain(), 0.0, 0.0, 0.0, 0.0).translation.z();
-    request_->tilt = std::atan2(height, params.distance);
+    request_->tilt = fovea::lookAt(robot_->head.chain(), Eigen::Vector3d(params.distance, 0.0, 0.0)).tilt;
     request_->pan = params.awayAt >= 0.0 && frame_->time >= params.awayAt ? params.awayPan : params.pan;
     request_->maxSpeed = 0.0;
   }
