@@ -149,8 +149,8 @@ void runExperiment(const std::string& nameOrFile, const ExperimentOptions& o) {
       const auto it = std::find_if(experiment.variants.begin(), experiment.variants.end(),
                                    [&](const auto& v) { return v.name == name; });
       if (it == experiment.variants.end())
-        throw InputError("--variants: no variant '" + name + "' in " + experiment.file.string() +
-                         didYouMean(name, names));
+        throw CLI::ValidationError(
+            "--variants", "no variant '" + name + "' in " + experiment.file.string() + didYouMean(name, names));
       chosen.push_back(*it);
     }
     experiment.variants = chosen;
