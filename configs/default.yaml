@@ -5,7 +5,12 @@ scenario: scenarios/fig2.yaml
 cycleTime: 0.033
 providers:
   CameraMatrix: CameraMatrixProvider
-  ObstaclePercept: ScanlineVision
+  ColorTable: ColorTableProvider
+  ColorScanlines: ColorScanlineProvider
+  ObstaclePercept: ObstaclePerceptor
+  BallPercept: BallPerceptor
+  LandmarkPercept: LandmarkPerceptor
+  VisionDebugImage: VisionDebugImageProvider
   RobotPose: SelfLocator
   BallModel: BallLocator
   TeammateData: TeamCommunication
@@ -23,7 +28,7 @@ parameters:
   RoleProvider: { initialRole: striker }
   # The Fig. 3 (b) debug image (scan grid, free samples, obstacle points in red) for --snapshots;
   # it costs about 0.3 ms per cycle, switch it off on a robot.
-  ScanlineVision: { debugImage: true }
+  VisionDebugImageProvider: { debugImage: true }
   # The simulated robots share this host: team messages go to the loopback broadcast address,
   # never onto a real network. On a robot, use its interface's broadcast address.
   # Without a `port` here, each simulation gives its robots a free port of their own, so that

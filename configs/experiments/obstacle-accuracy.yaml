@@ -5,7 +5,11 @@
 scenario: ../scenarios/obstacle-accuracy.yaml
 providers:
   CameraMatrix: CameraMatrixProvider
-  ObstaclePercept: ScanlineVision
+  ColorTable: ColorTableProvider
+  ColorScanlines: ColorScanlineProvider
+  ObstaclePercept: ObstaclePerceptor
+  BallPercept: BallPerceptor
+  LandmarkPercept: LandmarkPerceptor
   RobotPose: SelfLocator
   VisionObstacleLayer: VisionObstacleMapper
   StaticObstacleLayer: StaticObstacleMapper

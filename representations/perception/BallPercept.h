@@ -4,7 +4,7 @@
 
 #include "fovea/Representation.h"
 
-/// The ball as one camera image showed it (ScanlineVision). Only meaningful when `seen`.
+/// The ball as one camera image showed it (BallPerceptor). Only meaningful when `seen`.
 struct BallPercept {
   bool seen = false;   ///< true if a ball was found in this image
   double time = 0.0;   ///< s, CameraImage timestamp of the image the ball was found in

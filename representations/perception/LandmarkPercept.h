@@ -66,7 +66,7 @@ struct PolePercept {
   }
 };
 
-/// The static landmarks one camera image showed (ScanlineVision).
+/// The static landmarks one camera image showed (LandmarkPerceptor).
 struct LandmarkPercept {
   double time = 0.0;  ///< s, CameraImage timestamp of the image
   std::vector<GoalPostPercept> goalPosts;  ///< every goal post found, left to right in the image

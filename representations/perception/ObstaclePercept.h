@@ -25,7 +25,7 @@ struct ObstacleScanline {
   }
 };
 
-/// What the obstacle detection saw in one camera image.
+/// What the obstacle detection saw in one camera image (ObstaclePerceptor).
 struct ObstaclePercept {
   double time = 0.0;  ///< s, FrameInfo time at which the image was taken
   std::vector<ObstacleScanline> scanlines;  ///< every processed scanline whose start lies on the ground

@@ -2,7 +2,7 @@
 # obstacle-accuracy experiment and a one-seed gaze-coverage (Table II) run through the fovea program.
 fovea_add_test(evaluation_tests SOURCES EvaluatorTest.cpp SectorObstacleModelTest.cpp ExperimentTest.cpp
                LIBS fovea_sim nlohmann_json::nlohmann_json)
-add_dependencies(evaluation_tests Evaluator SectorObstacleModel fovea CameraMatrixProvider ScanlineVision SelfLocator
+add_dependencies(evaluation_tests Evaluator SectorObstacleModel fovea CameraMatrixProvider ColorTableProvider ColorScanlineProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor VisionDebugImageProvider SelfLocator
                  VisionObstacleMapper StaticObstacleMapper ObstacleMapFusion BallLocator EntropyMapProvider
                  ActiveGazeControl HeadMotionController LookAtBall ScanPattern RoleProvider TrajectoryWalker
                  TeamCommunication TeammateObstacleMapper)

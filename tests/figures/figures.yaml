@@ -4,12 +4,17 @@
 scenario: ../../configs/scenarios/fig2.yaml
 providers:
   CameraMatrix: CameraMatrixProvider
-  ObstaclePercept: ScanlineVision
+  ColorTable: ColorTableProvider
+  ColorScanlines: ColorScanlineProvider
+  ObstaclePercept: ObstaclePerceptor
+  BallPercept: BallPerceptor
+  LandmarkPercept: LandmarkPerceptor
+  VisionDebugImage: VisionDebugImageProvider
   RobotPose: SelfLocator
   BallModel: BallLocator
   VisionObstacleLayer: VisionObstacleMapper
   StaticObstacleLayer: StaticObstacleMapper
   ObstacleMap: ObstacleMapFusion
 parameters:
-  ScanlineVision: { debugImage: true }
+  VisionDebugImageProvider: { debugImage: true }
   ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer] }

@@ -1,5 +1,5 @@
 // BallLocator on percepts made from the simulator's ball (exact robot pose, noisy percepts), and in
-// closed loop behind ScanlineVision and SelfLocator.
+// closed loop behind the vision chain and SelfLocator.
 
 #include <cmath>
 #include <limits>

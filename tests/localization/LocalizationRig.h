@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,7 +24,7 @@
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
-/// A cognition robot of a scenario with a pipeline of CameraMatrixProvider, ScanlineVision,
+/// A cognition robot of a scenario with a pipeline of CameraMatrixProvider, the vision chain,
 /// SelfLocator (and BallLocator), driven the way `fovea run` drives it. The test plays the
 /// behaviour: a head sweep (pan sinusoid at a fixed tilt) and a walk along waypoints, steered
 /// from the true pose (the behaviour is not under test; localization is). Run from the repository
@@ -60,7 +61,11 @@ class LocalizationRig {
     fovea::PipelineConfig config;
     config.file = "test";
     config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
-    config.providers["ObstaclePercept"] = {YAML::Node("ScanlineVision"), {}};
+    for (const auto& [representation, module] : {std::pair{"ColorTable", "ColorTableProvider"}, {"ColorScanlines", "ColorScanlineProvider"},
+                                                  {"ObstaclePercept", "ObstaclePerceptor"}, {"BallPercept", "BallPerceptor"},
+                                                  {"LandmarkPercept", "LandmarkPerceptor"}}) {
+      config.providers[representation] = {YAML::Node(module), {}};
+    }
     config.providers["RobotPose"] = {YAML::Node("SelfLocator"), {}};
     if (setup.withBallLocator) config.providers["BallModel"] = {YAML::Node("BallLocator"), {}};
     for (const auto& [name, value] : setup.selfLocator) config.parameters["SelfLocator"][name] = {value, {}};

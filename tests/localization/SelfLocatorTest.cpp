@@ -1,5 +1,5 @@
 // SelfLocator in closed loop on the simulator against the true pose: rendered images through
-// CameraMatrixProvider and ScanlineVision (LocalizationRig), and synthetic percepts for the
+// CameraMatrixProvider and the vision chain (LocalizationRig), and synthetic percepts for the
 // bad-input and determinism cases.
 
 #include <cmath>

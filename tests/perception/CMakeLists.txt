@@ -1,13 +1,16 @@
 # Ground projection with uncertainty, colour classes, and the perception modules on rendered images.
 fovea_add_test(perception_tests
-  SOURCES GroundProjectionTest.cpp ColorClassifierTest.cpp CameraMatrixProviderTest.cpp ScanlineVisionTest.cpp
-          ${PROJECT_SOURCE_DIR}/modules/perception/ScanlineVision/ColorClassifier.cpp
+  SOURCES GroundProjectionTest.cpp CameraMatrixProviderTest.cpp ColorTableProviderTest.cpp ColorScanlineProviderTest.cpp
+          ObstaclePerceptorTest.cpp BallPerceptorTest.cpp LandmarkPerceptorTest.cpp VisionDebugImageProviderTest.cpp
+          ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider/ColorClassifier.cpp
   LIBS fovea_sim)
-target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/perception/ScanlineVision)
-add_dependencies(perception_tests CameraMatrixProvider ScanlineVision)
+target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider)
+set(FOVEA_VISION_CHAIN CameraMatrixProvider ColorTableProvider ColorScanlineProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor
+    VisionDebugImageProvider)
+add_dependencies(perception_tests ${FOVEA_VISION_CHAIN})
 
 # Detection figures on a rendered test set: build/bin/fovea-vision-report [--json].
 add_executable(fovea-vision-report PerceptionReport.cpp)
 target_link_libraries(fovea-vision-report PRIVATE fovea::fovea fovea_sim)
 target_compile_options(fovea-vision-report PRIVATE ${FOVEA_WARNINGS})
-add_dependencies(fovea-vision-report CameraMatrixProvider ScanlineVision)
+add_dependencies(fovea-vision-report ${FOVEA_VISION_CHAIN})

@@ -1,4 +1,4 @@
-// fovea-vision-report: detection figures of CameraMatrixProvider + ScanlineVision on images the
+// fovea-vision-report: detection figures of CameraMatrixProvider + the vision chain on images the
 // simulator renders with DD2010's pixel noise (seeded, so the figures are reproducible).
 // Run from the repository root. `--json` prints the same figures as one JSON object.
 

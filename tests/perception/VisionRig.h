@@ -1,11 +1,12 @@
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "FieldLoader.h"
 #include "RobotLoader.h"
@@ -15,6 +16,7 @@
 #include "fovea/Registry.h"
 #include "representations/perception/BallPercept.h"
 #include "representations/perception/CameraMatrix.h"
+#include "representations/perception/ColorScanlines.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/perception/VisionDebugImage.h"
@@ -29,7 +31,8 @@
 #include "representations/platform/RobotDescription.h"
 
 /// The simulator's world (by default the 2011 field) with one cognition robot ("self", by default DD2010) and a
-/// pipeline of CameraMatrixProvider and ScanlineVision fed by it, as the platform would.
+/// pipeline of CameraMatrixProvider and the vision chain (colour table, colour scanlines, obstacle, ball and
+/// landmark perceptors, debug image) fed by it, as the platform would.
 /// Run from the repository root (robot and field files are loaded by relative path).
 class VisionRig {
  public:
@@ -39,7 +42,8 @@ class VisionRig {
     std::vector<fovea::ScenarioObstacle> obstacles;
     bool noisy = true;  ///< the robot file's pixel noise and blur
     std::uint64_t seed = 1;
-    std::map<std::string, YAML::Node> visionParameters;
+    /// Parameters per module of the chain, e.g. parameters["BallPerceptor"]["minBallSizeRatio"].
+    std::map<std::string, std::map<std::string, YAML::Node>> parameters;
     std::string robotFile = "robots/dd2010.yaml";
     std::string fieldFile = "configs/fields/kidsize-2011.yaml";
   };
@@ -67,8 +71,16 @@ class VisionRig {
                                                      std::vector<RobotDescription>{robot}, setup.seed);
     fovea::PipelineConfig config;
     config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
-    config.providers["ObstaclePercept"] = {YAML::Node("ScanlineVision"), {}};
-    for (const auto& [name, value] : setup.visionParameters) config.parameters["ScanlineVision"][name] = {value, {}};
+    for (const auto& [representation, module] : {std::pair{"ColorTable", "ColorTableProvider"},
+                                                 {"ColorScanlines", "ColorScanlineProvider"},
+                                                 {"ObstaclePercept", "ObstaclePerceptor"},
+                                                 {"BallPercept", "BallPerceptor"},
+                                                 {"LandmarkPercept", "LandmarkPerceptor"},
+                                                 {"VisionDebugImage", "VisionDebugImageProvider"}}) {
+      config.providers[representation] = {YAML::Node(module), {}};
+    }
+    for (const auto& [module, values] : setup.parameters)
+      for (const auto& [name, value] : values) config.parameters[module][name] = {value, {}};
     fovea::PlatformSpec platform;
     platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
                          {"CameraImage", &fovea::typeOps<CameraImage>()},
@@ -95,6 +107,7 @@ class VisionRig {
   /// Runs the cycle on the inputs as they are (after a test changed them).
   void rerun() { pipeline_->runCycle(); }
 
+  const ColorScanlines& scanlines() { return blackboard().get<ColorScanlines>(); }
   const ObstaclePercept& obstacles() { return blackboard().get<ObstaclePercept>(); }
   const BallPercept& ball() { return blackboard().get<BallPercept>(); }
   const LandmarkPercept& landmarks() { return blackboard().get<LandmarkPercept>(); }

@@ -2,8 +2,10 @@
 scenario: ../../configs/scenarios/fig2.yaml
 providers:
   CameraMatrix: CameraMatrixProvider
-  ObstaclePercept: ScanlineVision
-  BallPercept: ScanlineVision
-  LandmarkPercept: ScanlineVision
+  ColorTable: ColorTableProvider
+  ColorScanlines: ColorScanlineProvider
+  ObstaclePercept: ObstaclePerceptor
+  BallPercept: BallPerceptor
+  LandmarkPercept: LandmarkPerceptor
 log: [FrameInfo, CameraImage, CameraInfo, JointAngles, InertialData, OdometryData, FieldDimensions, RobotDescription,
       CameraMatrix, ObstaclePercept, BallPercept, LandmarkPercept]

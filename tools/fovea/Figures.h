@@ -80,7 +80,7 @@ void drawFieldOfView(cv::Mat& image, const FieldView& view, const CameraModel& c
                      double maxDistance);
 
 /// Writes the figures of a `fovea run --snapshots DIR` for the first robot's pipeline (file names
-/// in docs/figures.md): per snapshot the camera image, ScanlineVision's debug image, the Fig. 3 (c)
+/// in docs/figures.md): per snapshot the camera image, the vision chain's debug image, the Fig. 3 (c)
 /// sensor-model view, the Fig. 4 mosaic and the field's top view, which is also a frame of
 /// DIR/run.avi (MJPG). Each figure is drawn only from representations the pipeline provides; the
 /// simulator's GroundTruth adds the true poses and obstacles.

@@ -32,23 +32,10 @@ void hsv(double r, double g, double b, double& h, double& s, double& v) {
   }
 }
 
-constexpr ColorClass kOrder[] = {ColorClass::black, ColorClass::white, ColorClass::green,
+constexpr ColorClass kOrder[] = {ColorClass::black,  ColorClass::white,  ColorClass::green,
                                  ColorClass::orange, ColorClass::yellow, ColorClass::blue};
 
 }  // namespace
-
-const char* colorClassName(ColorClass c) {
-  switch (c) {
-    case ColorClass::green: return "green";
-    case ColorClass::white: return "white";
-    case ColorClass::black: return "black";
-    case ColorClass::orange: return "orange";
-    case ColorClass::yellow: return "yellow";
-    case ColorClass::blue: return "blue";
-    case ColorClass::unknown: break;
-  }
-  return "unknown";
-}
 
 ColorClassifier::Ranges ColorClassifier::defaultRanges() {
   // Simulator palette in HSV: carpet (126 deg, 0.71, 0.55), line (-, 0, 1), ball (28, 1, 1),
@@ -56,12 +43,9 @@ ColorClassifier::Ranges ColorClassifier::defaultRanges() {
   // unknown: the hall background (240, 0.06, 0.71) and the floor beyond the carpet (30, 0.17, 0.47).
   // Margins cover pixel noise of a few levels and the table's 4-level quantisation.
   return {
-      {"black", {0.0, 360.0, 0.0, 1.0, 0.0, 0.25}},
-      {"white", {0.0, 360.0, 0.0, 0.2, 0.8, 1.0}},
-      {"green", {90.0, 160.0, 0.35, 1.0, 0.25, 1.0}},
-      {"orange", {8.0, 40.0, 0.6, 1.0, 0.45, 1.0}},
-      {"yellow", {42.0, 70.0, 0.5, 1.0, 0.45, 1.0}},
-      {"blue", {195.0, 255.0, 0.5, 1.0, 0.3, 1.0}},
+      {"black", {0.0, 360.0, 0.0, 1.0, 0.0, 0.25}},   {"white", {0.0, 360.0, 0.0, 0.2, 0.8, 1.0}},
+      {"green", {90.0, 160.0, 0.35, 1.0, 0.25, 1.0}}, {"orange", {8.0, 40.0, 0.6, 1.0, 0.45, 1.0}},
+      {"yellow", {42.0, 70.0, 0.5, 1.0, 0.45, 1.0}},  {"blue", {195.0, 255.0, 0.5, 1.0, 0.3, 1.0}},
   };
 }
 
@@ -72,22 +56,26 @@ ColorClassifier::ColorClassifier(const Ranges& ranges) : table_(std::size_t{1} <
     if (it == ranges.end()) continue;
     const auto& v = it->second;
     if (v.size() != 6) {
-      throw std::invalid_argument("colour class '" + it->first + "' needs 6 numbers [hMin, hMax, sMin, sMax, vMin, vMax], got " +
+      throw std::invalid_argument("colour class '" + it->first +
+                                  "' needs 6 numbers [hMin, hMax, sMin, sMax, vMin, vMax], got " +
                                   std::to_string(v.size()));
     }
     const bool ok = std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }) && v[0] >= 0.0 &&
                     v[0] <= 360.0 && v[1] >= 0.0 && v[1] <= 360.0 && v[2] >= 0.0 && v[3] <= 1.0 && v[2] <= v[3] &&
                     v[4] >= 0.0 && v[5] <= 1.0 && v[4] <= v[5];
     if (!ok) {
-      throw std::invalid_argument("colour class '" + it->first +
-                                  "': hue must lie in [0, 360] degrees, saturation and value in [0, 1] with min <= max");
+      throw std::invalid_argument(
+          "colour class '" + it->first +
+          "': hue must lie in [0, 360] degrees, saturation and value in [0, 1] with min <= max");
     }
     compiled.push_back({c, {v[0], v[1], v[2], v[3], v[4], v[5]}});
   }
   for (const auto& [name, values] : ranges) {
-    const bool known = std::any_of(std::begin(kOrder), std::end(kOrder), [&](ColorClass c) { return name == colorClassName(c); });
+    const bool known =
+        std::any_of(std::begin(kOrder), std::end(kOrder), [&](ColorClass c) { return name == colorClassName(c); });
     if (!known) {
-      throw std::invalid_argument("unknown colour class '" + name + "' (expected black, white, green, orange, yellow or blue)");
+      throw std::invalid_argument("unknown colour class '" + name +
+                                  "' (expected black, white, green, orange, yellow or blue)");
     }
   }
   for (std::size_t b = 0; b < 64; ++b) {

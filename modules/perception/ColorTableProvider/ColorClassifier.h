@@ -1,17 +1,11 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-/// The colour classes the scanline vision distinguishes.
-enum class ColorClass : std::uint8_t { unknown = 0, green, white, black, orange, yellow, blue };
-inline constexpr int kColorClassCount = 7;
-
-/// Name of a colour class as YAML and the debug image use it ("green", ..., "unknown").
-const char* colorClassName(ColorClass c);
+#include "representations/perception/ColorTable.h"
 
 /// Classifies BGR pixels by a lookup table of 64 x 64 x 64 cells (the upper six bits of each
 /// channel) compiled from HSV ranges, so a team recalibrates in the YAML file instead of the code.
@@ -31,10 +25,11 @@ class ColorClassifier {
   explicit ColorClassifier(const Ranges& ranges);
 
   ColorClass classify(std::uint8_t b, std::uint8_t g, std::uint8_t r) const {
-    return static_cast<ColorClass>(table_[(std::size_t{b} >> 2 << 12) | (std::size_t{g} >> 2 << 6) | (std::size_t{r} >> 2)]);
+    return static_cast<ColorClass>(
+        table_[(std::size_t{b} >> 2 << 12) | (std::size_t{g} >> 2 << 6) | (std::size_t{r} >> 2)]);
   }
-  /// Pixel of a CV_8UC3 BGR image row.
-  ColorClass classify(const std::uint8_t* bgr) const { return classify(bgr[0], bgr[1], bgr[2]); }
+  /// The compiled table, as ColorTable::classes holds it.
+  const std::vector<std::uint8_t>& table() const { return table_; }
 
  private:
   std::vector<std::uint8_t> table_;

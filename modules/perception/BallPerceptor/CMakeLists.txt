@@ -1,0 +1,1 @@
+fovea_add_module(BallPerceptor SOURCES BallPerceptor.cpp LIBS fovea::opencv)

@@ -1,0 +1,1 @@
+fovea_add_module(ColorScanlineProvider SOURCES ColorScanlineProvider.cpp LIBS fovea::opencv)

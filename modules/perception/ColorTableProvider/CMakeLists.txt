@@ -1,0 +1,1 @@
+fovea_add_module(ColorTableProvider SOURCES ColorTableProvider.cpp ColorClassifier.cpp LIBS fovea::opencv)

@@ -1,0 +1,1 @@
+fovea_add_module(LandmarkPerceptor SOURCES LandmarkPerceptor.cpp LIBS fovea::opencv)

@@ -1,0 +1,1 @@
+fovea_add_module(ObstaclePerceptor SOURCES ObstaclePerceptor.cpp LIBS fovea::opencv)

@@ -1,0 +1,97 @@
+// Obstacle points from the colour scanlines (paper section V-B, Fig. 3 (b)).
+//
+// A scanline that stopped on black ends on an obstacle: its end is the foot, the lowest black
+// pixel found by walking pixel by pixel up from the last free sample (a column that meets the
+// obstacle's steep side instead of its foot ends free at its last carpet sample). Every other
+// scanline ends free at its last free sample: the carpet's end, a goal post's or pole's foot (the
+// space behind it is hidden, and static obstacles have their own map) or the horizon. Only
+// scanlines that start on the ground (a free first sample) are reported, except coarsest ones that
+// start at the image bottom already on black: an obstacle at the robot's feet. Both ends are
+// projected onto the ground, the end with the covariance of the camera's angular uncertainty.
+
+#include <stdexcept>
+
+#include "fovea/Module.h"
+#include "fovea/math/CameraModel.h"
+#include "fovea/math/GroundProjection.h"
+#include "representations/perception/CameraMatrix.h"
+#include "representations/perception/ColorScanlines.h"
+#include "representations/perception/ColorTable.h"
+#include "representations/perception/ObstaclePercept.h"
+#include "representations/platform/CameraImage.h"
+#include "representations/platform/CameraInfo.h"
+
+class ObstaclePerceptor : public fovea::Module<> {
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require(&ObstaclePerceptor::scanlines_).require(&ObstaclePerceptor::image_).require(&ObstaclePerceptor::info_);
+    d.require(&ObstaclePerceptor::matrix_).require(&ObstaclePerceptor::table_);
+    d.provide(&ObstaclePerceptor::percept_);
+  }
+
+  void update() override {
+    ObstaclePercept& out = *percept_;
+    out.time = image_->timestamp;
+    out.scanlines.clear();
+    if (!scanlines_->plausible) return;
+    const fovea::CameraModel camera(info_->width, info_->height, info_->horizontalFov);
+    const fovea::Pose3& pose = matrix_->cameraInRobot;
+    for (const ColorScanline& line : scanlines_->scanlines) {
+      int firstFree = -1;
+      int lastFree = -1;
+      for (const ColorRun& run : line.runs) {
+        if (!isFree(run.colour)) continue;
+        if (firstFree < 0) firstFree = run.bottom;
+        lastFree = run.top;
+      }
+      bool obstacle = false;
+      int footRow = -1;
+      if (line.end == ColorScanline::End::obstacle) {
+        footRow = lowestObjectRow(*table_, image_->image, line.u, lastFree, line.objectBottom,
+                                  [](ColorClass k) { return k == ColorClass::black; });
+        // A column that meets the obstacle's side rather than its foot (the silhouette is steep
+        // there) sees black further down in its neighbours: the scan then ends free at the last
+        // carpet sample, which is truthful, instead of a foot far behind.
+        obstacle = !blackBelow(camera, line.u, footRow);
+      }
+      const double uc = line.u + 0.5;
+      ObstacleScanline s;
+      if (firstFree >= 0) {
+        s.imageStart = {uc, firstFree + 0.5};
+        s.imageEnd = obstacle ? Eigen::Vector2d(uc, footRow + 1.0) : Eigen::Vector2d(uc, lastFree + 0.5);
+      } else if (obstacle && line.bottom == camera.height() - 1 && line.objectBottom == line.bottom) {
+        s.imageStart = s.imageEnd = {uc, double(camera.height())};
+      } else {
+        continue;
+      }
+      s.endsOnObstacle = obstacle;
+      const auto start = fovea::imageToGround(camera, pose, s.imageStart);
+      const auto end = fovea::imageToGround(camera, pose, s.imageEnd);
+      if (!start || !end) continue;
+      s.groundStart = *start;
+      s.groundEnd = *end;
+      s.endCovariance = fovea::groundPointCovariance(pose, *end, matrix_->sigmaTilt, matrix_->sigmaPan);
+      out.scanlines.push_back(s);
+    }
+  }
+
+ private:
+  bool blackBelow(const fovea::CameraModel& camera, int u, int footRow) const {
+    const int v = footRow + kSideProbeRows;
+    if (v >= camera.height()) return false;
+    const auto black = [&](int column) { return table_->at(image_->image, column, v) == ColorClass::black; };
+    return (u >= kSideProbeColumns && black(u - kSideProbeColumns)) ||
+           (u + kSideProbeColumns < camera.width() && black(u + kSideProbeColumns));
+  }
+  static constexpr int kSideProbeColumns = 2;  // px; a foot edge steeper than 5 rows per 2 columns is a side
+  static constexpr int kSideProbeRows = 5;     // px
+
+  fovea::In<ColorScanlines> scanlines_;
+  fovea::In<CameraImage> image_;
+  fovea::In<CameraInfo> info_;
+  fovea::In<CameraMatrix> matrix_;
+  fovea::In<ColorTable> table_;
+  fovea::Out<ObstaclePercept> percept_;
+};
+
+FOVEA_MODULE(ObstaclePerceptor, "Obstacle points: where the colour scanlines leave the ground, projected onto it")

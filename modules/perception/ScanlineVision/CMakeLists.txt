@@ -1,1 +1,0 @@
-fovea_add_module(ScanlineVision SOURCES ScanlineVision.cpp ColorClassifier.cpp LIBS fovea::opencv)

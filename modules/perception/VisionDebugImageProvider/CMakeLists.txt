@@ -1,0 +1,1 @@
+fovea_add_module(VisionDebugImageProvider SOURCES VisionDebugImageProvider.cpp LIBS fovea::opencv)

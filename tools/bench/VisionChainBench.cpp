@@ -1,0 +1,146 @@
+// The vision chain per 640 x 480 frame: the paper's Fig. 2 scene (robots around the own robot,
+// the ball to its left front), rendered once with DD2010's pixel noise. VisionChain/640x480 runs
+// CameraMatrixProvider and the chain (colour table, colour scanlines, obstacle, ball and landmark
+// perceptors) through fovea::Pipeline, as a cycle does. Each stage alone runs in a pipeline of its
+// own whose inputs are copied from that chain's blackboard, so the figures add up to the chain's.
+
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "SimulatedWorld.h"
+#include "fovea/Pipeline.h"
+#include "fovea/Registry.h"
+#include "representations/perception/BallPercept.h"
+#include "representations/perception/CameraMatrix.h"
+#include "representations/perception/ColorScanlines.h"
+#include "representations/perception/ColorTable.h"
+#include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/ObstaclePercept.h"
+#include "representations/perception/VisionDebugImage.h"
+#include "representations/platform/CameraImage.h"
+#include "representations/platform/CameraInfo.h"
+#include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/GroundTruth.h"
+#include "representations/platform/InertialData.h"
+#include "representations/platform/JointAngles.h"
+#include "representations/platform/OdometryData.h"
+#include "representations/platform/RobotDescription.h"
+
+namespace {
+
+const fovea::Registry& registry() {
+  static const fovea::Registry reg(fovea::Registry::defaultSearchPath());
+  return reg;
+}
+
+const std::vector<std::pair<const char*, const char*>> kChain = {{"CameraMatrix", "CameraMatrixProvider"},
+                                                                 {"ColorTable", "ColorTableProvider"},
+                                                                 {"ColorScanlines", "ColorScanlineProvider"},
+                                                                 {"ObstaclePercept", "ObstaclePerceptor"},
+                                                                 {"BallPercept", "BallPerceptor"},
+                                                                 {"LandmarkPercept", "LandmarkPerceptor"}};
+
+// The simulator's inputs of one frame of the Fig. 2 scene, and the chain that ran on them.
+struct Frame {
+  std::unique_ptr<fovea::SimulatedWorld> world = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
+  std::unique_ptr<fovea::Pipeline> chain;
+
+  Frame() {
+    const std::size_t self = world->cognitionRobots().front();
+    world->setHeadAngles(self, 0.0, 0.45);
+    fovea::PipelineConfig config;
+    for (const auto& [representation, module] : kChain) config.providers[representation] = {YAML::Node(module), {}};
+    fovea::PlatformSpec platform;
+    platform.provides = {{"FrameInfo", &fovea::typeOps<FrameInfo>()},
+                         {"CameraImage", &fovea::typeOps<CameraImage>()},
+                         {"CameraInfo", &fovea::typeOps<CameraInfo>()},
+                         {"JointAngles", &fovea::typeOps<JointAngles>()},
+                         {"InertialData", &fovea::typeOps<InertialData>()},
+                         {"OdometryData", &fovea::typeOps<OdometryData>()},
+                         {"FieldDimensions", &fovea::typeOps<FieldDimensions>()},
+                         {"RobotDescription", &fovea::typeOps<RobotDescription>()},
+                         {"GroundTruth", &fovea::typeOps<GroundTruth>()}};
+    chain = std::make_unique<fovea::Pipeline>(config, registry(), platform);
+    world->fillInputs(self, chain->blackboard());
+    chain->runCycle();
+  }
+};
+
+Frame& frame() {
+  static Frame f;
+  return f;
+}
+
+void visionChain(benchmark::State& state) {
+  fovea::Pipeline& pipeline = *frame().chain;
+  for (auto _ : state) {
+    pipeline.runCycle();
+    benchmark::DoNotOptimize(pipeline.blackboard().get<ObstaclePercept>().scanlines.data());
+  }
+  state.counters["scanlines"] = static_cast<double>(pipeline.blackboard().get<ObstaclePercept>().scanlines.size());
+}
+BENCHMARK(visionChain)->Name("VisionChain/640x480")->Unit(benchmark::kMicrosecond);
+
+// One input the stage pipelines take from the platform: its entry and how to copy it over.
+struct Input {
+  const char* name;
+  const fovea::TypeOps* type;
+  std::function<void(const fovea::Blackboard&, fovea::Blackboard&)> copy;
+};
+template <class T>
+Input input(const char* name) {
+  return {name, &fovea::typeOps<T>(),
+          [](const fovea::Blackboard& from, fovea::Blackboard& to) { to.get<T>() = from.get<T>(); }};
+}
+
+// A pipeline of `module` alone, its inputs as the chain left them.
+std::unique_ptr<fovea::Pipeline> stage(const std::string& representation, const std::string& module,
+                                       const std::map<std::string, YAML::Node>& parameters = {}) {
+  const std::vector<Input> inputs = {
+      input<CameraImage>("CameraImage"),         input<CameraInfo>("CameraInfo"),
+      input<CameraMatrix>("CameraMatrix"),       input<FieldDimensions>("FieldDimensions"),
+      input<ColorTable>("ColorTable"),           input<ColorScanlines>("ColorScanlines"),
+      input<ObstaclePercept>("ObstaclePercept"), input<BallPercept>("BallPercept"),
+      input<LandmarkPercept>("LandmarkPercept")};
+  fovea::PipelineConfig config;
+  config.providers[representation] = {YAML::Node(module), {}};
+  for (const auto& [name, value] : parameters) config.parameters[module][name] = {value, {}};
+  fovea::PlatformSpec platform;
+  for (const auto& i : inputs)
+    if (i.name != representation) platform.provides.push_back({i.name, i.type});
+  auto pipeline = std::make_unique<fovea::Pipeline>(config, registry(), platform);
+  for (const auto& i : inputs)
+    if (i.name != representation) i.copy(frame().chain->blackboard(), pipeline->blackboard());
+  return pipeline;
+}
+
+void oneStage(benchmark::State& state, const std::string& representation, const std::string& module,
+              const std::map<std::string, YAML::Node>& parameters = {}) {
+  const auto pipeline = stage(representation, module, parameters);
+  for (auto _ : state) pipeline->runCycle();
+}
+BENCHMARK_CAPTURE(oneStage, scanlines, "ColorScanlines", "ColorScanlineProvider")
+    ->Name("VisionChain/ColorScanlineProvider")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(oneStage, obstacles, "ObstaclePercept", "ObstaclePerceptor")
+    ->Name("VisionChain/ObstaclePerceptor")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(oneStage, ball, "BallPercept", "BallPerceptor")
+    ->Name("VisionChain/BallPerceptor")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(oneStage, landmarks, "LandmarkPercept", "LandmarkPerceptor")
+    ->Name("VisionChain/LandmarkPerceptor")
+    ->Unit(benchmark::kMicrosecond);
+// The debug image is drawn only when asked for (`fovea run --snapshots` configs).
+BENCHMARK_CAPTURE(oneStage, debug, "VisionDebugImage", "VisionDebugImageProvider", {{"debugImage", YAML::Node(true)}})
+    ->Name("VisionChain/VisionDebugImageProvider")
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
