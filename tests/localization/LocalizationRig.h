@@ -11,6 +11,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "SimulatedWorld.h"
@@ -22,7 +23,7 @@
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
-/// A cognition robot of a scenario with a pipeline of CameraMatrixProvider, ScanlineVision,
+/// A cognition robot of a scenario with a pipeline of CameraMatrixProvider, the vision chain,
 /// SelfLocator (and BallLocator), driven the way `fovea run` drives it. The test plays the
 /// behaviour: a head sweep (pan sinusoid at a fixed tilt) and a walk along waypoints, steered
 /// from the true pose (the behaviour is not under test; localization is). Run from the repository
@@ -95,8 +96,13 @@ class LocalizationRig {
   static fovea::PipelineConfig config(const Setup& setup) {
     fovea::testing::Parameters parameters{{"SelfLocator", setup.selfLocator}, {"BallLocator", setup.ballLocator}};
     std::erase_if(parameters, [](const auto& module) { return module.second.empty(); });
-    fovea::testing::Providers providers{
-        {"CameraMatrix", "CameraMatrixProvider"}, {"ObstaclePercept", "ScanlineVision"}, {"RobotPose", "SelfLocator"}};
+    fovea::testing::Providers providers{{"CameraMatrix", "CameraMatrixProvider"},
+                                        {"ColorTable", "ColorTableProvider"},
+                                        {"ColorScanlines", "ColorScanlineProvider"},
+                                        {"ObstaclePercept", "ObstaclePerceptor"},
+                                        {"BallPercept", "BallPerceptor"},
+                                        {"LandmarkPercept", "LandmarkPerceptor"},
+                                        {"RobotPose", "SelfLocator"}};
     if (setup.withBallLocator) providers["BallModel"] = "BallLocator";
     return fovea::testing::makeConfig(providers, parameters);
   }
