@@ -115,7 +115,7 @@ TEST(Handles, InListFollowsTheParametersOrder) {
 }
 
 TEST(Handles, MisspelledOutputNameFailsWhenThePipelineIsBuilt) {
-  EXPECT_EQ(configError("misspelled-output.yaml", registry()),
+  EXPECT_EQ(configError("misspelled-output.yaml", testRegistry()),
             testConfig("misspelled-output.yaml").string() +
                 ":4:12: module 'Doubler' does not provide 'Doubeld' (it provides: Doubled)");
 }
@@ -128,7 +128,7 @@ TEST(Handles, RestrictedRepresentationIsRefusedToAUsesInputOutsideItsArea) {
   config.file = "inline.yaml";
   config.providers["Peek"] = {YAML::Node("Peeker"), {"inline.yaml", 2, 9}};
   try {
-    fovea::Pipeline p(config, registry(), platform);
+    fovea::Pipeline p(config, testRegistry(), platform);
     FAIL() << "no error";
   } catch (const fovea::ConfigError& e) {
     EXPECT_STREQ(e.what(),
