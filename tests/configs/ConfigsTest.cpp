@@ -1,7 +1,7 @@
 // Every file under configs/, found when the test runs, loaded the way its users load it: each
-// pipeline as `fovea check` builds it (plugins, providers, parameters, scenario, field and robot
-// files; nothing runs), each scenario as a simulation world, each field description. A new
-// config file is covered without touching this test.
+// pipeline, and each experiment's, as `fovea check` builds it (plugins, providers, parameters,
+// scenario, field and robot files; nothing runs), each scenario as a simulation world, each field
+// description. A new config file is covered without touching this test.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,11 +44,13 @@ TEST_P(ConfigFile, Loads) {
   } else if (under(file, "scenarios")) {
     EXPECT_FALSE(fovea::SimulatedWorld::fromFiles(file, 1)->cognitionRobots().empty()) << "no robot runs cognition";
   } else {
+    // An experiment file is checked by its name: fovea loads the experiment, then its pipeline.
+    const std::string argument = under(file, "experiments") ? file.stem().string() : file.string();
     const fovea::testing::ProgramResult r =
-        fovea::testing::runProgram(std::string(FOVEA_EXECUTABLE) + " check " + file.string());
+        fovea::testing::runProgram(std::string(FOVEA_EXECUTABLE) + " check " + argument);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_EQ(r.out.rfind(file.string() + ": ok, ", 0), 0u) << r.out;
+    EXPECT_EQ(r.out.rfind(argument + ": ok, ", 0), 0u) << r.out;
   }
 }
 
