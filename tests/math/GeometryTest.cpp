@@ -1,9 +1,11 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
 #include "fovea/math/Angle.h"
+#include "fovea/math/Grid.h"
+#include "fovea/math/PolygonFill.h"
 #include "fovea/math/Pose2.h"
 #include "fovea/math/Pose3.h"
 #include "fovea/math/Rotation.h"
@@ -75,4 +77,30 @@ TEST(Pose3, ComposeAndInverse) {
   const Eigen::Vector3d t = a.translated(Eigen::Vector3d(2.0, 0.0, 0.0)).translation;
   EXPECT_NEAR(t.x(), 1.0, 1e-12);
   EXPECT_NEAR(t.y(), 2.0, 1e-12);
+}
+
+TEST(PolygonFill, SpansHoldExactlyTheCellCentresInsideByTheEvenOddRule) {
+  // A concave "U" (two prongs on one bar) on 0.1 m cells: rows crossing the prongs have two spans.
+  const fovea::GridGeometry grid({-1.0, -1.0}, 0.1, 20, 20);
+  const std::vector<Eigen::Vector2d> u = {{-0.6, -0.6}, {0.6, -0.6},  {0.6, 0.6},  {0.2, 0.6},
+                                          {0.2, -0.2},  {-0.2, -0.2}, {-0.2, 0.6}, {-0.6, 0.6}};
+  std::vector<fovea::CellSpan> spans;
+  fovea::fillPolygon(grid, u, {0, 0}, {19, 19}, spans);
+  std::vector<int> filled(grid.cellCount(), 0);
+  for (const fovea::CellSpan& s : spans)
+    for (int c = s.first; c <= s.last; ++c) ++filled[grid.index(c, s.row)];
+  for (std::size_t i = 0; i < grid.cellCount(); ++i) {
+    const Eigen::Vector2d p = grid.centreOf(grid.cellAt(i));
+    const bool bar = std::abs(p.x()) < 0.6 && p.y() > -0.6 && p.y() < -0.2;
+    const bool prong = std::abs(p.x()) > 0.2 && std::abs(p.x()) < 0.6 && p.y() > -0.6 && p.y() < 0.6;
+    EXPECT_EQ(filled[i], bar || prong ? 1 : 0) << "cell centre " << p.transpose();
+  }
+  // The window clips: only columns 10..19 and rows 0..9.
+  fovea::fillPolygon(grid, u, {10, 0}, {19, 9}, spans);
+  for (const fovea::CellSpan& s : spans) {
+    EXPECT_GE(s.first, 10);
+    EXPECT_LE(s.row, 9);
+  }
+  fovea::fillPolygon(grid, {{0.0, 0.0}, {0.5, 0.5}}, {0, 0}, {19, 19}, spans);
+  EXPECT_TRUE(spans.empty());
 }
