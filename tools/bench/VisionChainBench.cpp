@@ -95,7 +95,7 @@ struct Input {
   std::function<void(const fovea::Blackboard&, fovea::Blackboard&)> copy;
 };
 template <class T>
-Input input(const char* name) {
+Input platformInput(const char* name) {
   return {name, &fovea::typeOps<T>(),
           [](const fovea::Blackboard& from, fovea::Blackboard& to) { to.get<T>() = from.get<T>(); }};
 }
@@ -104,11 +104,11 @@ Input input(const char* name) {
 std::unique_ptr<fovea::Pipeline> stage(const std::string& representation, const std::string& module,
                                        const std::map<std::string, YAML::Node>& parameters = {}) {
   const std::vector<Input> inputs = {
-      input<CameraImage>("CameraImage"),         input<CameraInfo>("CameraInfo"),
-      input<CameraMatrix>("CameraMatrix"),       input<FieldDimensions>("FieldDimensions"),
-      input<ColorTable>("ColorTable"),           input<ColorScanlines>("ColorScanlines"),
-      input<ObstaclePercept>("ObstaclePercept"), input<BallPercept>("BallPercept"),
-      input<LandmarkPercept>("LandmarkPercept")};
+      platformInput<CameraImage>("CameraImage"),         platformInput<CameraInfo>("CameraInfo"),
+      platformInput<CameraMatrix>("CameraMatrix"),       platformInput<FieldDimensions>("FieldDimensions"),
+      platformInput<ColorTable>("ColorTable"),           platformInput<ColorScanlines>("ColorScanlines"),
+      platformInput<ObstaclePercept>("ObstaclePercept"), platformInput<BallPercept>("BallPercept"),
+      platformInput<LandmarkPercept>("LandmarkPercept")};
   fovea::PipelineConfig config;
   config.providers[representation] = {YAML::Node(module), {}};
   for (const auto& [name, value] : parameters) config.parameters[module][name] = {value, {}};
