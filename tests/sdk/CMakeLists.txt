@@ -11,7 +11,7 @@ fovea_add_module(KeepOutZoneSource SOURCES KeepOutZoneSource.cpp AREA modeling)
 # (<prefix>/<libdir>/fovea/plugins, beside this package's cmake directory) and the one built here.
 find_package(GTest REQUIRED)
 add_executable(keep_out_zone_tests KeepOutZoneSourceTest.cpp)
-target_link_libraries(keep_out_zone_tests PRIVATE fovea::testing GTest::gtest GTest::gtest_main)
+target_link_libraries(keep_out_zone_tests PRIVATE fovea::testing fovea::representations GTest::gtest GTest::gtest_main)
 get_filename_component(installed_plugins ${fovea_DIR}/../../fovea/plugins ABSOLUTE)
 target_compile_definitions(keep_out_zone_tests PRIVATE FOVEA_INSTALLED_PLUGINS="${installed_plugins}"
                            EXAMPLE_PLUGINS="${CMAKE_CURRENT_BINARY_DIR}" KEEP_OUT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/keep-out.yaml")
