@@ -45,7 +45,6 @@ void printTimingTable(const Pipeline& pipeline, std::ostream& out);
 nlohmann::json metricsOf(const Pipeline& pipeline);
 /// The names a run records with --log: the configuration's `log:` list, else the platform's inputs.
 std::vector<std::string> loggedRepresentations(const PipelineConfig& config, const Pipeline& pipeline, const PlatformSpec& platform);
-void progress(std::uint64_t done, std::uint64_t total);
 std::uint64_t residentBytes();
 
 void addModulesCommand(CLI::App& app);

@@ -2,13 +2,11 @@
 // SimulationRun, the loop `fovea run` uses. Each run (variant x seed) has its own world and
 // pipeline; runs go side by side in threads (--jobs) and their results are combined in the file's
 // order, so the figures do not depend on the number of jobs.
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -17,6 +15,7 @@
 #include "Experiment.h"
 #include "ExperimentReports.h"
 #include "GazeFigures.h"
+#include "Progress.h"
 #include "SimulationRun.h"
 #include "fovea/Text.h"
 
@@ -49,10 +48,15 @@ std::string providerOf(const PipelineConfig& config, const std::string& represen
 /// One run: the variant's pipeline on the variant's scenario with one seed.
 /// `building` is held while the run is built: SimulationRun picks a free team-communication port
 /// and TeamCommunication binds it then, so two runs built at once could pick the same one.
-RunResult runOne(const RunPlan& plan, const Registry& registry, const ExperimentOptions& o, std::mutex& building) {
+/// `cycleDone` is called after each cycle; `warn`, if set, takes the pipelines' overrun warnings.
+RunResult runOne(const RunPlan& plan, const Registry& registry, const ExperimentOptions& o, std::mutex& building,
+                 const std::function<void()>& cycleDone, const std::function<void(const std::string&)>& warn) {
   std::unique_lock<std::mutex> lock(building);
   SimulationRun run(plan.config, registry, plan.seed, plan.scenario);
   lock.unlock();
+  if (warn) {
+    for (std::size_t r = 0; r < run.robotCount(); ++r) run.pipeline(r).setWarningHandler(warn);
+  }
   Pipeline& pipeline = run.pipeline(0);
   const double dt = plan.config.cycleTime;
   const auto cycles = static_cast<std::uint64_t>(std::lround(plan.duration / dt));
@@ -75,6 +79,7 @@ RunResult runOne(const RunPlan& plan, const Registry& registry, const Experiment
   for (std::uint64_t i = 0; i < cycles; ++i) {
     const double time = run.world().time();
     run.runCycle();
+    cycleDone();
     if (plan.report == "gaze-coverage" && !o.out.empty() && plan.first && i == figureCycle)
       writeGazeFigures(pipeline, std::filesystem::path(o.out) / "figures", "fig5_" + plan.variant);
     if (!timing) continue;
@@ -94,44 +99,57 @@ RunResult runOne(const RunPlan& plan, const Registry& registry, const Experiment
   return result;
 }
 
+/// Cycles of one run.
+std::uint64_t cyclesOf(const RunPlan& plan) {
+  return static_cast<std::uint64_t>(std::lround(plan.duration / plan.config.cycleTime));
+}
+
 /// Runs every plan on `jobs` threads; results in the plans' order. Progress on a terminal.
 std::vector<RunResult> runAll(const std::vector<RunPlan>& plans, const Registry& registry, const ExperimentOptions& o) {
   std::vector<RunResult> results(plans.size());
   std::vector<std::exception_ptr> errors(plans.size());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
-  std::mutex print;
+  std::atomic<std::uint64_t> cycles{0};
+  std::atomic<double> simulated{0.0};
   std::mutex building;
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  const auto start = std::chrono::steady_clock::now();
-  auto report = [&] {
-    if (!terminal) return;
-    const std::lock_guard<std::mutex> lock(print);
-    const std::size_t n = done.load();
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "\rruns " << n << "/" << plans.size();
-    if (n > 0 && n < plans.size())
-      std::cerr << ", about " << std::lround(elapsed / n * (plans.size() - n)) << " s left   ";
-    if (n == plans.size()) std::cerr << "                    \n";
-    std::cerr << std::flush;
+  std::uint64_t totalCycles = 0;
+  for (const RunPlan& plan : plans) totalCycles += cyclesOf(plan);
+  ProgressLine progress(std::cerr, ProgressLine::standardErrorIsTerminal());
+  auto report = [&](bool force) {
+    progress.update({cycles.load(), totalCycles, simulated.load(), progress.elapsed(), done.load(), plans.size()},
+                    force);
   };
+  std::function<void(const std::string&)> warn;
+  if (progress.enabled()) {
+    warn = [&progress](const std::string& message) {
+      progress.above([&] { std::cerr << "warning: " << message << '\n'; });
+    };
+  }
   auto worker = [&] {
     for (std::size_t i = next++; i < plans.size(); i = next++) {
+      const double dt = plans[i].config.cycleTime;
+      auto cycleDone = [&, dt] {
+        ++cycles;
+        simulated.fetch_add(dt);
+        if (progress.enabled()) report(false);
+      };
       try {
-        results[i] = runOne(plans[i], registry, o, building);
+        results[i] = runOne(plans[i], registry, o, building, cycleDone, warn);
       } catch (...) {
         errors[i] = std::current_exception();
       }
       ++done;
-      report();
+      report(true);
     }
   };
   const std::size_t jobs = std::max<std::size_t>(1, std::min<std::size_t>(o.jobs, plans.size()));
-  report();
+  report(true);
   std::vector<std::thread> threads;
   for (std::size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  progress.finish();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   return results;

@@ -1,17 +1,18 @@
 #include "Figures.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numbers>
-#include <optional>
-#include <sstream>
-
-#include <Eigen/Eigenvalues>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
+#include <sstream>
 
+#include "GazeFigures.h"
 #include "representations/behavior/HeadMotionRequest.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleList.h"
@@ -48,11 +49,14 @@ constexpr double kTopScale = 100.0;     // px per m of the whole-field views
 constexpr double kSensorScale = 120.0;  // px per m of the sensor-model view
 constexpr double kSensorWindow = 5.0;   // m, side of the sensor-model view
 constexpr double kSensorAhead = 1.6;    // m, the sensor view's centre ahead of the robot
-constexpr double kViewDistance = 6.0;   // m, the field of view is clipped here: beyond, ground points are too uncertain to matter
+constexpr double kViewDistance =
+    6.0;  // m, the field of view is clipped here: beyond, ground points are too uncertain to matter
 constexpr double kEllipseSigmas = 2.0;  // 95 % ellipses (for 2D Gaussians 2 sigma hold 86 %); the legend says "2-sigma"
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-cv::Scalar bgr(const FieldColour& c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
+cv::Scalar bgr(const FieldColour& c) {
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
+}
 
 /// A representation the pipeline computes: on the blackboard under `name` with type T and
 /// produced by a module (a representation nobody provides holds only its defaults).
@@ -79,11 +83,13 @@ std::string fixed(double value, int decimals) {
   return s.str();
 }
 
-std::string numbered(const std::string& stem, std::uint64_t cycle) {
+std::string numberedStem(const std::string& stem, std::uint64_t cycle) {
   char name[64];
-  std::snprintf(name, sizeof name, "%s_%06llu.png", stem.c_str(), static_cast<unsigned long long>(cycle));
+  std::snprintf(name, sizeof name, "%s_%06llu", stem.c_str(), static_cast<unsigned long long>(cycle));
   return name;
 }
+
+std::string numbered(const std::string& stem, std::uint64_t cycle) { return numberedStem(stem, cycle) + ".png"; }
 
 /// Everything a figure may show of one cycle, each piece null when the pipeline lacks it.
 struct Scene {
@@ -97,7 +103,7 @@ struct Scene {
   const HeadMotionRequest* head = nullptr;
   CameraModel camera;
   bool hasCamera = false;  ///< the platform wrote CameraInfo, so `camera` is the robot's
-  double time = 0.0;  ///< s
+  double time = 0.0;       ///< s
   std::string robot;
 
   explicit Scene(const Pipeline& p) {
@@ -147,7 +153,9 @@ void drawTrueObjects(cv::Mat& image, const FieldView& view, const GroundTruth& t
 void drawPoses(cv::Mat& image, const FieldView& view, const Scene& scene, bool withEllipse) {
   if (scene.truth) view.drawPose(image, scene.truth->robotPose, kTruth, 0.35, 3);
   if (auto estimate = scene.estimatedPose()) {
-    if (withEllipse) view.drawEllipse(image, estimate->translation(), scene.pose->covariance.topLeftCorner<2, 2>(), kEllipseSigmas, kEstimate, 2);
+    if (withEllipse)
+      view.drawEllipse(image, estimate->translation(), scene.pose->covariance.topLeftCorner<2, 2>(), kEllipseSigmas,
+                       kEstimate, 2);
     view.drawPose(image, *estimate, kEstimate, 0.35, 3);
   }
 }
@@ -195,7 +203,8 @@ cv::Mat sensorView(const Scene& scene) {
   if (scene.truth) legend.push_back({"true robots", kTrueObstacle});
   view.drawPose(image, robot, kEstimate, 0.35, 3);
   const std::string frame = scene.pose ? "estimated pose" : "true pose (no RobotPose)";
-  return framed(image, "Sensor model (Fig. 3c), " + scene.robot + ", t = " + fixed(scene.time, 2) + " s, " + frame, legend);
+  return framed(image, "Sensor model (Fig. 3c), " + scene.robot + ", t = " + fixed(scene.time, 2) + " s, " + frame,
+                legend);
 }
 
 /// One Fig. 4 panel: a layer in grey with poses and true obstacles on top.
@@ -203,8 +212,8 @@ cv::Mat mapPanel(cv::Mat grey, const FieldView& view, const Scene& scene, const 
   view.drawField(grey, *scene.field, false, kMapLine);
   if (scene.truth) drawTrueObjects(grey, view, *scene.truth, false);
   drawPoses(grey, view, scene, false);
-  std::vector<LegendEntry> legend = {{"free", cv::Scalar(255, 255, 255)}, {"unknown", cv::Scalar(128, 128, 128)},
-                                     {"occupied", cv::Scalar(0, 0, 0)}};
+  std::vector<LegendEntry> legend = {
+      {"free", cv::Scalar(255, 255, 255)}, {"unknown", cv::Scalar(128, 128, 128)}, {"occupied", cv::Scalar(0, 0, 0)}};
   for (const LegendEntry& e : poseLegend(scene)) legend.push_back(e);
   if (scene.truth) {
     legend.push_back({"true robots/obstacles", kTrueObstacle});
@@ -215,7 +224,8 @@ cv::Mat mapPanel(cv::Mat grey, const FieldView& view, const Scene& scene, const 
 
 cv::Mat unavailablePanel(const FieldView& view, const Scene& scene, const std::string& title, const std::string& name) {
   cv::Mat grey = view.canvas(cv::Scalar(128, 128, 128));
-  cv::putText(grey, "no provider for " + name, {view.pixels(0.8), view.pixels(0.45)}, kFont, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(grey, "no provider for " + name, {view.pixels(0.8), view.pixels(0.45)}, kFont, 0.6,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   return mapPanel(grey, view, scene, title);
 }
 
@@ -232,7 +242,8 @@ cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycl
       legend.push_back({"true field of view / optical axis", kFieldOfView});
     }
     drawTrueObjects(image, view, truth, true);
-    for (const GroundTruthObject& r : truth.robots) view.drawPose(image, Pose2(r.position, r.theta), r.teammate ? kTeammate : kTrueObstacle, 0.2, 2);
+    for (const GroundTruthObject& r : truth.robots)
+      view.drawPose(image, Pose2(r.position, r.theta), r.teammate ? kTeammate : kTrueObstacle, 0.2, 2);
     legend.push_back({"opponents/obstacles", kTrueObstacle});
     legend.push_back({"teammates", kTeammate});
     // Drawn larger than its 6.5 cm so that it shows at the scale of the field.
@@ -246,14 +257,17 @@ cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycl
       view.drawEllipse(image, o.centroid, o.covariance, kEllipseSigmas, kMapObstacle, 2);
       cv::drawMarker(image, view.pixel(o.centroid), kMapObstacle, cv::MARKER_CROSS, 10, 2);
     }
-    legend.push_back({"ObstacleList, 2-sigma (" + std::to_string(scene.obstacles->obstacles.size()) + ")", kMapObstacle});
+    legend.push_back(
+        {"ObstacleList, 2-sigma (" + std::to_string(scene.obstacles->obstacles.size()) + ")", kMapObstacle});
   }
   if (scene.ball && scene.ball->everSeen) {
     // A ball estimate the filter no longer trusts is drawn dashed-thin, so that it does not read as a belief.
     const int thickness = scene.ball->valid ? 2 : 1;
-    view.drawEllipse(image, scene.ball->position, scene.ball->covariance.topLeftCorner<2, 2>(), kEllipseSigmas, kBallEstimate, thickness);
+    view.drawEllipse(image, scene.ball->position, scene.ball->covariance.topLeftCorner<2, 2>(), kEllipseSigmas,
+                     kBallEstimate, thickness);
     cv::drawMarker(image, view.pixel(scene.ball->position), kBallEstimate, cv::MARKER_TILTED_CROSS, 12, thickness);
-    legend.push_back({std::string("estimated ball, 2-sigma") + (scene.ball->valid ? "" : " (not valid)"), kBallEstimate});
+    legend.push_back(
+        {std::string("estimated ball, 2-sigma") + (scene.ball->valid ? "" : " (not valid)"), kBallEstimate});
   }
   if (scene.head && scene.head->mode == HeadMotionRequest::Mode::gazePoint) {
     if (auto robot = scene.workingPose()) {
@@ -265,7 +279,8 @@ cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycl
   if (scene.pose) legend.push_back({"estimated pose, 2-sigma", kEstimate});
   if (scene.truth) legend.push_back({"true pose", kTruth});
 
-  std::string title = "Top view of " + scene.robot + ", t = " + fixed(scene.time, 2) + " s (cycle " + std::to_string(cycle) + ")";
+  std::string title =
+      "Top view of " + scene.robot + ", t = " + fixed(scene.time, 2) + " s (cycle " + std::to_string(cycle) + ")";
   if (scene.pose && scene.truth) {
     const double error = (scene.estimatedPose()->translation() - scene.truth->robotPose.translation()).norm();
     title += ", pose error " + fixed(error, 2) + " m";
@@ -294,7 +309,8 @@ cv::Point FieldView::pixel(const Eigen::Vector2d& field) const {
   const cv::Point2d p = pixelExact(field);
   // Clamped far outside the image: OpenCV clips lines itself, but not coordinates beyond int range.
   const double limit = 1e6;
-  return {static_cast<int>(std::floor(std::clamp(p.x, -limit, limit))), static_cast<int>(std::floor(std::clamp(p.y, -limit, limit)))};
+  return {static_cast<int>(std::floor(std::clamp(p.x, -limit, limit))),
+          static_cast<int>(std::floor(std::clamp(p.y, -limit, limit)))};
 }
 
 Eigen::Vector2d FieldView::fieldAt(int column, int row) const {
@@ -305,15 +321,18 @@ int FieldView::pixels(double metres) const { return std::max(1, static_cast<int>
 
 cv::Mat FieldView::canvas(const cv::Scalar& colour) const { return cv::Mat(height_, width_, CV_8UC3, colour); }
 
-void FieldView::drawField(cv::Mat& image, const FieldDimensions& field, bool carpet, const cv::Scalar& lineColour) const {
+void FieldView::drawField(cv::Mat& image, const FieldDimensions& field, bool carpet,
+                          const cv::Scalar& lineColour) const {
   if (carpet) {
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     cv::rectangle(image, pixel(Eigen::Vector2d(-half.x(), half.y())), pixel(Eigen::Vector2d(half.x(), -half.y())),
                   bgr(field.colour("carpet")), cv::FILLED);
   }
   const int lineWidth = carpet ? pixels(field.lineWidth) : 1;
-  for (const FieldLine& line : field.lines) cv::line(image, pixel(line.from), pixel(line.to), lineColour, lineWidth, cv::LINE_AA);
-  cv::circle(image, pixel(Eigen::Vector2d::Zero()), pixels(0.5 * field.centreCircleDiameter), lineColour, lineWidth, cv::LINE_AA);
+  for (const FieldLine& line : field.lines)
+    cv::line(image, pixel(line.from), pixel(line.to), lineColour, lineWidth, cv::LINE_AA);
+  cv::circle(image, pixel(Eigen::Vector2d::Zero()), pixels(0.5 * field.centreCircleDiameter), lineColour, lineWidth,
+             cv::LINE_AA);
   for (const FieldMark& mark : field.marks) {
     const Eigen::Vector2d dx(0.5 * mark.size, 0.0);
     const Eigen::Vector2d dy(0.0, 0.5 * mark.size);
@@ -328,10 +347,14 @@ void FieldView::drawField(cv::Mat& image, const FieldDimensions& field, bool car
     // The frame behind the goal line: away from the field centre.
     const double outward = goal.leftPost.x() >= 0.0 ? 1.0 : -1.0;
     const Eigen::Vector2d back(outward * goal.depth, 0.0);
-    const std::vector<Eigen::Vector2d> frame = {goal.leftPost, goal.leftPost + back, goal.rightPost + back, goal.rightPost};
+    const std::vector<Eigen::Vector2d> frame = {goal.leftPost, goal.leftPost + back, goal.rightPost + back,
+                                                goal.rightPost};
     const int thickness = carpet ? 2 : 1;
-    for (std::size_t i = 0; i + 1 < frame.size(); ++i) cv::line(image, pixel(frame[i]), pixel(frame[i + 1]), colour, thickness, cv::LINE_AA);
-    if (carpet) cv::line(image, pixel(goal.leftPost), pixel(goal.rightPost), colour, std::max(2, pixels(0.5 * goal.postDiameter)), cv::LINE_AA);
+    for (std::size_t i = 0; i + 1 < frame.size(); ++i)
+      cv::line(image, pixel(frame[i]), pixel(frame[i + 1]), colour, thickness, cv::LINE_AA);
+    if (carpet)
+      cv::line(image, pixel(goal.leftPost), pixel(goal.rightPost), colour, std::max(2, pixels(0.5 * goal.postDiameter)),
+               cv::LINE_AA);
     for (const Eigen::Vector2d& post : {goal.leftPost, goal.rightPost}) {
       cv::circle(image, pixel(post), pixels(0.5 * goal.postDiameter) + 2, colour, solid, cv::LINE_AA);
     }
@@ -347,10 +370,12 @@ void FieldView::drawField(cv::Mat& image, const FieldDimensions& field, bool car
     }
     cv::circle(image, pixel(pole.position), radius, carpet ? cv::Scalar(0, 0, 0) : lineColour, 1, cv::LINE_AA);
   }
-  for (const FieldObstacle& o : field.obstacles) cv::circle(image, pixel(o.position), pixels(o.radius), carpet ? kRobotBody : lineColour, solid, cv::LINE_AA);
+  for (const FieldObstacle& o : field.obstacles)
+    cv::circle(image, pixel(o.position), pixels(o.radius), carpet ? kRobotBody : lineColour, solid, cv::LINE_AA);
 }
 
-void FieldView::drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length, int thickness) const {
+void FieldView::drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length,
+                         int thickness) const {
   const cv::Point from = pixel(pose.translation());
   const cv::Point to = pixel(pose * Eigen::Vector2d(length, 0.0));
   // A dark outline keeps light arrows apart from the white field lines.
@@ -360,8 +385,8 @@ void FieldView::drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& co
   cv::arrowedLine(image, from, to, colour, thickness, cv::LINE_AA, 0, 0.3);
 }
 
-void FieldView::drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance, double sigmas,
-                            const cv::Scalar& colour, int thickness) const {
+void FieldView::drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance,
+                            double sigmas, const cv::Scalar& colour, int thickness) const {
   if (!mean.allFinite() || !covariance.allFinite()) return;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(0.5 * (covariance + covariance.transpose()));
   const Eigen::Vector2d values = solver.eigenvalues().cwiseMax(0.0);
@@ -375,7 +400,8 @@ void FieldView::drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const E
   cv::ellipse(image, pixel(mean), axes, angle, 0.0, 360.0, colour, thickness, cv::LINE_AA);
 }
 
-void FieldView::drawPolygon(cv::Mat& image, const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& colour, int thickness) const {
+void FieldView::drawPolygon(cv::Mat& image, const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& colour,
+                            int thickness) const {
   std::vector<cv::Point> points;
   points.reserve(polygon.size());
   for (const Eigen::Vector2d& p : polygon) points.push_back(pixel(p));
@@ -411,7 +437,8 @@ cv::Mat framed(const cv::Mat& view, const std::string& title, const std::vector<
     const cv::Rect swatch(at.x, top + 2, kSwatch, kSwatch);
     cv::rectangle(out, swatch, e->colour, cv::FILLED);
     cv::rectangle(out, swatch, cv::Scalar(60, 60, 60), 1);
-    cv::putText(out, e->text, {at.x + kSwatch + 6, top + 14}, kFont, kLegendFont, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
+    cv::putText(out, e->text, {at.x + kSwatch + 6, top + 14}, kFont, kLegendFont, cv::Scalar(20, 20, 20), 1,
+                cv::LINE_AA);
   }
   return out;
 }
@@ -443,7 +470,8 @@ cv::Mat occupancyImage(const OccupancyLayer& layer, double now, const FieldView&
 
 cv::Mat occupancyImage(const ObstacleMap& map, const FieldView& view) {
   const bool complete = map.probability.size() == map.geometry.cellCount();
-  return greyImage(map.geometry, view, [&](std::size_t i) { return complete ? static_cast<double>(map.probability[i]) : 0.5; });
+  return greyImage(map.geometry, view,
+                   [&](std::size_t i) { return complete ? static_cast<double>(map.probability[i]) : 0.5; });
 }
 
 Pose3 cameraInField(const Pose2& robot, const Pose3& cameraInRobot) {
@@ -463,30 +491,11 @@ void drawFieldOfView(cv::Mat& image, const FieldView& view, const CameraModel& c
   }
 }
 
-struct RunFigures::Video {
-  cv::VideoWriter writer;
-  bool failed = false;
-};
+namespace {
 
-RunFigures::RunFigures(std::filesystem::path dir, double framesPerSecond)
-    : dir_(std::move(dir)), framesPerSecond_(framesPerSecond), video_(std::make_unique<Video>()) {
-  std::filesystem::create_directories(dir_);
-}
-
-RunFigures::~RunFigures() = default;
-
-void RunFigures::snapshot(std::uint64_t cycle, const Pipeline& pipeline) {
-  ++snapshots_;
-  if (const auto* image = platformInput<CameraImage>(pipeline, "CameraImage"); image && !image->image.empty()) {
-    cv::imwrite((dir_ / numbered("camera", cycle)).string(), image->image);
-  }
-  if (const auto* debug = provided<VisionDebugImage>(pipeline, "VisionDebugImage"); debug && !debug->image.empty()) {
-    cv::imwrite((dir_ / numbered("vision", cycle)).string(), debug->image);
-  }
-  const Scene scene(pipeline);
-  if (!scene.field) return;
-  if (scene.workingPose() && scene.hasCamera) cv::imwrite((dir_ / numbered("sensor", cycle)).string(), sensorView(scene));
-
+/// The four Fig. 4 panels (file name, image) and their 2 x 2 mosaic; false if no map is provided.
+bool mapFigures(const Pipeline& pipeline, const Scene& scene, std::vector<std::pair<std::string, cv::Mat>>& panels,
+                cv::Mat& mosaic) {
   struct Layer {
     const char* name;
     const char* file;
@@ -497,7 +506,7 @@ void RunFigures::snapshot(std::uint64_t cycle, const Pipeline& pipeline) {
                           {"TeammateObstacleLayer", "fig4_c_teammate.png", "(c) teammate layer"},
                           {"ObstacleMap", "fig4_d_fused.png", "(d) fused map"}};
   const FieldView view = FieldView::wholeField(*scene.field, kTopScale);
-  std::vector<std::pair<std::string, cv::Mat>> panels;
+  panels.clear();
   bool anyMap = false;
   for (const Layer& layer : layers) {
     cv::Mat panel;
@@ -513,17 +522,69 @@ void RunFigures::snapshot(std::uint64_t cycle, const Pipeline& pipeline) {
     anyMap = true;
     panels.emplace_back(layer.file, panel);
   }
-  if (anyMap) {
-    cv::Mat top, bottom, mosaic;
-    cv::hconcat(panels[0].second, panels[1].second, top);
-    cv::hconcat(panels[2].second, panels[3].second, bottom);
-    cv::vconcat(top, bottom, mosaic);
-    cv::imwrite((dir_ / numbered("fig4", cycle)).string(), mosaic);
+  if (!anyMap) return false;
+  cv::Mat top, bottom;
+  cv::hconcat(panels[0].second, panels[1].second, top);
+  cv::hconcat(panels[2].second, panels[3].second, bottom);
+  cv::vconcat(top, bottom, mosaic);
+  return true;
+}
+
+}  // namespace
+
+struct RunFigures::Video {
+  cv::VideoWriter writer;
+  bool failed = false;
+};
+
+RunFigures::RunFigures(std::filesystem::path dir, double framesPerSecond, std::string title)
+    : dir_(std::move(dir)),
+      framesPerSecond_(framesPerSecond),
+      title_(std::move(title)),
+      video_(std::make_unique<Video>()) {
+  std::filesystem::create_directories(dir_);
+}
+
+RunFigures::~RunFigures() = default;
+
+void RunFigures::write(const std::string& kind, const std::string& name, const cv::Mat& image) {
+  std::filesystem::create_directories(dir_ / kind);
+  cv::imwrite((dir_ / kind / name).string(), image);
+  auto& figures = records_.back().figures;
+  auto it = std::find_if(figures.begin(), figures.end(), [&](const auto& f) { return f.kind == kind; });
+  if (it == figures.end()) it = figures.insert(figures.end(), {kind, {}, {}});
+  it->shown.push_back(kind + "/" + name);
+}
+
+void RunFigures::snapshot(std::uint64_t cycle, const Pipeline& pipeline) {
+  const Scene scene(pipeline);
+  records_.push_back({cycle, scene.time, scene.robot, {}});
+  if (const auto* image = platformInput<CameraImage>(pipeline, "CameraImage"); image && !image->image.empty()) {
+    write("camera", numbered("camera", cycle), image->image);
+  }
+  if (const auto* debug = provided<VisionDebugImage>(pipeline, "VisionDebugImage"); debug && !debug->image.empty()) {
+    write("vision", numbered("vision", cycle), debug->image);
+  }
+  if (scene.field && scene.workingPose() && scene.hasCamera)
+    write("vision", numbered("sensor", cycle), sensorView(scene));
+  std::vector<std::pair<std::string, cv::Mat>> panels;
+  if (cv::Mat mosaic; scene.field && mapFigures(pipeline, scene, panels, mosaic)) {
+    write("maps", numbered("fig4", cycle), mosaic);
     lastPanels_ = std::move(panels);
   }
 
+  const std::vector<std::filesystem::path> gaze =
+      writeGazeFigures(pipeline, dir_ / "gaze", numberedStem("gaze", cycle));
+  if (!gaze.empty()) {
+    // writeGazeFigures lists the four panels, then the composite of all four.
+    SnapshotRecord::Figures figures{"gaze", {"gaze/" + gaze.back().filename().string()}, {}};
+    for (std::size_t i = 0; i + 1 < gaze.size(); ++i) figures.linked.push_back("gaze/" + gaze[i].filename().string());
+    records_.back().figures.push_back(figures);
+  }
+  if (!scene.field) return;
+
   const cv::Mat frame = topView(scene, pipeline, cycle);
-  cv::imwrite((dir_ / numbered("top", cycle)).string(), frame);
+  write("top", numbered("top", cycle), frame);
   if (video_->failed) return;
   if (!video_->writer.isOpened()) {
     const bool opened = video_->writer.open((dir_ / "run.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
@@ -537,12 +598,26 @@ void RunFigures::snapshot(std::uint64_t cycle, const Pipeline& pipeline) {
 }
 
 std::string RunFigures::finish() {
-  for (const auto& [file, image] : lastPanels_) cv::imwrite((dir_ / file).string(), image);
+  SnapshotIndexInfo info{title_, {}, {}};
+  if (!lastPanels_.empty()) std::filesystem::create_directories(dir_ / "maps");
+  for (const auto& [file, image] : lastPanels_) {
+    cv::imwrite((dir_ / "maps" / file).string(), image);
+    info.lastPanels.push_back("maps/" + file);
+  }
   const bool video = video_->writer.isOpened();
   video_->writer.release();
-  std::string summary = "figures: " + dir_.string() + " (" + std::to_string(snapshots_) + " snapshots";
-  if (!lastPanels_.empty()) summary += ", Fig. 4 panels fig4_*.png";
-  summary += video ? ", animation run.avi)" : ", animation as top_*.png: this OpenCV cannot write MJPG video)";
+  if (video) info.video = "run.avi";
+  std::ofstream(dir_ / "index.html") << snapshotIndexHtml(records_, info);
+  std::string folders;
+  for (const auto& kind : snapshotKinds()) {
+    const bool written = std::any_of(records_.begin(), records_.end(), [&](const SnapshotRecord& r) {
+      return std::any_of(r.figures.begin(), r.figures.end(), [&](const auto& f) { return f.kind == kind.first; });
+    });
+    if (written) folders += (folders.empty() ? "" : ", ") + kind.first + "/";
+  }
+  std::string summary = "figures: " + (dir_ / "index.html").string() + " (" + std::to_string(records_.size()) +
+                        " snapshots in " + (folders.empty() ? std::string("no folder") : folders);
+  summary += video ? "; animation run.avi)" : "; animation as top/top_*.png: this OpenCV cannot write MJPG video)";
   return summary;
 }
 

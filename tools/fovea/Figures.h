@@ -1,13 +1,12 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "fovea/Pipeline.h"
 #include "fovea/math/CameraModel.h"
@@ -28,8 +27,8 @@ class FieldView {
   /// The whole carpet (field plus border strip).
   static FieldView wholeField(const FieldDimensions& field, double pixelsPerMetre);
 
-  int width() const { return width_; }    ///< px
-  int height() const { return height_; }  ///< px
+  int width() const { return width_; }     ///< px
+  int height() const { return height_; }   ///< px
   double scale() const { return scale_; }  ///< px per m
   cv::Point pixel(const Eigen::Vector2d& field) const;
   /// Sub-pixel position, for OpenCV's fixed-point drawing.
@@ -45,11 +44,13 @@ class FieldView {
   /// colour on occupancy maps, where white means free).
   void drawField(cv::Mat& image, const FieldDimensions& field, bool carpet, const cv::Scalar& lineColour) const;
   /// An arrow from the pose along its heading, `length` m long.
-  void drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length = 0.35, int thickness = 2) const;
+  void drawPose(cv::Mat& image, const Pose2& pose, const cv::Scalar& colour, double length = 0.35,
+                int thickness = 2) const;
   /// The `sigmas`-sigma ellipse of a 2D Gaussian; nothing if the covariance is not finite.
   void drawEllipse(cv::Mat& image, const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance, double sigmas,
                    const cv::Scalar& colour, int thickness = 1) const;
-  void drawPolygon(cv::Mat& image, const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& colour, int thickness = 2) const;
+  void drawPolygon(cv::Mat& image, const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& colour,
+                   int thickness = 2) const;
 
  private:
   Eigen::Vector2d min_;
@@ -79,31 +80,66 @@ Pose3 cameraInField(const Pose2& robot, const Pose3& cameraInRobot);
 void drawFieldOfView(cv::Mat& image, const FieldView& view, const CameraModel& camera, const Pose3& cameraInField,
                      double maxDistance);
 
-/// Writes the figures of a `fovea run --snapshots DIR` for the first robot's pipeline (file names
-/// in docs/figures.md): per snapshot the camera image, the vision chain's debug image, the Fig. 3 (c)
-/// sensor-model view, the Fig. 4 mosaic and the field's top view, which is also a frame of
-/// DIR/run.avi (MJPG). Each figure is drawn only from representations the pipeline provides; the
-/// simulator's GroundTruth adds the true poses and obstacles.
+/// The figures of one snapshot, for DIR/index.html.
+struct SnapshotRecord {
+  std::uint64_t cycle = 0;
+  double time = 0.0;  ///< s, simulated (FrameInfo)
+  std::string robot;
+  struct Figures {
+    std::string kind;                 ///< a subfolder of DIR: camera, vision, maps, gaze, top
+    std::vector<std::string> shown;   ///< files relative to DIR, shown as pictures
+    std::vector<std::string> linked;  ///< files relative to DIR, linked by name (a figure's panels)
+  };
+  std::vector<Figures> figures;  ///< in the order of snapshotKinds()
+};
+
+/// What DIR/index.html says about the run besides its snapshots.
+struct SnapshotIndexInfo {
+  std::string title;                    ///< e.g. the configuration and seed
+  std::string video;                    ///< the animation's file relative to DIR, "" if none was written
+  std::vector<std::string> lastPanels;  ///< the Fig. 4 panels of the last snapshot, relative to DIR
+};
+
+/// The kinds of figure in the order index.html shows them, with a line each on what they are.
+const std::vector<std::pair<std::string, std::string>>& snapshotKinds();
+
+/// DIR/index.html for `records`: one self-contained page (no network, no script library) with a
+/// row per snapshot (cycle, simulated time, robot) and a column per kind, thumbnails linking to
+/// the figures, and switches for the kinds shown.
+std::string snapshotIndexHtml(const std::vector<SnapshotRecord>& records, const SnapshotIndexInfo& info);
+
+/// Writes the figures of a `fovea run --snapshots DIR` for the first robot's pipeline, sorted into
+/// subfolders by kind (file names in docs/figures.md): per snapshot camera/ the camera image,
+/// vision/ the vision chain's debug image and the Fig. 3 (c) sensor-model view, maps/ the Fig. 4
+/// mosaic, gaze/ the Fig. 5 entropy-map panels and top/ the field's top view, which is also a
+/// frame of DIR/run.avi (MJPG). At the end DIR/index.html shows them all. Each figure is drawn
+/// only from representations the pipeline provides; the simulator's GroundTruth adds the true
+/// poses and obstacles.
 class RunFigures {
  public:
-  /// `framesPerSecond` of the animation (1 / (snapshot interval in s) plays it in real time).
-  RunFigures(std::filesystem::path dir, double framesPerSecond);
+  /// `framesPerSecond` of the animation (1 / (snapshot interval in s) plays it in real time);
+  /// `title` heads index.html.
+  RunFigures(std::filesystem::path dir, double framesPerSecond, std::string title = {});
   ~RunFigures();
   RunFigures(const RunFigures&) = delete;
   RunFigures& operator=(const RunFigures&) = delete;
 
   void snapshot(std::uint64_t cycle, const Pipeline& pipeline);
-  /// Writes the four Fig. 4 panels of the last snapshot and closes the video. Returns a line for
-  /// the run's output saying what was written.
+  /// Writes the four Fig. 4 panels of the last snapshot, closes the video and writes index.html.
+  /// Returns a line for the run's output saying what was written.
   std::string finish();
 
  private:
+  /// Writes `image` as DIR/kind/name and records it in the current snapshot.
+  void write(const std::string& kind, const std::string& name, const cv::Mat& image);
+
   std::filesystem::path dir_;
   double framesPerSecond_;
+  std::string title_;
   struct Video;
   std::unique_ptr<Video> video_;
   std::vector<std::pair<std::string, cv::Mat>> lastPanels_;  ///< file name, image
-  std::uint64_t snapshots_ = 0;
+  std::vector<SnapshotRecord> records_;
 };
 
 }  // namespace fovea::cli

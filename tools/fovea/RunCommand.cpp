@@ -8,7 +8,8 @@
 #include "Cli.h"
 #include "Experiment.h"
 #include "Figures.h"
-#include "GazeFigures.h"
+#include "Progress.h"
+#include "RunReport.h"
 #include "SimulationRun.h"
 #include "fovea/Log.h"
 #include "fovea/Text.h"
@@ -54,13 +55,6 @@ std::uint64_t residentBytes() {
   return resident * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
 }
 
-void progress(std::uint64_t done, std::uint64_t total) {
-  const int width = 40;
-  const int filled = static_cast<int>(width * done / std::max<std::uint64_t>(total, 1));
-  std::cout << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total << std::flush;
-  if (done == total) std::cout << "\n";
-}
-
 PlatformSpec platformFor(const PipelineConfig& config) {
   return scenarioOf(config).empty() ? PlatformSpec{} : simulatorPlatformSpec();
 }
@@ -94,7 +88,6 @@ void addRunCommand(CLI::App& app) {
     const auto config = loadConfig(pipelineFile(o->config), pipelineSchema());
     auto registry = makeRegistry(&config);
     const std::uint64_t cycles = o->cycles ? o->cycles : static_cast<std::uint64_t>(std::lround(60.0 / config.cycleTime));
-    const bool terminal = ::isatty(STDOUT_FILENO) != 0;
 
     std::unique_ptr<SimulationRun> simulation;
     std::unique_ptr<Pipeline> standalone;
@@ -106,7 +99,10 @@ void addRunCommand(CLI::App& app) {
     Pipeline& main = simulation ? simulation->pipeline(0) : *standalone;
     main.setRealtime(o->realtime);
     std::unique_ptr<RunFigures> figures;
-    if (!o->snapshots.empty()) figures = std::make_unique<RunFigures>(o->snapshots, 1.0 / (config.cycleTime * o->snapshotEvery));
+    if (!o->snapshots.empty()) {
+      figures = std::make_unique<RunFigures>(o->snapshots, 1.0 / (config.cycleTime * o->snapshotEvery),
+                                             o->config + ", seed " + std::to_string(o->seed));
+    }
     std::unique_ptr<LogWriter> log;
     std::vector<std::string> logged;
     if (!o->log.empty()) {
@@ -116,27 +112,37 @@ void addRunCommand(CLI::App& app) {
     // Memory after a tenth of the run (maps, buffers and caches have reached their size) and at the
     // end: their difference is the growth a soak run checks.
     std::uint64_t rssWarm = 0;
+    // On a terminal the overrun warnings go above the progress line, not glued to its end.
+    ProgressLine progress(std::cerr, ProgressLine::standardErrorIsTerminal());
+    if (progress.enabled()) {
+      auto warn = [&progress](const std::string& message) {
+        progress.above([&] { std::cerr << "warning: " << message << '\n'; });
+      };
+      if (simulation) {
+        for (std::size_t r = 0; r < simulation->robotCount(); ++r) simulation->pipeline(r).setWarningHandler(warn);
+      } else {
+        standalone->setWarningHandler(warn);
+      }
+    }
     for (std::uint64_t i = 0; i < cycles; ++i) {
       if (i == cycles / 10) rssWarm = residentBytes();
       if (simulation) {
         simulation->runCycle();
-        if (figures && i % o->snapshotEvery == 0) {
-          figures->snapshot(i, main);
-          writeGazeFigures(main, o->snapshots, "gaze_" + std::to_string(i));
-        }
+        if (figures && i % o->snapshotEvery == 0) figures->snapshot(i, main);
       } else {
         standalone->runCycle();
       }
       if (log) log->write(i, main.blackboard(), logged);
-      if (terminal && (i % 30 == 29 || i + 1 == cycles)) progress(i + 1, cycles);
+      progress.update({i + 1, cycles, static_cast<double>(i + 1) * config.cycleTime, progress.elapsed()});
     }
+    progress.finish();
     if (log) std::cout << "log: " << o->log << " (" << cycles << " cycles of " << join(logged, ", ") << ")\n";
     nlohmann::json summary = timingJson(main);
     summary["metrics"] = metricsOf(main);
     summary["memory"] = {{"rssAfterTenth", rssWarm}, {"rssEnd", residentBytes()}};
     if (simulation) summary["robot"] = simulation->robotName(0);
     printTimingTable(main, std::cout);
-    if (!summary["metrics"].empty()) std::cout << "metrics: " << summary["metrics"].dump() << "\n";
+    std::cout << metricsReport(summary, main.providerOf("HeadMotionRequest"));
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
       const auto file = std::filesystem::path(o->out) / "summary.json";
