@@ -37,8 +37,7 @@ TEST(SnapshotIndex, LabelsEveryFigureWithCycleTimeAndRobot) {
             std::string::npos);
   EXPECT_EQ(count(html, "<img "), 5u);
   EXPECT_EQ(count(html, "<figcaption>"), 5u);
-  EXPECT_NE(html.find("<a href=\"gaze/gaze_000030_a_occupancy.png\">gaze_000030_a_occupancy.png</a>"),
-            std::string::npos);
+  EXPECT_NE(html.find("<a href=\"gaze/gaze_000030_a_occupancy.png\">a_occupancy</a>"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"run.avi\">"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"maps/fig4_a_vision.png\">"), std::string::npos);
   EXPECT_NE(html.find("2 snapshots of robot &lt;1&gt;, cycles 0 to 30"), std::string::npos) << html;

@@ -43,6 +43,16 @@ std::string seconds(double value) {
 
 std::string fileName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
+/// A panel's name without what it shares with its figure: gaze_000030_a_occupancy.png beside
+/// gaze_000030.png is "a_occupancy".
+std::string panelName(const std::string& panel, const std::string& figure) {
+  const std::string name = fileName(panel);
+  const std::string stem = fileName(figure).substr(0, fileName(figure).rfind('.')) + "_";
+  if (name.rfind(stem, 0) != 0) return name;
+  const std::string rest = name.substr(stem.size());
+  return rest.substr(0, rest.rfind('.'));
+}
+
 const SnapshotRecord::Figures* figuresOf(const SnapshotRecord& record, const std::string& kind) {
   for (const auto& f : record.figures)
     if (f.kind == kind) return &f;
@@ -67,8 +77,8 @@ tbody tr:nth-child(even) { background: #e6e6e6; }
 td.when { white-space: nowrap; font-variant-numeric: tabular-nums; }
 td.when a { font-weight: bold; color: inherit; }
 figure { margin: 0 0 6px; }
-figure img { display: block; width: var(--thumb, 260px); height: auto; border: 1px solid #888; background: #fff; }
-figcaption { font-size: 12px; color: #444; max-width: var(--thumb, 260px); }
+figure img { display: block; width: var(--thumb, 200px); height: auto; border: 1px solid #888; background: #fff; }
+figcaption { font-size: 12px; color: #444; max-width: var(--thumb, 200px); }
 .panels { font-size: 12px; }
 .panels a { margin-right: 6px; }
 tr:target { outline: 3px solid #e0a000; }
@@ -140,7 +150,7 @@ std::string snapshotIndexHtml(const std::vector<SnapshotRecord>& records, const 
     html << " <label><input type=\"checkbox\" data-kind=\"" << kind.first << "\" checked> " << kind.first << "</label>";
   }
   html << " <label>thumbnails <input type=\"range\" id=\"size\" min=\"120\" max=\"900\" step=\"20\" "
-          "value=\"260\"></label></p>\n"
+          "value=\"200\"></label></p>\n"
        << "</header>\n<main>\n<dl class=\"kinds\">\n";
   for (const auto& kind : kinds) {
     html << "<dt class=\"k-" << kind.first << "\">" << kind.first << "/</dt><dd class=\"k-" << kind.first << "\">"
@@ -166,8 +176,10 @@ std::string snapshotIndexHtml(const std::vector<SnapshotRecord>& records, const 
         }
         if (!f->linked.empty()) {
           html << "<div class=\"panels\">panels:";
-          for (const std::string& file : f->linked)
-            html << " <a href=\"" << escaped(file) << "\">" << escaped(fileName(file)) << "</a>";
+          for (const std::string& file : f->linked) {
+            const std::string name = f->shown.empty() ? fileName(file) : panelName(file, f->shown.front());
+            html << " <a href=\"" << escaped(file) << "\">" << escaped(name) << "</a>";
+          }
           html << "</div>";
         }
       }
