@@ -49,17 +49,16 @@ TEST(ReportOutput, RunPrintsTheMetricsOfItsSummaryAsATable) {
   EXPECT_NE(rmse.find(fixed(metrics["localization"]["positionRmse"].get<double>(), 3) + " m"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("metrics: {"), std::string::npos) << "the raw JSON line is gone: " << r.out;
-}
 
-TEST(ReportOutput, NoProgressLineWithoutATerminal) {
-  const ProgramResult run = runFovea("run tests/cli/report.yaml --cycles 40");
-  ASSERT_EQ(run.status, 0) << run.err;
-  for (const std::string* stream : {&run.out, &run.err}) {
+  // Standard error is a pipe here, not a terminal: no progress line on either stream.
+  for (const std::string* stream : {&r.out, &r.err}) {
     EXPECT_EQ(stream->find('\r'), std::string::npos) << *stream;
     EXPECT_EQ(stream->find("simulated"), std::string::npos) << *stream;
-    EXPECT_EQ(stream->find("cycle 40/40"), std::string::npos) << *stream;
+    EXPECT_EQ(stream->find("cycle 45/45"), std::string::npos) << *stream;
   }
+}
 
+TEST(ReportOutput, ExperimentShowsNoProgressLineWithoutATerminal) {
   const ProgramResult experiment = runFovea("experiment run tests/cli/report-experiment.yaml --jobs 2 --json");
   ASSERT_EQ(experiment.status, 0) << experiment.err;
   EXPECT_TRUE(nlohmann::json::accept(experiment.out)) << "standard output is the JSON alone: " << experiment.out;
