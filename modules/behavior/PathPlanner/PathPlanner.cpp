@@ -1,0 +1,242 @@
+// Plans the robot's way to its NavigationTarget on the fused ObstacleMap, every cycle.
+//
+// The map becomes a cost grid: a cell whose occupancy exceeds occupiedThreshold is an obstacle,
+// and every cell closer than the robot's radius plus `clearance` to an obstacle is blocked (the
+// robot's centre may not enter it: that is the inflation by the robot's radius). Beyond that, a
+// band `proximityWidth` wide costs up to 1 + proximityCost, falling linearly, so paths keep a
+// margin where there is room; an unknown cell costs 1 + unknownCost, a free one 1. The search
+// (fovea::findGridPath, A* with line-of-sight shortcuts by default, Theta* as the alternative) is
+// bounded by maxExpansions, a deterministic stand-in for a time budget: the benchmark
+// (tools/bench/PathPlannerBench.cpp) gives the time per expansion. A cycle that runs out of
+// budget keeps the last path if every segment of it is still passable, else it takes the partial
+// path towards the expanded cell nearest the target; the next cycles go on from nearer.
+//
+// A start inside the inflated zone (the robot already too close to an obstacle) starts from the
+// nearest passable cell; a target inside it, or one no path reaches, is replaced by the reachable
+// cell nearest to it, and the Path says so (targetReachable = false).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fovea/Module.h"
+#include "fovea/math/GridPath.h"
+#include "representations/behavior/NavigationTarget.h"
+#include "representations/behavior/Path.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/RobotDescription.h"
+
+struct PathPlannerParameters {
+  std::string algorithm = "aStar";
+  double occupiedThreshold = 0.7;  ///< assumption: well above the 0.5 of an unknown cell
+  double clearance = 0.05;         ///< m, assumption: walking sway and pose error
+  double proximityWidth = 0.2;     ///< m, assumption
+  double proximityCost = 2.0;      ///< assumption
+  double unknownCost = 0.5;        ///< assumption: half again as costly as known free space
+  /// Fitted to the benchmark (tools/bench/PathPlannerBench.cpp): about 2 ms of search on the
+  /// machine the figures in docs/navigation.md were taken on; a search across a 9 x 6 m field
+  /// with unknown cells takes about 15000.
+  int maxExpansions = 20000;
+};
+
+class PathPlanner : public fovea::Module<PathPlannerParameters> {
+  /// m: how far round a blocked target the free cell to aim at is looked for (a robot's
+  /// footprint inflated by another's is well inside it).
+  static constexpr double kAimSearchRadius = 1.0;
+
+ public:
+  static void declare(fovea::Declaration& d) {
+    d.require(&PathPlanner::map_)
+        .require(&PathPlanner::pose_)
+        .require(&PathPlanner::target_)
+        .require(&PathPlanner::frame_)
+        .require(&PathPlanner::robot_);
+    d.provide(&PathPlanner::path_);
+    d.parameter("algorithm", &Params::algorithm, "'aStar' (8-connected, then line-of-sight shortcuts) or 'thetaStar'");
+    d.parameter("occupiedThreshold", &Params::occupiedThreshold, "occupancy above which a cell is an obstacle")
+        .range(0.5, 1.0);
+    d.parameter("clearance", &Params::clearance, "kept free beyond the robot's radius around every obstacle cell")
+        .withUnit("m")
+        .range(0.0, 1.0);
+    d.parameter("proximityWidth", &Params::proximityWidth, "width of the costly band outside the blocked zone")
+        .withUnit("m")
+        .range(0.0, 2.0);
+    d.parameter("proximityCost", &Params::proximityCost, "extra cost per metre at the blocked zone's edge")
+        .range(0.0, 100.0);
+    d.parameter("unknownCost", &Params::unknownCost, "extra cost per metre through a cell no layer knows")
+        .range(0.0, 100.0);
+    d.parameter("maxExpansions", &Params::maxExpansions, "search budget per cycle, in expanded cells")
+        .range(1, 100000000);
+  }
+
+  void initialize() override {
+    if (params.algorithm == "aStar") {
+      search_ = fovea::GridSearch::aStar;
+    } else if (params.algorithm == "thetaStar") {
+      search_ = fovea::GridSearch::thetaStar;
+    } else {
+      throw std::invalid_argument("algorithm '" + params.algorithm + "' is unknown (expected 'aStar' or 'thetaStar')");
+    }
+  }
+
+  void update() override {
+    Path& path = *path_;
+    if (!target_->active || map_->geometry.cellCount() == 0) {
+      path = Path{};
+      return;
+    }
+    buildCostGrid();
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    const Eigen::Vector2d position(pose_->x, pose_->y);
+    const Eigen::Vector2d goalPosition = target_->pose.translation();
+    fovea::CellIndex start = geometry.cellOf(position);
+    const bool startMoved = !grid_.passable(start);
+    if (startMoved && !fovea::nearestPassableCell(grid_, start, inflation_ + geometry.cellSize(), start)) {
+      if (!keepIfPassable(path)) path = Path{};
+      return;
+    }
+    fovea::CellIndex goal = geometry.clamp(geometry.cellOf(goalPosition));
+    const bool goalFree = geometry.contains(goalPosition) && grid_.passable(goal);
+    // A target in an obstacle's inflated zone: aim at the free cell nearest to it, which lies
+    // within the obstacle's reach for anything but a wall; the search then ends at the reachable
+    // cell nearest that aim if even it is cut off.
+    if (!goalFree) fovea::nearestPassableCell(grid_, goal, kAimSearchRadius, goal);
+    const fovea::GridPathResult result =
+        fovea::findGridPath(grid_, start, goal, search_, static_cast<std::size_t>(params.maxExpansions), true);
+    path.expansions = result.expansions;
+    // Out of budget, a still-passable path from an earlier cycle is better informed than the
+    // partial one towards the expanded cell nearest the target.
+    if (result.budgetExceeded && keepIfPassable(path)) return;
+    if (!result.found) {
+      path = Path{};
+      return;
+    }
+    const bool reachable = goalFree && result.reachedGoal;
+    goal = result.waypoints.back();
+    path.valid = true;
+    path.targetReachable = reachable;
+    path.target = reachable ? target_->pose : fovea::Pose2(geometry.centreOf(goal), target_->pose.theta);
+    path.waypoints.clear();
+    path.waypoints.push_back(position);
+    for (std::size_t k = startMoved ? 0 : 1; k + 1 < result.waypoints.size(); ++k) {
+      path.waypoints.push_back(geometry.centreOf(result.waypoints[k]));
+    }
+    path.waypoints.push_back(path.target.translation());
+    path.length = 0.0;
+    for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+      path.length += (path.waypoints[k] - path.waypoints[k - 1]).norm();
+    }
+    // The search's cost is between cell centres; the ends' offsets from them are free space.
+    path.cost = std::max(result.cost, path.length);
+    path.time = frame_->time;
+  }
+
+ private:
+  void buildCostGrid() {
+    const ObstacleMap& map = *map_;
+    const fovea::GridGeometry& geometry = map.geometry;
+    inflation_ = robot_->body.radius + params.clearance;
+    const double reach = inflation_ + params.proximityWidth;
+    if (!(geometry == kernelGeometry_) || reach != kernelReach_) buildKernel(geometry, reach);
+    grid_.geometry = geometry;
+    grid_.cost.assign(geometry.cellCount(), 1.0f);
+    nearest_.assign(geometry.cellCount(), std::numeric_limits<float>::infinity());
+    const auto threshold = static_cast<float>(params.occupiedThreshold);
+    const int columns = geometry.columns();
+    const int rows = geometry.rows();
+    auto occupied = [&](int column, int row) {
+      return column < 0 || row < 0 || column >= columns || row >= rows ||
+             map.probability[geometry.index(column, row)] > threshold;
+    };
+    // Every obstacle cell on an obstacle's outline stamps the distance to itself into the disc
+    // round it: inside an obstacle the outline is always nearer, so the stamps give the exact
+    // Euclidean distance to the nearest obstacle cell out to `reach`, at the cost of the outlines'
+    // discs rather than the field's tens of thousands of cells.
+    for (int row = 0; row < rows; ++row) {
+      for (int column = 0; column < columns; ++column) {
+        const std::size_t i = geometry.index(column, row);
+        if (map.probability[i] <= threshold) continue;
+        if (occupied(column - 1, row) && occupied(column + 1, row) && occupied(column, row - 1) &&
+            occupied(column, row + 1)) {
+          nearest_[i] = 0.0f;
+          continue;
+        }
+        for (const KernelCell& k : kernel_) {
+          const int c = column + k.dx;
+          const int r = row + k.dy;
+          if (c < 0 || r < 0 || c >= columns || r >= rows) continue;
+          float& nearest = nearest_[geometry.index(c, r)];
+          nearest = std::min(nearest, k.distance);
+        }
+      }
+    }
+    const auto inflation = static_cast<float>(inflation_);
+    const auto width = static_cast<float>(params.proximityWidth);
+    const auto proximity = static_cast<float>(params.proximityCost);
+    const auto unknown = static_cast<float>(params.unknownCost);
+    for (std::size_t i = 0; i < grid_.cost.size(); ++i) {
+      const float d = nearest_[i];
+      float& cost = grid_.cost[i];
+      if (d < inflation) {
+        cost = fovea::CostGrid::kBlocked;
+        continue;
+      }
+      if (d < inflation + width) cost += proximity * (1.0f - (d - inflation) / width);
+      if (!map.known[i]) cost += unknown;
+    }
+  }
+
+  struct KernelCell {
+    int dx;
+    int dy;
+    float distance;  // m
+  };
+
+  // The cell offsets within `reach` of a cell, with their distances, computed once per geometry.
+  void buildKernel(const fovea::GridGeometry& geometry, double reach) {
+    kernel_.clear();
+    const double cellSize = geometry.cellSize();
+    const int radius = static_cast<int>(std::ceil(reach / cellSize));
+    for (int dy = -radius; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const double d = std::hypot(dx, dy) * cellSize;
+        if (d < reach) kernel_.push_back({dx, dy, static_cast<float>(d)});
+      }
+    }
+    kernelGeometry_ = geometry;
+    kernelReach_ = reach;
+  }
+
+  // True if the last path is valid and every segment of it still passable on this cycle's grid.
+  bool keepIfPassable(const Path& path) const {
+    if (!path.valid) return false;
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+      if (!std::isfinite(fovea::segmentCost(grid_, geometry.cellOf(path.waypoints[k - 1]), geometry.cellOf(path.waypoints[k])))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  fovea::In<ObstacleMap> map_;
+  fovea::In<RobotPose> pose_;
+  fovea::In<NavigationTarget> target_;
+  fovea::In<FrameInfo> frame_;
+  fovea::In<RobotDescription> robot_;
+  fovea::Out<Path> path_;
+  fovea::GridSearch search_ = fovea::GridSearch::aStar;
+  fovea::CostGrid grid_;
+  std::vector<float> nearest_;
+  std::vector<KernelCell> kernel_;
+  fovea::GridGeometry kernelGeometry_;
+  double kernelReach_ = -1.0;
+  double inflation_ = 0.0;
+};
+
+FOVEA_MODULE(PathPlanner, "Plans a collision-free path to the NavigationTarget on the fused obstacle map, inflated by the robot's radius")

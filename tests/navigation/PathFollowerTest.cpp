@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "fovea/math/Angle.h"
+#include "fovea/testing/Harness.h"
+#include "representations/behavior/NavigationTarget.h"
+#include "representations/behavior/Path.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/RobotDescription.h"
+#include "representations/platform/WalkRequest.h"
+
+namespace {
+
+using fovea::testing::ModuleHarness;
+using fovea::testing::PipelineHarness;
+using fovea::testing::Platform;
+
+RobotDescription::Walk walkLimits() {
+  RobotDescription::Walk w;
+  w.maxForwardSpeed = 0.25;
+  w.maxBackwardSpeed = 0.1;
+  w.maxSidewaysSpeed = 0.1;
+  w.maxTurnSpeed = 1.0;
+  return w;
+}
+
+Path straightPath(const Eigen::Vector2d& from, const fovea::Pose2& to) {
+  Path p;
+  p.valid = true;
+  p.targetReachable = true;
+  p.waypoints = {from, to.translation()};
+  p.target = to;
+  p.length = (to.translation() - from).norm();
+  p.cost = p.length;
+  return p;
+}
+
+struct Follower {
+  ModuleHarness h{"PathFollower"};
+  Follower() { h.get<RobotDescription>().walk = walkLimits(); }
+  const WalkRequest& follow(const Path& path, const fovea::Pose2& robot) {
+    h.get<Path>() = path;
+    RobotPose& pose = h.get<RobotPose>();
+    pose.x = robot.x;
+    pose.y = robot.y;
+    pose.theta = robot.theta;
+    h.cycle();
+    return h.get<WalkRequest>();
+  }
+};
+
+TEST(PathFollower, WalksForwardAtFullSpeedFacingTheWay) {
+  Follower f;
+  const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {3.0, 0.0, 0.0}), {0.0, 0.0, 0.0});
+  EXPECT_EQ(r.mode, WalkRequest::Mode::velocity);
+  EXPECT_NEAR(r.vx, 0.25, 1e-12);
+  EXPECT_NEAR(r.vy, 0.0, 1e-12);
+  EXPECT_NEAR(r.vtheta, 0.0, 1e-12);
+}
+
+TEST(PathFollower, TurnsBeforeItWalksAWayBehindIt) {
+  Follower f;
+  // The way lies straight behind: the heading error is pi, so it turns on the spot.
+  const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {-3.0, 0.0, M_PI}), {0.0, 0.0, 0.0});
+  EXPECT_NEAR(r.vx, 0.0, 1e-9);
+  EXPECT_NEAR(r.vy, 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(r.vtheta), 1.0, 1e-12);  // limited to maxTurnSpeed
+  // 45 degrees off: it walks at cos(45 deg) of the speed while it turns left.
+  const WalkRequest& diagonal = f.follow(straightPath({0.0, 0.0}, {3.0, 3.0, 0.0}), {0.0, 0.0, 0.0});
+  EXPECT_GT(diagonal.vtheta, 0.0);
+  EXPECT_LE(std::abs(diagonal.vy), 0.1 + 1e-12);
+  EXPECT_NEAR(std::hypot(diagonal.vx, diagonal.vy) / 0.25, std::cos(M_PI / 4), 0.35);
+}
+
+TEST(PathFollower, LinesUpWithTheTargetHeadingOverTheLastMetreAndStandsWhenThere) {
+  Follower f;
+  // Half a metre before a target that faces 45 degrees left: the held heading is halfway between
+  // the travel direction (+x) and the target's, so the turn command is left.
+  const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {0.5, 0.0, M_PI / 4}), {0.0, 0.0, 0.0});
+  EXPECT_NEAR(r.vtheta, 2.0 * M_PI / 8, 1e-9);  // turnGain * (pi / 8), under maxTurnSpeed
+  EXPECT_NEAR(r.vx, 0.25, 1e-12);  // no turn-first slowdown within the last metre
+  EXPECT_NEAR(r.vy, 0.0, 1e-12);
+  const WalkRequest& arrived = f.follow(straightPath({0.0, 0.0}, {0.5, 0.0, M_PI / 4}), {0.49, 0.01, M_PI / 4 - 0.02});
+  EXPECT_EQ(arrived.mode, WalkRequest::Mode::stand);
+  // At the position but not at the heading: it turns on the spot.
+  const WalkRequest& turning = f.follow(straightPath({0.0, 0.0}, {0.5, 0.0, M_PI / 4}), {0.5, 0.0, 0.0});
+  EXPECT_EQ(turning.mode, WalkRequest::Mode::velocity);
+  EXPECT_NEAR(turning.vx, 0.0, 1e-12);
+  EXPECT_NEAR(turning.vtheta, 1.0, 1e-12);  // turnGain * pi / 4 = 1.57, limited to maxTurnSpeed
+}
+
+TEST(PathFollower, StandsWithoutAValidPath) {
+  Follower f;
+  Path invalid = straightPath({0.0, 0.0}, {3.0, 0.0, 0.0});
+  invalid.valid = false;
+  EXPECT_EQ(f.follow(invalid, {0.0, 0.0, 0.0}).mode, WalkRequest::Mode::stand);
+}
+
+TEST(PathFollower, StaysWithinTheWalksLimitsOnEveryWay) {
+  Follower f;
+  for (int k = 0; k < 72; ++k) {
+    const double a = k * M_PI / 36;
+    for (const double distance : {0.1, 0.7, 3.0}) {
+      const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {distance * std::cos(a), distance * std::sin(a), -a}),
+                                      {0.0, 0.0, 0.3});
+      EXPECT_LE(r.vx, 0.25 + 1e-12);
+      EXPECT_GE(r.vx, -0.1 - 1e-12);
+      EXPECT_LE(std::abs(r.vy), 0.1 + 1e-12);
+      EXPECT_LE(std::abs(r.vtheta), 1.0 + 1e-12);
+    }
+  }
+}
+
+// PathPlanner and PathFollower closed over an ideal walk: the test moves the robot by the
+// requested velocity each cycle, replans from the new pose, and checks that the robot gets to the
+// target lined up without touching the obstacles between.
+TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
+  Platform platform = Platform().clock(&FrameInfo::time);
+  platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
+  PipelineHarness h(fovea::testing::makeConfig({{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}}), platform);
+  RobotDescription& robot = h.get<RobotDescription>();
+  robot.body.radius = 0.15;
+  robot.walk = walkLimits();
+  ObstacleMap map;
+  map.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  map.probability.assign(map.geometry.cellCount(), 0.1f);
+  map.known.assign(map.geometry.cellCount(), 1);
+  const std::vector<Eigen::Vector2d> obstacles = {{0.0, 0.0}, {0.6, 0.5}, {-0.5, -0.4}};
+  for (std::size_t i = 0; i < map.probability.size(); ++i) {
+    for (const Eigen::Vector2d& o : obstacles) {
+      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - o).norm() <= 0.15) map.probability[i] = 0.95f;
+    }
+  }
+  h.get<ObstacleMap>() = map;
+  const fovea::Pose2 target(2.0, 0.3, -M_PI / 2);
+  h.get<NavigationTarget>() = {true, target};
+  fovea::Pose2 pose(-2.0, 0.0, M_PI);  // starts facing away
+  const double dt = 0.033;
+  double nearest = INFINITY;
+  int cycles = 0;
+  for (; cycles < 1200; ++cycles) {
+    RobotPose& estimate = h.get<RobotPose>();
+    estimate.x = pose.x;
+    estimate.y = pose.y;
+    estimate.theta = pose.theta;
+    h.cycle(cycles * dt);
+    const WalkRequest& walk = h.get<WalkRequest>();
+    if (walk.mode == WalkRequest::Mode::stand) break;
+    pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
+    for (const Eigen::Vector2d& o : obstacles) nearest = std::min(nearest, (pose.translation() - o).norm());
+  }
+  EXPECT_LT(cycles, 1200) << "did not arrive in 40 s";
+  EXPECT_LT((pose.translation() - target.translation()).norm(), 0.04);
+  EXPECT_LT(std::abs(fovea::angleDifference(pose.theta, target.theta)), 0.08);
+  // The obstacles are 0.15 m discs, the robot a 0.15 m cylinder: they never touch.
+  EXPECT_GT(nearest, 0.3);
+  // 4 m as the crow flies, plus the turn and the detour: well under 40 s at 0.25 m/s.
+  EXPECT_LT(cycles * dt, 30.0);
+}
+
+}  // namespace

@@ -1,0 +1,206 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "fovea/testing/Harness.h"
+#include "representations/behavior/NavigationTarget.h"
+#include "representations/behavior/Path.h"
+#include "representations/modeling/ObstacleMap.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/platform/FrameInfo.h"
+#include "representations/platform/RobotDescription.h"
+
+namespace {
+
+using fovea::testing::ModuleHarness;
+using fovea::testing::Platform;
+using Values = std::map<std::string, YAML::Node>;
+
+constexpr double kRadius = 0.15;  // the test robot's body radius
+
+/// A 9 x 6 m field's carpet (1 m border) at 5 cm, every cell known free.
+ObstacleMap freeMap() {
+  ObstacleMap m;
+  m.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  m.probability.assign(m.geometry.cellCount(), 0.1f);
+  m.known.assign(m.geometry.cellCount(), 1);
+  return m;
+}
+
+/// Marks the cells within `radius` of `centre` occupied: a robot or a pole on the map.
+void addObstacle(ObstacleMap& m, const Eigen::Vector2d& centre, double radius) {
+  for (std::size_t i = 0; i < m.probability.size(); ++i) {
+    if ((m.geometry.centreOf(m.geometry.cellAt(i)) - centre).norm() <= radius) m.probability[i] = 0.95f;
+  }
+}
+
+struct Planner {
+  ModuleHarness h;
+  explicit Planner(const Values& parameters = {})
+      : h("PathPlanner", parameters, Platform().clock(&FrameInfo::time)) {
+    h.get<RobotDescription>().body.radius = kRadius;
+  }
+  const Path& plan(const ObstacleMap& map, const Eigen::Vector2d& from, const fovea::Pose2& to, double time = 1.0) {
+    h.get<ObstacleMap>() = map;
+    RobotPose& pose = h.get<RobotPose>();
+    pose.x = from.x();
+    pose.y = from.y();
+    h.get<NavigationTarget>() = {true, to};
+    h.cycle(time);
+    return h.get<Path>();
+  }
+};
+
+/// The smallest distance from any point of the path's segments (sampled every 1 cm) to the
+/// centre of an occupied cell.
+double clearanceOf(const Path& path, const ObstacleMap& map) {
+  double nearest = INFINITY;
+  for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+    const Eigen::Vector2d a = path.waypoints[k - 1], b = path.waypoints[k];
+    const int steps = std::max(1, static_cast<int>((b - a).norm() / 0.01));
+    for (int s = 0; s <= steps; ++s) {
+      const Eigen::Vector2d p = a + (b - a) * (double(s) / steps);
+      for (std::size_t i = 0; i < map.probability.size(); ++i) {
+        if (map.probability[i] > 0.7f) nearest = std::min(nearest, (map.geometry.centreOf(map.geometry.cellAt(i)) - p).norm());
+      }
+    }
+  }
+  return nearest;
+}
+
+TEST(PathPlanner, WalksStraightOverFreeFieldAndRoundAnObstacleWithTheRobotsRadius) {
+  Planner planner;
+  const Path& open = planner.plan(freeMap(), {-2.0, 0.0}, {2.0, 0.0, 0.0});
+  ASSERT_TRUE(open.valid);
+  EXPECT_TRUE(open.targetReachable);
+  EXPECT_EQ(open.waypoints.size(), 2u);
+  EXPECT_NEAR(open.length, 4.0, 1e-9);
+  EXPECT_EQ(open.waypoints.front(), Eigen::Vector2d(-2.0, 0.0));
+  EXPECT_EQ(open.waypoints.back(), Eigen::Vector2d(2.0, 0.0));
+
+  for (const std::string algorithm : {"aStar", "thetaStar"}) {
+    Planner p({{"algorithm", YAML::Node(algorithm)}, {"clearance", YAML::Node(0.05)}});
+    ObstacleMap map = freeMap();
+    addObstacle(map, {0.0, 0.0}, 0.2);  // a robot in the way
+    const Path& path = p.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0});
+    ASSERT_TRUE(path.valid) << algorithm;
+    EXPECT_TRUE(path.targetReachable);
+    EXPECT_GT(path.waypoints.size(), 2u);
+    // The inflation keeps the robot's centre at least its radius plus the clearance from every
+    // occupied cell centre, less the half-diagonal a line through cell centres may cut.
+    EXPECT_GE(clearanceOf(path, map), kRadius + 0.05 - 0.036) << algorithm;
+    // A detour round a 0.4 m obstacle with a 0.2 m margin and the proximity band is short.
+    EXPECT_LT(path.length, 4.6) << algorithm;
+    EXPECT_GE(path.cost, path.length);
+  }
+}
+
+TEST(PathPlanner, NeverThroughAWallAndNoPathWhereThereIsNoWay) {
+  Planner planner;
+  ObstacleMap map = freeMap();
+  for (double y = -4.0; y <= 4.0; y += 0.02) addObstacle(map, {0.0, y}, 0.03);  // wall across the field and border
+  const Path& path = planner.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0});
+  // Nothing beyond the wall is reachable: the planner goes to the reachable point nearest the
+  // target, at the wall's face, and says the target itself is not reachable.
+  ASSERT_TRUE(path.valid);
+  EXPECT_FALSE(path.targetReachable);
+  EXPECT_LT(path.target.x, 0.0);
+  EXPECT_GT(path.target.x, -0.4);
+  EXPECT_NEAR(path.target.y, 0.0, 0.05);
+  for (const Eigen::Vector2d& w : path.waypoints) EXPECT_LT(w.x(), 0.0);
+}
+
+TEST(PathPlanner, ATargetInsideAnObstacleBecomesTheNearestReachablePose) {
+  Planner planner;
+  ObstacleMap map = freeMap();
+  // The target 5 cm off the obstacle's centre towards the robot: the robot's side is nearest.
+  addObstacle(map, {1.05, 0.0}, 0.25);
+  const Path& path = planner.plan(map, {-2.0, 0.0}, {1.0, 0.0, 0.7});
+  ASSERT_TRUE(path.valid);
+  EXPECT_FALSE(path.targetReachable);
+  // The obstacle's edge cells (0.25 m) plus the robot's radius and clearance: the nearest
+  // passable cell lies about 0.45 m from the obstacle's centre, on the robot's side.
+  const double distance = (path.target.translation() - Eigen::Vector2d(1.05, 0.0)).norm();
+  EXPECT_GT(distance, 0.25 + kRadius);
+  EXPECT_LT(distance, 0.25 + kRadius + 0.05 + 0.1);
+  EXPECT_LT(path.target.x, 1.0);
+  EXPECT_DOUBLE_EQ(path.target.theta, 0.7);
+  EXPECT_EQ(path.waypoints.back(), path.target.translation());
+}
+
+TEST(PathPlanner, UnknownCellsCostMoreThanFreeOnes) {
+  // A straight way through unknown cells against a known free detour of about 15 % more length:
+  // with unknown cells half again as costly, the detour wins; with them as cheap as free, not.
+  ObstacleMap map = freeMap();
+  for (std::size_t i = 0; i < map.probability.size(); ++i) {
+    const Eigen::Vector2d c = map.geometry.centreOf(map.geometry.cellAt(i));
+    if (std::abs(c.y()) < 0.6 && std::abs(c.x()) < 1.2) {
+      map.probability[i] = 0.5f;
+      map.known[i] = 0;
+    }
+  }
+  Planner cautious({{"unknownCost", YAML::Node(0.5)}});
+  const Path& detour = cautious.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0});
+  ASSERT_TRUE(detour.valid);
+  double widest = 0.0;
+  for (const Eigen::Vector2d& w : detour.waypoints) widest = std::max(widest, std::abs(w.y()));
+  EXPECT_GE(widest, 0.55);
+  Planner careless({{"unknownCost", YAML::Node(0.0)}});
+  const Path& straight = careless.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0});
+  EXPECT_NEAR(straight.length, 4.0, 1e-9);
+}
+
+TEST(PathPlanner, AStartTooCloseToAnObstacleStepsAwayFirst) {
+  Planner planner;
+  ObstacleMap map = freeMap();
+  addObstacle(map, {0.0, 0.0}, 0.1);
+  // 0.2 m from the obstacle's centre: inside the 0.1 + 0.15 + 0.05 m blocked zone.
+  const Path& path = planner.plan(map, {-0.2, 0.0}, {-2.0, 0.0, 0.0});
+  ASSERT_TRUE(path.valid);
+  EXPECT_TRUE(path.targetReachable);
+  ASSERT_GE(path.waypoints.size(), 3u);
+  EXPECT_EQ(path.waypoints[0], Eigen::Vector2d(-0.2, 0.0));
+  EXPECT_LT(path.waypoints[1].x(), -0.2);
+}
+
+TEST(PathPlanner, NoTargetNoPathAndAnUnknownAlgorithmIsAConfigurationError) {
+  Planner planner;
+  planner.h.get<ObstacleMap>() = freeMap();
+  planner.h.get<NavigationTarget>().active = false;
+  planner.h.cycle(0.0);
+  EXPECT_FALSE(planner.h.get<Path>().valid);
+  EXPECT_TRUE(planner.h.get<Path>().waypoints.empty());
+  EXPECT_EQ(fovea::testing::configError([] { ModuleHarness("PathPlanner", {{"algorithm", YAML::Node("dijkstra")}}); }),
+            "test: module 'PathPlanner': algorithm 'dijkstra' is unknown (expected 'aStar' or 'thetaStar')");
+}
+
+TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {
+  // 200 expansions: enough for the straight line over free field (A* walks it cell by cell),
+  // far too few once a costly unknown patch lies across it.
+  Planner planner({{"maxExpansions", YAML::Node(200)}});
+  ObstacleMap map = freeMap();
+  const Path first = planner.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0});
+  ASSERT_TRUE(first.valid);
+  for (std::size_t i = 0; i < map.probability.size(); ++i) {
+    const Eigen::Vector2d c = map.geometry.centreOf(map.geometry.cellAt(i));
+    if (std::abs(c.y()) < 0.6 && std::abs(c.x()) < 1.2) map.known[i] = 0;
+  }
+  const Path& kept = planner.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 2.0);
+  ASSERT_TRUE(kept.valid);
+  EXPECT_EQ(kept.waypoints, first.waypoints);
+  EXPECT_EQ(kept.time, 1.0);  // the time of the plan it kept
+  // An obstacle appears on the kept path: the planner drops it rather than walk into it, and
+  // walks the partial path towards the expanded cell nearest the target instead.
+  addObstacle(map, {0.0, 0.0}, 0.1);
+  const Path& partial = planner.plan(map, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 3.0);
+  ASSERT_TRUE(partial.valid);
+  EXPECT_FALSE(partial.targetReachable);
+  EXPECT_EQ(partial.expansions, 200u);
+  EXPECT_GT(partial.target.x, -2.0);
+  EXPECT_LT(partial.target.x, 0.0);
+  EXPECT_GE(clearanceOf(partial, map), kRadius + 0.05 - 0.036);
+}
+
+}  // namespace
