@@ -1,10 +1,9 @@
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
 #include <Eigen/Core>
 #include <cereal/types/vector.hpp>
+#include <cstdint>
+#include <vector>
 
 #include "fovea/Representation.h"
 #include "fovea/math/Pose2.h"
@@ -24,7 +23,7 @@ struct Path {
   /// m: the length weighted by the planner's per-cell cost (unknown cells and obstacle
   /// proximity cost more than free space), >= length.
   double cost = 0.0;
-  double time = 0.0;  ///< s, FrameInfo time of the plan (older when a budget-exceeded cycle kept it)
+  double time = 0.0;             ///< s, FrameInfo time of the plan (older when a budget-exceeded cycle kept it)
   std::uint64_t expansions = 0;  ///< cells the search expanded this cycle (its cost; see maxExpansions)
 
   template <class Archive>

@@ -74,7 +74,8 @@ TEST(GridPath, ShortcutsNeverCostMoreThanTheEightConnectedPath) {
   for (const CellIndex& w : a.waypoints) maxRow = std::max(maxRow, double(w.y()));
   EXPECT_GE(maxRow, 30);
   double recomputed = 0.0;
-  for (std::size_t k = 1; k < a.waypoints.size(); ++k) recomputed += fovea::segmentCost(g, a.waypoints[k - 1], a.waypoints[k]);
+  for (std::size_t k = 1; k < a.waypoints.size(); ++k)
+    recomputed += fovea::segmentCost(g, a.waypoints[k - 1], a.waypoints[k]);
   EXPECT_NEAR(a.cost, recomputed, 1e-9);
   EXPECT_GE(a.cost, a.length - 1e-9);
 }

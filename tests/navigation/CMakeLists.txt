@@ -1,3 +1,7 @@
-# Path planning on the fused obstacle map, driven through the module harness.
-fovea_add_test(navigation_tests SOURCES PathPlannerTest.cpp PathFollowerTest.cpp LIBS fovea::testing)
-add_dependencies(navigation_tests PathPlanner PathFollower)
+# Path planning and following on the fused obstacle map, driven through the module harness, and
+# the striker pipeline on the simulator (which links the fovea program's simulation loop).
+fovea_add_test(navigation_tests SOURCES PathPlannerTest.cpp PathFollowerTest.cpp StrikerTest.cpp
+               ${PROJECT_SOURCE_DIR}/tools/fovea/SimulationRun.cpp LIBS fovea_sim fovea::testing)
+target_include_directories(navigation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/fovea)
+target_compile_definitions(navigation_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(navigation_tests PathPlanner PathFollower Striker)

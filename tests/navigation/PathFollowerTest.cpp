@@ -83,7 +83,7 @@ TEST(PathFollower, LinesUpWithTheTargetHeadingOverTheLastMetreAndStandsWhenThere
   // the travel direction (+x) and the target's, so the turn command is left.
   const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {0.5, 0.0, M_PI / 4}), {0.0, 0.0, 0.0});
   EXPECT_NEAR(r.vtheta, 2.0 * M_PI / 8, 1e-9);  // turnGain * (pi / 8), under maxTurnSpeed
-  EXPECT_NEAR(r.vx, 0.25, 1e-12);  // no turn-first slowdown within the last metre
+  EXPECT_NEAR(r.vx, 0.25, 1e-12);               // no turn-first slowdown within the last metre
   EXPECT_NEAR(r.vy, 0.0, 1e-12);
   const WalkRequest& arrived = f.follow(straightPath({0.0, 0.0}, {0.5, 0.0, M_PI / 4}), {0.49, 0.01, M_PI / 4 - 0.02});
   EXPECT_EQ(arrived.mode, WalkRequest::Mode::stand);
@@ -106,8 +106,8 @@ TEST(PathFollower, StaysWithinTheWalksLimitsOnEveryWay) {
   for (int k = 0; k < 72; ++k) {
     const double a = k * M_PI / 36;
     for (const double distance : {0.1, 0.7, 3.0}) {
-      const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {distance * std::cos(a), distance * std::sin(a), -a}),
-                                      {0.0, 0.0, 0.3});
+      const WalkRequest& r =
+          f.follow(straightPath({0.0, 0.0}, {distance * std::cos(a), distance * std::sin(a), -a}), {0.0, 0.0, 0.3});
       EXPECT_LE(r.vx, 0.25 + 1e-12);
       EXPECT_GE(r.vx, -0.1 - 1e-12);
       EXPECT_LE(std::abs(r.vy), 0.1 + 1e-12);

@@ -38,8 +38,7 @@ void addObstacle(ObstacleMap& m, const Eigen::Vector2d& centre, double radius) {
 
 struct Planner {
   ModuleHarness h;
-  explicit Planner(const Values& parameters = {})
-      : h("PathPlanner", parameters, Platform().clock(&FrameInfo::time)) {
+  explicit Planner(const Values& parameters = {}) : h("PathPlanner", parameters, Platform().clock(&FrameInfo::time)) {
     h.get<RobotDescription>().body.radius = kRadius;
   }
   const Path& plan(const ObstacleMap& map, const Eigen::Vector2d& from, const fovea::Pose2& to, double time = 1.0) {
@@ -63,7 +62,8 @@ double clearanceOf(const Path& path, const ObstacleMap& map) {
     for (int s = 0; s <= steps; ++s) {
       const Eigen::Vector2d p = a + (b - a) * (double(s) / steps);
       for (std::size_t i = 0; i < map.probability.size(); ++i) {
-        if (map.probability[i] > 0.7f) nearest = std::min(nearest, (map.geometry.centreOf(map.geometry.cellAt(i)) - p).norm());
+        if (map.probability[i] > 0.7f)
+          nearest = std::min(nearest, (map.geometry.centreOf(map.geometry.cellAt(i)) - p).norm());
       }
     }
   }
@@ -172,7 +172,9 @@ TEST(PathPlanner, NoTargetNoPathAndAnUnknownAlgorithmIsAConfigurationError) {
   planner.h.cycle(0.0);
   EXPECT_FALSE(planner.h.get<Path>().valid);
   EXPECT_TRUE(planner.h.get<Path>().waypoints.empty());
-  EXPECT_EQ(fovea::testing::configError([] { ModuleHarness("PathPlanner", {{"algorithm", YAML::Node("dijkstra")}}); }),
+  EXPECT_EQ(fovea::testing::configError([] {
+              ModuleHarness("PathPlanner", {{"algorithm", YAML::Node("dijkstra")}});
+            }),
             "test: module 'PathPlanner': algorithm 'dijkstra' is unknown (expected 'aStar' or 'thetaStar')");
 }
 

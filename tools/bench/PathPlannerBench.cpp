@@ -71,7 +71,8 @@ ObstacleMap crowdedMap(const Eigen::Vector2d& robot, bool boxTarget, const Eigen
     for (const double py : {-1.3, 1.3}) disc(m, {px, py}, 0.05);
   }
   if (boxTarget) {
-    for (double a = 0.0; a < 2.0 * M_PI; a += 0.02) disc(m, target + 0.6 * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.05);
+    for (double a = 0.0; a < 2.0 * M_PI; a += 0.02)
+      disc(m, target + 0.6 * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.05);
   }
   return m;
 }

@@ -1,10 +1,10 @@
 #include "fovea/math/GridPath.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <array>
 #include <bit>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "fovea/math/Bresenham.h"
@@ -41,7 +41,8 @@ class OpenList {
       std::size_t b = 1;
       while (buckets_[b].empty()) ++b;
       std::vector<Entry>& from = buckets_[b];
-      last_ = std::min_element(from.begin(), from.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; })->key;
+      last_ =
+          std::min_element(from.begin(), from.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; })->key;
       for (const Entry& e : from) buckets_[bucketOf(e.key)].push_back(e);
       from.clear();
     }
@@ -155,7 +156,9 @@ class Search {
   }
 
  private:
-  std::uint32_t padded(int column, int row) const { return static_cast<std::uint32_t>((row + 1) * width_ + column + 1); }
+  std::uint32_t padded(int column, int row) const {
+    return static_cast<std::uint32_t>((row + 1) * width_ + column + 1);
+  }
   CellIndex cellOf(std::uint32_t index) const {
     return {static_cast<int>(index % static_cast<std::uint32_t>(width_)) - 1,
             static_cast<int>(index / static_cast<std::uint32_t>(width_)) - 1};
@@ -192,8 +195,8 @@ class Search {
       const int column = cell.x() + n.dx;
       const int row = cell.y() + n.dy;
       if (theta) {
-        const auto direct = static_cast<float>(
-            g_[parent] + segmentCost(grid_, parentCell, {column, row}) / grid_.geometry.cellSize());
+        const auto direct =
+            static_cast<float>(g_[parent] + segmentCost(grid_, parentCell, {column, row}) / grid_.geometry.cellSize());
         if (direct <= g) {
           g = direct;
           via = parent;

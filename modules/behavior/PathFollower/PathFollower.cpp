@@ -22,12 +22,12 @@
 #include "representations/platform/WalkRequest.h"
 
 struct PathFollowerParameters {
-  double lookahead = 0.3;          ///< m, assumption: a few steps ahead
-  double alignDistance = 1.0;      ///< m, the last metre lines up with the target's heading
-  double approachGain = 1.0;       ///< 1/s, assumption: speed = gain * distance left near the end
-  double turnGain = 2.0;           ///< 1/s, assumption
-  double positionTolerance = 0.04; ///< m, assumption
-  double headingTolerance = 0.08;  ///< rad, assumption
+  double lookahead = 0.3;           ///< m, assumption: a few steps ahead
+  double alignDistance = 1.0;       ///< m, the last metre lines up with the target's heading
+  double approachGain = 1.0;        ///< 1/s, assumption: speed = gain * distance left near the end
+  double turnGain = 2.0;            ///< 1/s, assumption
+  double positionTolerance = 0.04;  ///< m, assumption
+  double headingTolerance = 0.08;   ///< rad, assumption
 };
 
 class PathFollower : public fovea::Module<PathFollowerParameters> {
@@ -87,7 +87,8 @@ class PathFollower : public fovea::Module<PathFollowerParameters> {
     const double forwardLimit = velocity.x() >= 0.0 ? limits.maxForwardSpeed : limits.maxBackwardSpeed;
     double scale = 1.0;
     if (std::abs(velocity.x()) > forwardLimit) scale = forwardLimit / std::abs(velocity.x());
-    if (std::abs(velocity.y()) * scale > limits.maxSidewaysSpeed) scale = limits.maxSidewaysSpeed / std::abs(velocity.y());
+    if (std::abs(velocity.y()) * scale > limits.maxSidewaysSpeed)
+      scale = limits.maxSidewaysSpeed / std::abs(velocity.y());
     velocity *= scale;
     out.mode = WalkRequest::Mode::velocity;
     out.vx = velocity.x();
@@ -130,4 +131,5 @@ class PathFollower : public fovea::Module<PathFollowerParameters> {
   fovea::Out<WalkRequest> request_;
 };
 
-FOVEA_MODULE(PathFollower, "Walks the planned Path within the walk's limits, lining the last metre up with the target heading")
+FOVEA_MODULE(PathFollower,
+             "Walks the planned Path within the walk's limits, lining the last metre up with the target heading")

@@ -217,7 +217,8 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     if (!path.valid) return false;
     const fovea::GridGeometry& geometry = grid_.geometry;
     for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
-      if (!std::isfinite(fovea::segmentCost(grid_, geometry.cellOf(path.waypoints[k - 1]), geometry.cellOf(path.waypoints[k])))) {
+      if (!std::isfinite(
+              fovea::segmentCost(grid_, geometry.cellOf(path.waypoints[k - 1]), geometry.cellOf(path.waypoints[k])))) {
         return false;
       }
     }
@@ -239,4 +240,6 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   double inflation_ = 0.0;
 };
 
-FOVEA_MODULE(PathPlanner, "Plans a collision-free path to the NavigationTarget on the fused obstacle map, inflated by the robot's radius")
+FOVEA_MODULE(
+    PathPlanner,
+    "Plans a collision-free path to the NavigationTarget on the fused obstacle map, inflated by the robot's radius")

@@ -41,8 +41,8 @@ struct GridPathResult {
   /// The corners of the path from start to goal, both included (A*: every cell where the
   /// direction changes; Theta*: the parents chain).
   std::vector<CellIndex> waypoints;
-  double cost = 0.0;     ///< m (cost-weighted length, >= length)
-  double length = 0.0;   ///< m, along the waypoints
+  double cost = 0.0;    ///< m (cost-weighted length, >= length)
+  double length = 0.0;  ///< m, along the waypoints
   std::size_t expansions = 0;
 };
 
@@ -50,8 +50,8 @@ struct GridPathResult {
 /// gives found = false, and so does a goal that is blocked, outside or not connected to the start,
 /// or a search that runs out of budget, unless `nearestIfUnreachable`: then the search runs until
 /// it has expanded every cell it can reach (or maxExpansions) and returns the cheapest path to the
-/// expanded cell whose centre is nearest the goal's (ties by cell index): the best partial answer. Ties in the search are broken by a fixed order (f, then g, then cell
-/// index), so the result depends on the input alone.
+/// expanded cell whose centre is nearest the goal's (ties by cell index): the best partial answer. Ties in the search
+/// are broken by a fixed order (f, then g, then cell index), so the result depends on the input alone.
 GridPathResult findGridPath(const CostGrid& grid, const CellIndex& start, const CellIndex& goal, GridSearch search,
                             std::size_t maxExpansions = std::numeric_limits<std::size_t>::max(),
                             bool nearestIfUnreachable = false);
