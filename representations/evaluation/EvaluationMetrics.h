@@ -52,6 +52,21 @@ struct MapMetrics {
   }
 };
 
+/// Recall of ObstacleList for the true opponent robots and obstacle poles the robot's own camera
+/// has not seen within the last `window` seconds (their foot, facing the camera, outside the true
+/// field of view or occluded): what the map knows only from memory or from teammates' reports.
+/// Teammates and the field's posts are left out (their own layers map them without the camera).
+struct UnseenMetrics {
+  double recall = 0.0;        ///< of those objects, the share matched by a reported obstacle, pooled over cycles
+  std::uint64_t objects = 0;  ///< object-cycles counted (the recall's denominator)
+  double window = 0.0;        ///< s
+
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(recall), CEREAL_NVP(objects), CEREAL_NVP(window));
+  }
+};
+
 /// How the vision layer forgets (the ghost experiment, docs/experiments.md): a target obstacle
 /// moves through the view, then the head turns away at a set time. A ghost is a cell that stayed
 /// occupied (p above the threshold) after the target left it although the camera saw it again;
@@ -109,6 +124,7 @@ struct EvaluationMetrics {
   double frontObservable = 0.0;
   LocalizationMetrics localization;
   MapMetrics map;
+  UnseenMetrics unseen;               ///< with `map`: recall outside the own view
   ObstacleErrorTable obstacleErrors;  ///< Table I samples per model
   GhostMetrics ghosts;                ///< with the Evaluator's ghostTarget set
   bool hasBall = false;               ///< BallModel had a provider: ballValidity* are meaningful
@@ -123,12 +139,12 @@ struct EvaluationMetrics {
       if (hasBall) ar(CEREAL_NVP(ballValidity), CEREAL_NVP(ballValidityRaw));
       ar(CEREAL_NVP(fieldObserved), CEREAL_NVP(frontObserved), CEREAL_NVP(frontObservable));
       if (hasLocalization) ar(CEREAL_NVP(localization));
-      if (hasMap) ar(CEREAL_NVP(map));
+      if (hasMap) ar(CEREAL_NVP(map), CEREAL_NVP(unseen));
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
       if (hasGhosts) ar(CEREAL_NVP(ghosts));
     } else {
       ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
-         obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
+         unseen, obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
     }
   }
   /// Binary only: the JSON form leaves out what was not computed and cannot be read back.
@@ -136,8 +152,8 @@ struct EvaluationMetrics {
   void load(Archive& ar) {
     static_assert(!cereal::traits::is_text_archive<Archive>::value,
                   "EvaluationMetrics loads from binary archives only");
-    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
+    ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, unseen,
        obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
   }
 };
-FOVEA_REPRESENTATION(EvaluationMetrics, 3);
+FOVEA_REPRESENTATION(EvaluationMetrics, 4);

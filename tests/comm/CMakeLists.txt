@@ -2,7 +2,8 @@ fovea_add_test(comm_codec_test SOURCES GameControllerPacketTest.cpp TeamMessageT
                LIBS fovea_teamcomm_codec fovea_gamecontroller_codec nlohmann_json::nlohmann_json)
 # Drives the module plugins through real pipelines over loopback UDP.
 fovea_add_test(comm_modules_test SOURCES CommModulesTest.cpp LIBS fovea_teamcomm_codec fovea_gamecontroller_codec fovea::testing)
-add_dependencies(comm_modules_test TeamCommunication GameControllerReceiver)
+add_dependencies(comm_modules_test TeamCommunication GameControllerReceiver TeammateObstacleMapper SharedObstacleMapper
+                 ObstacleMapFusion)
 
 # `fovea inspect` as a user runs it, on packets written byte by byte.
 fovea_add_test(inspect_cli_tests SOURCES InspectCliTest.cpp LIBS fovea_teamcomm_codec nlohmann_json::nlohmann_json fovea::testing)

@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <thread>
@@ -14,9 +15,12 @@
 #include "fovea/testing/Harness.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
+#include "representations/modeling/ObstacleList.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TeammateData.h"
+#include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
+#include "robocup_humanoid.pb.h"
 
 namespace {
 
@@ -211,6 +215,87 @@ TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
   ::close(fd);
   EXPECT_EQ(messages, 2);
   EXPECT_EQ(robot.get<TeammateData>().packetsSent, 2U);
+}
+
+// The shared obstacle layer end to end: robot B (fovea) sends its ObstacleList as `others`, a
+// robot of another team's software (player 4, standard fields only) sends its own; robot A's
+// SharedObstacleMapper lays both and its fusion lists them, leaving out A itself and B.
+TEST(TeamCommunication, TeammatesReportsReachTheFusedMap) {
+  const int port = basePort() + 4;
+  auto team = [&](int player) {
+    fovea::testing::Parameters p;
+    for (const auto& [name, value] : teamParameters(player, port)) p["TeamCommunication"][name] = value;
+    return p;
+  };
+  fovea::testing::PipelineHarness b(
+      fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"}}, team(2)),
+      fovea::testing::Platform().clock(&FrameInfo::time).provide<RobotPose>().provide<ObstacleList>());
+  fovea::testing::Parameters aParameters = team(1);
+  aParameters["ObstacleMapFusion"]["layers"] = YAML::Load("[TeammateObstacleLayer, SharedObstacleLayer]");
+  fovea::testing::PipelineHarness a(
+      fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"},
+                                  {"TeammateObstacleLayer", "TeammateObstacleMapper"},
+                                  {"SharedObstacleLayer", "SharedObstacleMapper"},
+                                  {"ObstacleMap", "ObstacleMapFusion"},
+                                  {"ObstacleList", "ObstacleMapFusion"}},
+                                 aParameters),
+      fovea::testing::Platform().clock(&FrameInfo::time).provide<RobotPose>().provide<FieldDimensions>());
+  a.get<RobotPose>().x = -1.0;
+  a.get<RobotPose>().y = 0.0;
+
+  RobotPose& pose = b.get<RobotPose>();
+  pose.x = 2.5;
+  pose.y = 1.0;
+  pose.covariance = Eigen::Vector3d(0.01, 0.01, 0.0004).asDiagonal();
+  auto obstacle = [](Eigen::Vector2d at) {
+    Obstacle o;
+    o.centroid = at;
+    o.min = at - Eigen::Vector2d::Constant(0.1);
+    o.max = at + Eigen::Vector2d::Constant(0.1);
+    o.covariance = Eigen::Matrix2d::Identity() * 0.001;
+    return o;
+  };
+  b.get<ObstacleList>().obstacles = {obstacle({-1.0, 0.05}), obstacle({1.0, -0.5})};
+
+  robocup::humanoid::Message foreign;
+  foreign.mutable_current_pose()->set_player_id(4);
+  foreign.mutable_current_pose()->mutable_position()->set_x(-2.0);
+  auto* seen = foreign.add_others();
+  seen->mutable_position()->set_x(0.5f);
+  seen->mutable_position()->set_y(1.5f);
+  const std::string bytes = foreign.SerializeAsString();
+  TestSocket raw;
+  raw.send(kLoopbackBroadcast, port, std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+
+  b.cycle(0.0);
+  bool heard = false;
+  for (int i = 0; i < 200 && !heard; ++i) {
+    a.cycle(0.0);
+    heard = a.get<TeammateData>().teammates.size() == 2;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(heard);
+  const TeammateData::Teammate& fromB = a.get<TeammateData>().teammates[0];
+  ASSERT_EQ(fromB.playerNumber, 2);
+  ASSERT_EQ(fromB.obstacles.size(), 2U);
+  // Nearest to B first; B's pose uncertainty carried to the obstacle: position block plus the
+  // heading variance times the lever arm (-1.5, -1.5) turned across, (1.5, -1.5).
+  EXPECT_TRUE(fromB.obstacles[0].position.isApprox(Eigen::Vector2d(1.0, -0.5), 1e-6));
+  EXPECT_NEAR(fromB.obstacles[0].covariance(0, 0), 0.001 + 0.01 + 0.0004 * 2.25, 1e-7);
+  EXPECT_NEAR(fromB.obstacles[0].covariance(0, 1), -0.0004 * 2.25, 1e-7);
+  EXPECT_EQ(fromB.obstacles[0].team, 0);
+
+  const std::vector<Obstacle>& fused = a.get<ObstacleList>().obstacles;
+  auto listed = [&](Eigen::Vector2d at) {
+    return std::count_if(fused.begin(), fused.end(),
+                         [&](const Obstacle& o) { return (o.centroid - at).norm() < 0.05; });
+  };
+  EXPECT_EQ(listed({1.0, -0.5}), 1);   // B's report
+  EXPECT_EQ(listed({0.5, 1.5}), 1);    // the foreign robot's report
+  EXPECT_EQ(listed({2.5, 1.0}), 1);    // B's own footprint (TeammateObstacleLayer)
+  EXPECT_EQ(listed({-2.0, 0.0}), 1);   // player 4's own footprint
+  EXPECT_EQ(listed({-1.0, 0.05}), 0);  // A itself, as B saw it
+  EXPECT_EQ(fused.size(), 4U);
 }
 
 namespace {

@@ -27,7 +27,7 @@ std::vector<std::uint8_t> handMadeMessage() {
   appendFloat(position, 0.25F);
   std::vector<std::uint8_t> robot = {0x08, 0x03, 0x12, static_cast<std::uint8_t>(position.size())};
   for (auto byte : position) robot.push_back(byte);
-  robot.insert(robot.end(), {0x20, 0x02});  // team = RED
+  robot.insert(robot.end(), {0x20, 0x02});                                                    // team = RED
   std::vector<std::uint8_t> b = {0x10, 0x02, 0x1A, static_cast<std::uint8_t>(robot.size())};  // PENALISED
   for (auto byte : robot) b.push_back(byte);
   b.insert(b.end(), {0xAD, 0x06});  // field 101, wire type 5: (101 << 3) | 5 = 813 as varint
@@ -122,7 +122,8 @@ TEST(TeamMessage, RejectionsSayWhatIsWrong) {
   negative.playerNumber = 1;
   negative.hasPose = true;
   negative.poseCovariance(1, 1) = -1.0;
-  EXPECT_EQ(errorOf(decodeTeamMessage(encodeTeamMessage(negative))), "team message has an invalid current_pose.covariance");
+  EXPECT_EQ(errorOf(decodeTeamMessage(encodeTeamMessage(negative))),
+            "team message has an invalid current_pose.covariance");
 }
 
 TEST(TeamMessage, DescribeRendersTextAndJson) {
@@ -146,4 +147,133 @@ TEST(TeamMessage, DescribeThrowsOnBadInput) {
     EXPECT_STREQ(e.what(), "not a robocup.humanoid.Message (protobuf parse failed)");
   }
   EXPECT_THROW(describeTeamMessage(std::vector<std::uint8_t>(600, 0), true), std::invalid_argument);
+}
+
+namespace {
+
+std::vector<std::uint8_t> position(float x, float y, float z) {
+  std::vector<std::uint8_t> b = {0x0D};
+  appendFloat(b, x);
+  b.push_back(0x15);
+  appendFloat(b, y);
+  b.push_back(0x1D);
+  appendFloat(b, z);
+  return b;
+}
+
+// Robot { player_id = 1, position = 2, team = 4 } as a length-delimited field `tag`.
+void appendRobot(std::vector<std::uint8_t>& b, std::uint8_t tag, std::uint8_t player, std::vector<std::uint8_t> pos,
+                 std::uint8_t team) {
+  std::vector<std::uint8_t> robot = {0x08, player, 0x12, static_cast<std::uint8_t>(pos.size())};
+  robot.insert(robot.end(), pos.begin(), pos.end());
+  robot.insert(robot.end(), {0x20, team});
+  b.push_back(tag);
+  b.push_back(static_cast<std::uint8_t>(robot.size()));
+  b.insert(b.end(), robot.begin(), robot.end());
+}
+
+}  // namespace
+
+TEST(TeamMessage, OthersRoundTripWithPositionCovarianceAndTeam) {
+  TeamMessage m;
+  m.playerNumber = 2;
+  m.hasPose = true;
+  m.pose = {-1.0, 0.5, 0.2};
+  TeamMessage::Other a;
+  a.position = {0.75, -1.25};
+  a.covariance << 0.01, 0.002, 0.002, 0.04;
+  TeamMessage::Other b;
+  b.playerNumber = 4;
+  b.team = TeamMessage::Team::red;
+  b.position = {2.5, 1.5};
+  b.covariance << 0.09, -0.01, -0.01, 0.0225;
+  m.others = {a, b};
+  const auto bytes = encodeTeamMessage(m);
+
+  // On the wire: the standard's field 8, one Robot each, covariance columns (x, y) column-major.
+  robocup::humanoid::Message msg;
+  ASSERT_TRUE(msg.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
+  ASSERT_EQ(msg.others_size(), 2);
+  EXPECT_EQ(msg.others(0).team(), robocup::humanoid::UNKNOWN_TEAM);
+  EXPECT_EQ(msg.others(0).player_id(), 0U);
+  EXPECT_FLOAT_EQ(msg.others(0).position().x(), 0.75F);
+  EXPECT_FLOAT_EQ(msg.others(0).covariance().x().y(), 0.002F);
+  EXPECT_FLOAT_EQ(msg.others(0).covariance().y().y(), 0.04F);
+  EXPECT_EQ(msg.others(1).team(), robocup::humanoid::RED);
+  EXPECT_EQ(msg.others(1).player_id(), 4U);
+
+  const auto decoded = decodeTeamMessage(bytes);
+  ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded)) << errorOf(decoded);
+  const auto& others = std::get<TeamMessage>(decoded).others;
+  ASSERT_EQ(others.size(), 2U);
+  EXPECT_TRUE(others[0].position.isApprox(a.position, 1e-6));
+  EXPECT_TRUE(others[0].covariance.isApprox(a.covariance, 1e-6));
+  EXPECT_EQ(others[0].team, TeamMessage::Team::unknown);
+  EXPECT_TRUE(others[1].position.isApprox(b.position, 1e-6));
+  EXPECT_TRUE(others[1].covariance.isApprox(b.covariance, 1e-6));
+  EXPECT_EQ(others[1].team, TeamMessage::Team::red);
+  EXPECT_EQ(others[1].playerNumber, 4);
+}
+
+// Another team's robot: only standard fields, `others` without covariance, a robot in `others`
+// without a position, and a team extension (field 108, packed floats) fovea does not know.
+TEST(TeamMessage, StandardFieldsOnlyMessageFromAnotherTeamDecodesItsOthers) {
+  std::vector<std::uint8_t> b;
+  appendRobot(b, 0x1A, 4, position(-2.0, 1.0, 0.5), 1);   // current_pose, BLUE player 4
+  appendRobot(b, 0x42, 1, position(1.5, -0.75, 3.0), 2);  // others[0]: RED player 1
+  b.insert(b.end(), {0x42, 0x02, 0x08, 0x03});            // others[1]: player 3, no position
+  appendRobot(b, 0x42, 0, position(0.25, 0.5, 0.0), 0);   // others[2]: unidentified
+  b.insert(b.end(), {0xE2, 0x06, 0x04});                  // field 108, wire type 2, 4 bytes
+  appendFloat(b, 0.8F);
+
+  const auto decoded = decodeTeamMessage(b);
+  ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded)) << errorOf(decoded);
+  const auto& m = std::get<TeamMessage>(decoded);
+  EXPECT_EQ(m.playerNumber, 4);
+  EXPECT_EQ(m.team, TeamMessage::Team::blue);
+  ASSERT_EQ(m.others.size(), 2U);  // the robot without a position says nothing about where it is
+  EXPECT_EQ(m.others[0].playerNumber, 1);
+  EXPECT_EQ(m.others[0].team, TeamMessage::Team::red);
+  EXPECT_DOUBLE_EQ(m.others[0].position.x(), 1.5);
+  EXPECT_DOUBLE_EQ(m.others[0].position.y(), -0.75);
+  EXPECT_TRUE(m.others[0].covariance.isZero());
+  EXPECT_EQ(m.others[1].team, TeamMessage::Team::unknown);
+  EXPECT_DOUBLE_EQ(m.others[1].position.y(), 0.5);
+}
+
+TEST(TeamMessage, BadOthersRejectTheMessage) {
+  TeamMessage m;
+  m.playerNumber = 1;
+  m.others.resize(2);
+  m.others[1].position.y() = std::nan("");
+  EXPECT_EQ(errorOf(decodeTeamMessage(encodeTeamMessage(m))), "team message has a non-finite others[1].position");
+  m.others[1].position.y() = 0.0;
+  m.others[0].covariance(1, 1) = -0.5;
+  EXPECT_EQ(errorOf(decodeTeamMessage(encodeTeamMessage(m))), "team message has an invalid others[0].covariance");
+}
+
+TEST(TeamMessage, OthersBeyondTheByteLimitAreDroppedFromTheBack) {
+  TeamMessage m;
+  m.playerNumber = 1;
+  m.hasPose = true;
+  m.pose = {1.0, 1.0, 1.0};
+  m.poseCovariance = Eigen::Matrix3d::Identity() * 0.01;
+  for (int i = 0; i < 40; ++i) {
+    TeamMessage::Other o;
+    o.position = {0.1 * i + 0.05, -0.3};
+    o.covariance << 0.011, 0.001, 0.001, 0.012;
+    m.others.push_back(o);
+  }
+  EXPECT_THROW(encodeTeamMessage(m), std::length_error);
+  std::size_t sent = 0;
+  const auto bytes = encodeTeamMessageWithinLimit(m, &sent);
+  EXPECT_LE(bytes.size(), TeamMessage::kMaxSize);
+  EXPECT_GT(sent, 5U);
+  EXPECT_LT(sent, 40U);
+  const auto decoded = std::get<TeamMessage>(decodeTeamMessage(bytes));
+  ASSERT_EQ(decoded.others.size(), sent);
+  EXPECT_NEAR(decoded.others.back().position.x(), 0.1 * static_cast<double>(sent - 1) + 0.05, 1e-6);
+  // One more would not have fitted.
+  m.others.resize(sent + 1);
+  EXPECT_THROW(encodeTeamMessage(m), std::length_error);
 }

@@ -21,4 +21,5 @@ target_compile_definitions(fovea-bench PRIVATE FOVEA_BENCH_PLUGIN_DIR="${FOVEA_B
 target_compile_options(fovea-bench PRIVATE ${FOVEA_WARNINGS})
 target_include_directories(fovea-bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovea-bench PRIVATE ${OCTOMAP_LIBRARIES})
-add_dependencies(fovea-bench VisionObstacleMapper StaticObstacleMapper ObstacleMapFusion PathPlanner)
+add_dependencies(fovea-bench VisionObstacleMapper StaticObstacleMapper TeammateObstacleMapper SharedObstacleMapper
+                 ObstacleMapFusion PathPlanner)

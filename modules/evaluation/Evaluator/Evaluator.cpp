@@ -33,6 +33,8 @@
 //    reported position to its true obstacle: the nearest true object (as for the map); with
 //    errorTarget naming a GroundTruth object, only positions whose nearest true object is that
 //    one are sampled (others belong to other objects). Population std, mean and count.
+//  - unseen: recall for the opponents and obstacle poles the own camera has not seen for
+//    unseenWindow seconds (UnseenRecall.h).
 //  - ghosts: with ghostTarget naming a GroundTruth obstacle, how VisionObstacleLayer forgets it
 //    (GhostMetric.h); from the first cycle, not after the warm-up.
 
@@ -46,6 +48,7 @@
 
 #include "GhostMetric.h"
 #include "Scoring.h"
+#include "UnseenRecall.h"
 #include "fovea/Module.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
@@ -81,6 +84,7 @@ struct EvaluatorParameters {
   double ghostMargin = 0.15;                     ///< m
   double ghostThreshold = 0.7;                   ///< ObstacleMapFusion's default occupied threshold
   double ghostAwayAt = 22.0;                     ///< s
+  double unseenWindow = 3.0;                     ///< s
 };
 
 class Evaluator : public fovea::Module<EvaluatorParameters> {
@@ -138,6 +142,9 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.parameter("ghostAwayAt", &Params::ghostAwayAt, "time the head turns away from the ghost target")
         .withUnit("s")
         .range(0.0, 3600.0);
+    d.parameter("unseenWindow", &Params::unseenWindow, "an obstacle not seen this long counts as outside the own view")
+        .withUnit("s")
+        .range(0.0, 3600.0);
   }
 
   void initialize() override {
@@ -152,6 +159,10 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     const double now = frame_->time;
     prepare(field);
     observe(truth, *camera_, now);
+    unseen_.observe(truth,
+                    fovea::CameraModel(camera_->width, camera_->height, camera_->horizontalFov)
+                        .fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance),
+                    now);
     // From the start, not after the warm-up: a ghost's life begins when the target first passes.
     if (!params.ghostTarget.empty() && visionLayer_.provided()) {
       ghosts_.update(*visionLayer_, truth, params.ghostTarget, now,
@@ -167,7 +178,10 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     if ((m.hasBall = ball_.provided())) scoreBall(truth, m);
     if ((m.hasLocalization = pose_.provided())) scoreLocalization(truth, m);
     const std::vector<TrueObject> objects = trueObjects(truth, field);
-    if ((m.hasMap = obstacles_.provided())) scoreMap(objects, m);
+    if ((m.hasMap = obstacles_.provided())) {
+      scoreMap(objects, m);
+      unseen_.score(truth, usedTrue_, now, params.unseenWindow, m.unseen);
+    }
     if (now >= nextSample_) {
       // Fixed 500 ms steps from the first scored cycle; a gap in time restarts the steps.
       nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now
@@ -378,6 +392,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   Accumulator gridErrors_;
   Accumulator sectorErrors_;
   GhostMetric ghosts_;
+  UnseenRecall unseen_;
 };
 
 FOVEA_MODULE(Evaluator, "Scores ball, coverage, localization and obstacle models against the simulator's ground truth")

@@ -1,3 +1,19 @@
+// Sends the robot's pose, ball and detected obstacles as the league's standard message and keeps
+// the teammates' latest messages as TeammateData.
+//
+// Obstacles (`others`): the ObstacleList entries the robot's own camera supports, i.e. whose
+// bounding box holds a cell that VisionObstacleLayer knows as occupied (p > 0.5) now. Obstacles
+// that are only in the list through the static layer (field posts every robot knows), the
+// teammate layer (teammates report themselves) or the shared layer (a teammate's report) are not
+// sent back: echoing a teammate's report would keep it alive by the two robots repeating it to
+// each other after the obstacle moved away. Without a VisionObstacleLayer provider every listed
+// obstacle is sent. Positions are in the field frame; the covariance is the obstacle's own plus
+// the sender's pose uncertainty carried to the obstacle (position block plus the heading variance
+// times the squared lever arm across the line of sight). Team and player number are unknown (0):
+// the vision of fovea cannot tell robots apart. Nearest obstacles go first, and the farthest are
+// dropped if the message would exceed the league's 512 bytes.
+
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -9,6 +25,8 @@
 #include "fovea/net/UdpSocket.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
+#include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TeammateData.h"
 #include "representations/platform/FrameInfo.h"
@@ -22,6 +40,7 @@ struct TeamCommunicationParameters {
   std::string teamColour = "unknown";
   double sendInterval = 0.5;     ///< s
   double teammateTimeout = 2.0;  ///< s
+  bool sendObstacles = true;
 };
 
 class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
@@ -31,6 +50,8 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
         .use(&TeamCommunication::pose_)
         .use(&TeamCommunication::ball_)
         .use(&TeamCommunication::gameState_)
+        .use(&TeamCommunication::obstacles_)
+        .use(&TeamCommunication::visionLayer_, "VisionObstacleLayer")
         .provide(&TeamCommunication::teammateData_);
     d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based); own messages are ignored")
         .range(1, 20);
@@ -46,6 +67,8 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     d.parameter("teammateTimeout", &Params::teammateTimeout, "a teammate silent this long is dropped")
         .withUnit("s")
         .range(0.1, 60.0);
+    d.parameter("sendObstacles", &Params::sendObstacles,
+                "send the obstacles the own camera supports as the standard's `others`");
   }
 
  protected:
@@ -72,7 +95,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
       it = it->second.age > params.teammateTimeout ? teammates_.erase(it) : std::next(it);
     }
     if (lastSend_ < 0.0 || now - lastSend_ >= params.sendInterval) {
-      send();
+      send(now);
       lastSend_ = now;
     }
     auto& out = *teammateData_;
@@ -85,6 +108,8 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
   fovea::In<RobotPose> pose_;
   fovea::In<BallModel> ball_;
   fovea::In<GameState> gameState_;
+  fovea::In<ObstacleList> obstacles_;
+  fovea::In<OccupancyLayer> visionLayer_;
   fovea::Out<TeammateData> teammateData_;
 
   // Bounds the work per cycle even under a flood; what is left waits for the next cycle.
@@ -133,9 +158,51 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     t.ballCovariance = m.ballCovariance;
     t.timeOfLastMessage = now;
     t.age = 0.0;
+    t.obstacles.clear();
+    for (const TeamMessage::Other& o : m.others) {
+      t.obstacles.push_back({o.playerNumber, static_cast<std::uint8_t>(o.team), o.position, o.covariance});
+    }
   }
 
-  void send() {
+  /// Whether the own camera supports obstacle `o`: a cell of its bounding box that the vision
+  /// layer knows as occupied at `now`.
+  bool seenByOwnCamera(const Obstacle& o, double now) const {
+    if (!visionLayer_.provided()) return true;
+    const OccupancyLayer& layer = *visionLayer_;
+    if (layer.cells.size() != layer.geometry.cellCount() || layer.cells.empty()) return false;
+    const fovea::GridGeometry& grid = layer.geometry;
+    const double inset = 0.25 * grid.cellSize();
+    const fovea::CellIndex low = grid.clamp(grid.cellOf(o.min + Eigen::Vector2d::Constant(inset)));
+    const fovea::CellIndex high = grid.clamp(grid.cellOf(o.max - Eigen::Vector2d::Constant(inset)));
+    for (int row = low.y(); row <= high.y(); ++row) {
+      for (int column = low.x(); column <= high.x(); ++column) {
+        const std::size_t i = grid.index(column, row);
+        if (layer.known(i, now) && layer.probability(i, now) > 0.5) return true;
+      }
+    }
+    return false;
+  }
+
+  void addObstacles(TeamMessage& m, double now) const {
+    if (!params.sendObstacles || !obstacles_.provided() || !m.hasPose) return;
+    const Eigen::Vector2d self = m.pose.head<2>();
+    const Eigen::Matrix2d poseCovariance = m.poseCovariance.topLeftCorner<2, 2>();
+    const double headingVariance = std::max(0.0, m.poseCovariance(2, 2));
+    for (const Obstacle& o : obstacles_->obstacles) {
+      if (!o.centroid.allFinite() || !seenByOwnCamera(o, now)) continue;
+      const Eigen::Vector2d lever = o.centroid - self;
+      const Eigen::Vector2d across(-lever.y(), lever.x());
+      TeamMessage::Other other;
+      other.position = o.centroid;
+      other.covariance = o.covariance + poseCovariance + headingVariance * across * across.transpose();
+      m.others.push_back(other);
+    }
+    std::stable_sort(m.others.begin(), m.others.end(), [&](const TeamMessage::Other& a, const TeamMessage::Other& b) {
+      return (a.position - self).squaredNorm() < (b.position - self).squaredNorm();
+    });
+  }
+
+  void send(double now) {
     TeamMessage m;
     m.timestamp = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     m.playerNumber = params.playerNumber;
@@ -156,7 +223,8 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
       m.ballVelocity = ball.velocity;
       m.ballCovariance = ball.covariance.topLeftCorner<2, 2>();
     }
-    const auto bytes = encodeTeamMessage(m);
+    addObstacles(m, now);
+    const auto bytes = encodeTeamMessageWithinLimit(m);
     // A lost message is harmless; the next one follows within sendInterval.
     if (socket_->send(destination_, bytes.data(), bytes.size())) ++counters_.packetsSent;
   }

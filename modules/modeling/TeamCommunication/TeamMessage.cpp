@@ -1,10 +1,10 @@
 #include "TeamMessage.h"
 
-#include <cmath>
-#include <stdexcept>
-
 #include <google/protobuf/util/json_util.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "robocup_humanoid.pb.h"
 
@@ -68,10 +68,36 @@ std::vector<std::uint8_t> encodeTeamMessage(const TeamMessage& m) {
     c.topLeftCorner<2, 2>() = m.ballCovariance;
     toProto(c, *ball.mutable_covariance());
   }
+  for (const TeamMessage::Other& o : m.others) {
+    auto& other = *msg.add_others();
+    other.set_player_id(static_cast<std::uint32_t>(o.playerNumber));
+    other.set_team(static_cast<pb::Team>(o.team));
+    auto& position = *other.mutable_position();
+    position.set_x(static_cast<float>(o.position.x()));
+    position.set_y(static_cast<float>(o.position.y()));
+    // Only the (x, y) columns: proto3 leaves zero floats and the absent theta column off the wire.
+    auto& covariance = *other.mutable_covariance();
+    toProto(Eigen::Vector3d(o.covariance(0, 0), o.covariance(1, 0), 0.0), *covariance.mutable_x());
+    toProto(Eigen::Vector3d(o.covariance(0, 1), o.covariance(1, 1), 0.0), *covariance.mutable_y());
+  }
   std::vector<std::uint8_t> out(msg.ByteSizeLong());
   if (out.size() > TeamMessage::kMaxSize) throw std::length_error(tooLarge(out.size()));
   msg.SerializeToArray(out.data(), static_cast<int>(out.size()));
   return out;
+}
+
+std::vector<std::uint8_t> encodeTeamMessageWithinLimit(const TeamMessage& m, std::size_t* sentOthers) {
+  TeamMessage trimmed = m;
+  for (;;) {
+    try {
+      auto bytes = encodeTeamMessage(trimmed);
+      if (sentOthers) *sentOthers = trimmed.others.size();
+      return bytes;
+    } catch (const std::length_error&) {
+      if (trimmed.others.empty()) throw;
+      trimmed.others.pop_back();
+    }
+  }
 }
 
 std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::uint8_t> bytes) {
@@ -82,16 +108,19 @@ std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::ui
   // The range google.protobuf.Timestamp allows (years 1 to 9999); also keeps the conversion to
   // double seconds and back exact enough and free of overflow.
   const auto& stamp = msg.timestamp();
-  if (stamp.seconds() < -62135596800 || stamp.seconds() > 253402300799 || stamp.nanos() < 0 || stamp.nanos() > 999999999) {
+  if (stamp.seconds() < -62135596800 || stamp.seconds() > 253402300799 || stamp.nanos() < 0 ||
+      stamp.nanos() > 999999999) {
     return std::string("team message has an invalid timestamp");
   }
   TeamMessage m;
   m.timestamp = static_cast<double>(msg.timestamp().seconds()) + msg.timestamp().nanos() * 1e-9;
   // proto3 enums are open: an unknown code from a newer sender reads as unknown, not as an error.
-  m.state = msg.state() >= 0 && msg.state() <= 2 ? static_cast<TeamMessage::State>(msg.state()) : TeamMessage::State::unknown;
+  m.state =
+      msg.state() >= 0 && msg.state() <= 2 ? static_cast<TeamMessage::State>(msg.state()) : TeamMessage::State::unknown;
   const auto& robot = msg.current_pose();
   m.playerNumber = robot.player_id() > 255 ? 0 : static_cast<int>(robot.player_id());
-  m.team = robot.team() >= 0 && robot.team() <= 2 ? static_cast<TeamMessage::Team>(robot.team()) : TeamMessage::Team::unknown;
+  m.team = robot.team() >= 0 && robot.team() <= 2 ? static_cast<TeamMessage::Team>(robot.team())
+                                                  : TeamMessage::Team::unknown;
   m.hasPose = robot.has_position();
   if (m.hasPose) {
     m.pose = fromProto(robot.position());
@@ -109,6 +138,22 @@ std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::ui
       return std::string("team message has a non-finite ball position or velocity");
     }
     if (!covarianceOk(m.ballCovariance)) return std::string("team message has an invalid ball.covariance");
+  }
+  m.others.reserve(static_cast<std::size_t>(msg.others_size()));
+  for (int i = 0; i < msg.others_size(); ++i) {
+    const pb::Robot& robot = msg.others(i);
+    TeamMessage::Other o;
+    o.playerNumber = robot.player_id() > 255 ? 0 : static_cast<int>(robot.player_id());
+    o.team = robot.team() >= 0 && robot.team() <= 2 ? static_cast<TeamMessage::Team>(robot.team())
+                                                    : TeamMessage::Team::unknown;
+    // A robot without a position says nothing about where an obstacle is.
+    if (!robot.has_position()) continue;
+    o.position = fromProto(robot.position()).head<2>();
+    o.covariance = fromProto(robot.covariance()).topLeftCorner<2, 2>();
+    const std::string index = "others[" + std::to_string(i) + "]";
+    if (!o.position.allFinite()) return "team message has a non-finite " + index + ".position";
+    if (!covarianceOk(o.covariance)) return "team message has an invalid " + index + ".covariance";
+    m.others.push_back(o);
   }
   return m;
 }
