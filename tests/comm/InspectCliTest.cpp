@@ -89,6 +89,10 @@ TEST(InspectCli, DecodesAStandardTeamMessage) {
   m.pose = Eigen::Vector3d(1.5, -0.25, 0.5);
   m.poseCovariance = Eigen::Matrix3d::Identity() * 0.01;
   m.timestamp = 12.5;
+  TeamMessage::Other seen;
+  seen.position = {0.75, 1.25};
+  seen.covariance << 0.04, 0.0, 0.0, 0.09;
+  m.others = {seen};
   writeBytes(scratch("team.bin"), encodeTeamMessage(m));
   const Result r = inspect("teammessage " + scratch("team.bin").string() + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -97,6 +101,10 @@ TEST(InspectCli, DecodesAStandardTeamMessage) {
   EXPECT_DOUBLE_EQ(j["current_pose"]["position"]["x"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(j["current_pose"]["position"]["y"].get<double>(), -0.25);
   EXPECT_DOUBLE_EQ(j["current_pose"]["position"]["z"].get<double>(), 0.5);
+  ASSERT_EQ(j["others"].size(), 1U);
+  EXPECT_DOUBLE_EQ(j["others"][0]["position"]["y"].get<double>(), 1.25);
+  EXPECT_EQ(j["others"][0]["team"], "UNKNOWN_TEAM");
+  EXPECT_NEAR(j["others"][0]["covariance"]["y"]["y"].get<double>(), 0.09, 1e-7);
 
   writeBytes(scratch("garbage.bin"), {0xff, 0xff, 0xff});
   const Result bad = inspect("teammessage " + scratch("garbage.bin").string());

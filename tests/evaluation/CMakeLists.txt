@@ -15,3 +15,8 @@ add_test(NAME installed_experiment_list COMMAND ${CMAKE_BINARY_DIR}/sdk-prefix/b
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(installed_experiment_list PROPERTIES FIXTURES_REQUIRED sdk_installed LABELS sdk
                      PASS_REGULAR_EXPRESSION "gaze-coverage .*ghosts .*obstacle-accuracy .*timing ")
+
+# The recall outside the own view (modules/evaluation/Evaluator/UnseenRecall.cpp), compiled in.
+fovea_add_test(unseen_recall_tests SOURCES UnseenRecallTest.cpp ${PROJECT_SOURCE_DIR}/modules/evaluation/Evaluator/UnseenRecall.cpp
+               LIBS fovea::representations)
+target_include_directories(unseen_recall_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/evaluation/Evaluator)
