@@ -16,6 +16,7 @@
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TeammateData.h"
 #include "representations/platform/FieldDimensions.h"
@@ -296,6 +297,52 @@ TEST(TeamCommunication, TeammatesReportsReachTheFusedMap) {
   EXPECT_EQ(listed({-2.0, 0.0}), 1);   // player 4's own footprint
   EXPECT_EQ(listed({-1.0, 0.05}), 0);  // A itself, as B saw it
   EXPECT_EQ(fused.size(), 4U);
+}
+
+// Only what the own camera supports is sent: an obstacle that is in the list through another
+// layer (a teammate's report, a static post) would otherwise echo between robots.
+TEST(TeamCommunication, SendsOnlyObstaclesTheOwnCameraSupports) {
+  const int port = basePort() + 5;
+  fovea::testing::Parameters p;
+  for (const auto& [name, value] : teamParameters(6, port)) p["TeamCommunication"][name] = value;
+  fovea::testing::PipelineHarness robot(fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"}}, p),
+                                        fovea::testing::Platform()
+                                            .clock(&FrameInfo::time)
+                                            .provide<RobotPose>()
+                                            .provide<ObstacleList>()
+                                            .provide<OccupancyLayer>("VisionObstacleLayer"));
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
+  const sockaddr_in local = TestSocket::address(kLoopbackBroadcast, port);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof local), 0);
+
+  OccupancyLayer& vision = robot.get<OccupancyLayer>("VisionObstacleLayer");
+  vision.reset(fovea::GridGeometry::covering({-3.7, -2.7}, {3.7, 2.7}, 0.05));
+  const fovea::GridGeometry& grid = vision.geometry;
+  // Seen occupied at 0.9 s; a cell of the second obstacle seen free.
+  vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(1.01, 0.51))), 0.9, 1.0f, 0.0f, 0.0f);
+  vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(-1.01, 0.51))), 0.9, 0.0f, 1.0f, 0.0f);
+  auto obstacle = [](Eigen::Vector2d at) {
+    Obstacle o;
+    o.centroid = at;
+    o.min = at - Eigen::Vector2d::Constant(0.05);
+    o.max = at + Eigen::Vector2d::Constant(0.05);
+    return o;
+  };
+  robot.get<ObstacleList>().obstacles = {obstacle({1.0, 0.5}), obstacle({-1.0, 0.5}), obstacle({0.0, -1.5})};
+  robot.cycle(1.0);
+
+  std::vector<std::uint8_t> buffer(2048);
+  const ssize_t n = ::recv(fd, buffer.data(), buffer.size(), MSG_DONTWAIT);
+  ::close(fd);
+  ASSERT_GT(n, 0);
+  const auto decoded = decodeTeamMessage(std::span(buffer.data(), static_cast<std::size_t>(n)));
+  ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded));
+  const auto& others = std::get<TeamMessage>(decoded).others;
+  ASSERT_EQ(others.size(), 1U);
+  EXPECT_TRUE(others[0].position.isApprox(Eigen::Vector2d(1.0, 0.5), 1e-6));
 }
 
 namespace {
