@@ -6,7 +6,7 @@
 // time. Inputs are fixed and seeded: 100 scanlines from a robot at (0.3, -0.2) facing 0.4 rad
 // (bearings within the camera's +-40 degrees, lengths 0.5-4.5 m, ending on an obstacle, endpoint
 // covariance (3 cm)^2 I: walking-robot uncertainty at about 1.5 m), and four teammates, each
-// reporting six obstacles (the message budget holds about eight) with covariance
+// reporting six obstacles (the 512-byte message holds about nine) with covariance
 // (10 cm)^2 I; their messages are re-received every 0.5 s (the sendInterval), so the layer
 // fades and is re-stamped as on a robot. Run from the repository root (the field file is read
 // from configs/fields/).
