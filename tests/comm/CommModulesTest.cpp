@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <thread>
@@ -14,9 +15,13 @@
 #include "fovea/testing/Harness.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
+#include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TeammateData.h"
+#include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
+#include "robocup_humanoid.pb.h"
 
 namespace {
 
@@ -211,6 +216,133 @@ TEST(TeamCommunication, SentMessagesAreStandardAndWithinBudget) {
   ::close(fd);
   EXPECT_EQ(messages, 2);
   EXPECT_EQ(robot.get<TeammateData>().packetsSent, 2U);
+}
+
+// The shared obstacle layer end to end: robot B (fovea) sends its ObstacleList as `others`, a
+// robot of another team's software (player 4, standard fields only) sends its own; robot A's
+// SharedObstacleMapper lays both and its fusion lists them, leaving out A itself and B.
+TEST(TeamCommunication, TeammatesReportsReachTheFusedMap) {
+  const int port = basePort() + 4;
+  auto team = [&](int player) {
+    fovea::testing::Parameters p;
+    for (const auto& [name, value] : teamParameters(player, port)) p["TeamCommunication"][name] = value;
+    return p;
+  };
+  fovea::testing::PipelineHarness b(
+      fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"}}, team(2)),
+      fovea::testing::Platform().clock(&FrameInfo::time).provide<RobotPose>().provide<ObstacleList>());
+  fovea::testing::Parameters aParameters = team(1);
+  aParameters["ObstacleMapFusion"]["layers"] = YAML::Load("[TeammateObstacleLayer, SharedObstacleLayer]");
+  fovea::testing::PipelineHarness a(
+      fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"},
+                                  {"TeammateObstacleLayer", "TeammateObstacleMapper"},
+                                  {"SharedObstacleLayer", "SharedObstacleMapper"},
+                                  {"ObstacleMap", "ObstacleMapFusion"},
+                                  {"ObstacleList", "ObstacleMapFusion"}},
+                                 aParameters),
+      fovea::testing::Platform().clock(&FrameInfo::time).provide<RobotPose>().provide<FieldDimensions>());
+  a.get<RobotPose>().x = -1.0;
+  a.get<RobotPose>().y = 0.0;
+
+  RobotPose& pose = b.get<RobotPose>();
+  pose.x = 2.5;
+  pose.y = 1.0;
+  pose.covariance = Eigen::Vector3d(0.01, 0.01, 0.0004).asDiagonal();
+  auto obstacle = [](Eigen::Vector2d at) {
+    Obstacle o;
+    o.centroid = at;
+    o.min = at - Eigen::Vector2d::Constant(0.1);
+    o.max = at + Eigen::Vector2d::Constant(0.1);
+    o.covariance = Eigen::Matrix2d::Identity() * 0.001;
+    return o;
+  };
+  b.get<ObstacleList>().obstacles = {obstacle({-1.0, 0.05}), obstacle({1.0, -0.5})};
+
+  robocup::humanoid::Message foreign;
+  foreign.mutable_current_pose()->set_player_id(4);
+  foreign.mutable_current_pose()->mutable_position()->set_x(-2.0);
+  auto* seen = foreign.add_others();
+  seen->mutable_position()->set_x(0.5f);
+  seen->mutable_position()->set_y(1.5f);
+  const std::string bytes = foreign.SerializeAsString();
+  TestSocket raw;
+  raw.send(kLoopbackBroadcast, port, std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+
+  b.cycle(0.0);
+  bool heard = false;
+  for (int i = 0; i < 200 && !heard; ++i) {
+    a.cycle(0.0);
+    heard = a.get<TeammateData>().teammates.size() == 2;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(heard);
+  const TeammateData::Teammate& fromB = a.get<TeammateData>().teammates[0];
+  ASSERT_EQ(fromB.playerNumber, 2);
+  ASSERT_EQ(fromB.obstacles.size(), 2U);
+  // Nearest to B first; B's pose uncertainty carried to the obstacle: position block plus the
+  // heading variance times the lever arm (-1.5, -1.5) turned across, (1.5, -1.5).
+  EXPECT_TRUE(fromB.obstacles[0].position.isApprox(Eigen::Vector2d(1.0, -0.5), 1e-6));
+  EXPECT_NEAR(fromB.obstacles[0].covariance(0, 0), 0.001 + 0.01 + 0.0004 * 2.25, 1e-7);
+  EXPECT_NEAR(fromB.obstacles[0].covariance(0, 1), -0.0004 * 2.25, 1e-7);
+  EXPECT_EQ(fromB.obstacles[0].team, 0);
+
+  const std::vector<Obstacle>& fused = a.get<ObstacleList>().obstacles;
+  auto listed = [&](Eigen::Vector2d at) {
+    return std::count_if(fused.begin(), fused.end(),
+                         [&](const Obstacle& o) { return (o.centroid - at).norm() < 0.05; });
+  };
+  EXPECT_EQ(listed({1.0, -0.5}), 1);   // B's report
+  EXPECT_EQ(listed({0.5, 1.5}), 1);    // the foreign robot's report
+  EXPECT_EQ(listed({2.5, 1.0}), 1);    // B's own footprint (TeammateObstacleLayer)
+  EXPECT_EQ(listed({-2.0, 0.0}), 1);   // player 4's own footprint
+  EXPECT_EQ(listed({-1.0, 0.05}), 0);  // A itself, as B saw it
+  EXPECT_EQ(fused.size(), 4U);
+}
+
+// Only what the own camera supports is sent: an obstacle that is in the list through another
+// layer (a teammate's report, a static post) would otherwise echo between robots.
+TEST(TeamCommunication, SendsOnlyObstaclesTheOwnCameraSupports) {
+  const int port = basePort() + 5;
+  fovea::testing::Parameters p;
+  for (const auto& [name, value] : teamParameters(6, port)) p["TeamCommunication"][name] = value;
+  fovea::testing::PipelineHarness robot(fovea::testing::makeConfig({{"TeammateData", "TeamCommunication"}}, p),
+                                        fovea::testing::Platform()
+                                            .clock(&FrameInfo::time)
+                                            .provide<RobotPose>()
+                                            .provide<ObstacleList>()
+                                            .provide<OccupancyLayer>("VisionObstacleLayer"));
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
+  const sockaddr_in local = TestSocket::address(kLoopbackBroadcast, port);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof local), 0);
+
+  OccupancyLayer& vision = robot.get<OccupancyLayer>("VisionObstacleLayer");
+  vision.reset(fovea::GridGeometry::covering({-3.7, -2.7}, {3.7, 2.7}, 0.05));
+  const fovea::GridGeometry& grid = vision.geometry;
+  // Seen occupied at 0.9 s; a cell of the second obstacle seen free.
+  vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(1.01, 0.51))), 0.9, 1.0f, 0.0f, 0.0f);
+  vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(-1.01, 0.51))), 0.9, 0.0f, 1.0f, 0.0f);
+  auto obstacle = [](Eigen::Vector2d at) {
+    Obstacle o;
+    o.centroid = at;
+    o.min = at - Eigen::Vector2d::Constant(0.05);
+    o.max = at + Eigen::Vector2d::Constant(0.05);
+    return o;
+  };
+  robot.get<ObstacleList>().obstacles = {obstacle({1.0, 0.5}), obstacle({-1.0, 0.5}), obstacle({0.0, -1.5})};
+  robot.cycle(1.0);
+
+  std::vector<std::uint8_t> buffer(2048);
+  const ssize_t n = ::recv(fd, buffer.data(), buffer.size(), MSG_DONTWAIT);
+  ::close(fd);
+  ASSERT_GT(n, 0);
+  const auto decoded = decodeTeamMessage(std::span(buffer.data(), static_cast<std::size_t>(n)));
+  ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded));
+  const auto& others = std::get<TeamMessage>(decoded).others;
+  ASSERT_EQ(others.size(), 1U);
+  EXPECT_TRUE(others[0].position.isApprox(Eigen::Vector2d(1.0, 0.5), 1e-6));
 }
 
 namespace {
