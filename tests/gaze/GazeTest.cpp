@@ -15,6 +15,7 @@
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/HeadMotionRequest.h"
+#include "representations/behavior/Path.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleMap.h"
@@ -69,9 +70,9 @@ TEST(Entropy, EquationTwo) {
   EXPECT_DOUBLE_EQ(shannonEntropy(std::nan("")), 0.0);
 }
 
-/// The occupancy entropy alone: striker factors 1 and no front term.
+/// The occupancy entropy alone: striker factors 1 and no path term.
 Values occupancyOnly() {
-  return {{"frontGain", YAML::Node(0.0)},
+  return {{"pathGain", YAML::Node(0.0)},
           {"roleFactors", YAML::Load("{goalie: [0.6, 0.6, 1.5], striker: [1, 1, 1], defender: [1.2, 0.8, 0.8]}")}};
 }
 
@@ -160,13 +161,14 @@ TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
   EXPECT_TRUE(h.get<EntropyMap>().sources.empty());
 }
 
-TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWidensTheFront) {
-  ModuleHarness h(
-      "EntropyMapProvider",
-      {{"frontGain", YAML::Node(1.0)}, {"frontWindow", YAML::Node(2.0)}, {"frontLookahead", YAML::Node(1.0)}},
-      entropyInputs().provide<CameraMatrix>().provide<WalkRequest>());
-  h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the front term
+TEST(EntropyMapProvider, CellsAlongThePathGainBitsUntilTheCameraSeesThem) {
+  ModuleHarness h("EntropyMapProvider",
+                  {{"pathGain", YAML::Node(1.0)}, {"pathWindow", YAML::Node(2.0)}, {"pathLength", YAML::Node(2.0)},
+                   {"pathCorridor", YAML::Node(0.3)}},
+                  entropyInputs().provide<CameraMatrix>().provide<Path>());
+  h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the path term
   h.get<RobotPose>() = certainPose();
+  h.get<RobotDescription>().body.radius = 0.12;
   h.get<CameraInfo>().width = 640;
   h.get<CameraInfo>().height = 480;
   h.get<CameraInfo>().horizontalFov = 1.1345;
@@ -175,19 +177,29 @@ TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWiden
     h.get<CameraMatrix>().cameraInRobot = fovea::cameraInRobot(chain, 0.0, 0.0, pan, tilt);
     h.get<CameraMatrix>().valid = true;
   };
+  // The way ahead bends: 1 m straight on, then 2 m to the left.
+  Path& path = h.get<Path>();
+  path.valid = true;
+  path.waypoints = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 2.0}};
   const EntropyMap& e = h.get<EntropyMap>();
   const fovea::GridGeometry g = uniformMap(0.0f).geometry;
-  const fovea::CellIndex ahead = g.cellOf({1.0, 0.0});
-  const fovea::CellIndex behind = g.cellOf({-1.0, 0.0});
-  const fovea::CellIndex left = g.cellOf({1.2 * std::cos(1.4), 1.2 * std::sin(1.4)});  // 80 deg
+  const fovea::CellIndex ahead = g.cellOf({0.6, 0.1});
+  const fovea::CellIndex round = g.cellOf({1.1, 0.8});     // on the second leg, within 2 m of path
+  const fovea::CellIndex beyond = g.cellOf({1.0, 1.5});    // 2.5 m along: past pathLength
+  const fovea::CellIndex aside = g.cellOf({0.6, -0.5});    // 0.5 m off the path
+  const fovea::CellIndex under = g.cellOf({0.05, 0.0});    // under the robot
+  const fovea::CellIndex straightOn = g.cellOf({1.8, 0.0});  // where a fixed front would be
 
-  look(-2.0, 0.5);  // behind to the right: nothing of the front in view
+  look(-2.0, 0.5);  // behind to the right: nothing of the way in view
   h.cycle(0.0);
   EXPECT_NEAR(e.entropyAt(ahead), 1.0, 1e-6) << "never seen: the full gain";
-  EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
-  EXPECT_NEAR(e.entropyAt(left), 0.0, 1e-6) << "outside the +-45 deg front";
+  EXPECT_NEAR(e.entropyAt(round), 1.0, 1e-6) << "round the corner, on the path";
+  EXPECT_NEAR(e.entropyAt(beyond), 0.0, 1e-6) << "beyond pathLength";
+  EXPECT_NEAR(e.entropyAt(aside), 0.0, 1e-6) << "outside the corridor";
+  EXPECT_NEAR(e.entropyAt(under), 0.0, 1e-6) << "under the robot";
+  EXPECT_NEAR(e.entropyAt(straightOn), 0.0, 1e-6) << "straight on, but not on the path";
 
-  look(0.0, 0.5);  // straight ahead: the optical axis meets the ground about 1 m away
+  look(0.0, 0.6);  // straight ahead: the optical axis meets the ground about 0.8 m away
   h.cycle(1.0);
   EXPECT_NEAR(e.entropyAt(ahead), 0.0, 1e-6) << "in view now";
 
@@ -195,11 +207,10 @@ TEST(EntropyMapProvider, FrontCellsGainBitsUntilTheCameraSeesThemAndTurningWiden
   h.cycle(2.0);
   EXPECT_NEAR(e.entropyAt(ahead), 0.5, 1e-3) << "out of view for 1 s of the 2 s window";
 
-  h.get<WalkRequest>().mode = WalkRequest::Mode::velocity;
-  h.get<WalkRequest>().vtheta = 1.0;  // turning left: the front of the next second counts
-  h.cycle(2.1);
-  EXPECT_NEAR(e.entropyAt(left), 1.0, 1e-6);
-  EXPECT_NEAR(e.entropyAt(behind), 0.0, 1e-6);
+  path.valid = false;  // the robot stops: no way ahead, no gain
+  h.cycle(3.0);
+  EXPECT_NEAR(e.entropyAt(ahead), 0.0, 1e-6);
+  EXPECT_NEAR(e.entropyAt(round), 0.0, 1e-6);
 }
 
 TEST(EntropyMapProvider, RejectsIncompleteRoleFactors) {

@@ -7,7 +7,8 @@
 // (1.0, -0.5), the 2024 field's goal posts as landmarks. Nothing is cached between cycles by the
 // modules, so repeating a cycle on the same inputs is the per-cycle cost.
 //  EntropyMapProvider/field:9x6/res:5cm          equation (2) over the map, landmark and ball blobs,
-//                                                 the front term (camera footprint recorded),
+//                                                 the path term (camera footprint recorded; a
+//                                                 planned path of 2.6 m with one corner),
 //                                                 candidates (K = 8) over the feasible disc
 //  ActiveGazeControl/field:9x6/res:5cm/K:<k>     FOVE (equation (7)) of K candidates and the current
 //                                                 target, from the provider's EntropyMap and candidates
@@ -25,6 +26,7 @@
 #include "representations/behavior/EntropyMap.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/HeadMotionRequest.h"
+#include "representations/behavior/Path.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
@@ -100,7 +102,7 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
     config.parameters["EntropyMapProvider"]["candidates"] = {YAML::Node(candidates), {}};
     for (const auto& d : {platformEntry<ObstacleMap>("ObstacleMap"), platformEntry<FieldDimensions>("FieldDimensions"),
                           platformEntry<JointAngles>("JointAngles"), platformEntry<BallModel>("BallModel"),
-                          platformEntry<CameraMatrix>("CameraMatrix")})
+                          platformEntry<CameraMatrix>("CameraMatrix"), platformEntry<Path>("Path")})
       platform.provides.push_back(d);
   } else {
     platform.provides.push_back(platformEntry<EntropyMap>("EntropyMap"));
@@ -132,6 +134,9 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
     ball.position = {1.0, -0.5};
     ball.covariance = Eigen::Vector4d(0.04, 0.04, 0.1, 0.1).asDiagonal();
     ball.timeSinceLastSeen = 0.8;
+    Path& path = bb.get<Path>();
+    path.valid = true;
+    path.waypoints = {{pose.x, pose.y}, {-0.3, 0.9}, {0.5, -0.2}};
   }
   return pipeline;
 }

@@ -1,2 +1,2 @@
-fovea_add_module(EntropyMapProvider SOURCES EntropyMapProvider.cpp GazeCandidateSearch.cpp RobotFront.cpp)
-fovea_optimise_when_sanitized(EntropyMapProvider.cpp GazeCandidateSearch.cpp RobotFront.cpp)
+fovea_add_module(EntropyMapProvider SOURCES EntropyMapProvider.cpp GazeCandidateSearch.cpp PathFront.cpp)
+fovea_optimise_when_sanitized(EntropyMapProvider.cpp GazeCandidateSearch.cpp PathFront.cpp)

@@ -2,7 +2,7 @@
 // docs/gaze.md).
 //
 // Entropy map, per cell of the ObstacleMap's grid:
-//   H = f_occ * H_occ(p) + sum of the landmark and ball blobs at the cell + front gain   [bits]
+//   H = f_occ * H_occ(p) + sum of the landmark and ball blobs at the cell + path gain   [bits]
 // H_occ is equation (2), read from a 4096-entry table over p (the error of the table is below
 // 0.01 bit except within 1e-3 of p = 0 and 1, where it is below 0.015). Static knowledge: one
 // isotropic Gaussian blob (landmarkSigma) per goal post and landmark pole, of height
@@ -17,7 +17,9 @@
 // so the ball pulls the gaze back as its estimate ages or spreads. A ball never seen adds nothing:
 // the occupancy entropy already drives the search. The role factors (f_occ, f_landmark, f_ball)
 // come from `roleFactors` for the RobotRole (or the `role` parameter without a role provider).
-// The robot's front gains bits with the time its cells were last in the camera's view (RobotFront).
+// The way ahead, the cells along the next metres of the planned Path, gains bits with the time
+// they were last in the camera's view (PathFront): what the robot is about to walk into is what it
+// should have seen; a robot with no path (standing) adds nothing.
 //
 // Candidates (equations (3)-(6)): every cell on a candidateSpacing lattice inside the feasible gaze
 // area (distance from the robot in [minDistance, maxDistance], head pan and tilt to look at it
@@ -48,10 +50,11 @@
 
 #include "EntropyMapProviderParameters.h"
 #include "GazeCandidateSearch.h"
-#include "RobotFront.h"
+#include "PathFront.h"
 #include "fovea/Module.h"
 #include "fovea/math/GaussianStamp.h"
 #include "representations/behavior/EntropyMap.h"
+#include "representations/behavior/Path.h"
 #include "representations/behavior/GazeCandidates.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
@@ -63,7 +66,6 @@
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/JointAngles.h"
 #include "representations/platform/RobotDescription.h"
-#include "representations/platform/WalkRequest.h"
 
 namespace {
 
@@ -83,7 +85,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
         .use(&EntropyMapProvider::role_)
         .use(&EntropyMapProvider::cameraMatrix_)
         .use(&EntropyMapProvider::cameraInfo_)
-        .use(&EntropyMapProvider::walk_);
+        .use(&EntropyMapProvider::path_);
     d.provide(&EntropyMapProvider::entropy_).provide(&EntropyMapProvider::candidates_);
     d.parameter("roleFactors", &Params::roleFactors,
                 "per role (goalie, striker, defender): factors for [occupancy entropy, landmarks, ball]")
@@ -118,28 +120,19 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
         .range(1e-3, 1000.0);
     d.parameter("ballMinWeight", &Params::ballMinWeight, "share of the ball weight kept right after seeing it")
         .range(0.0, 1.0);
-    d.parameter("frontGain", &Params::frontGain, "bits a front cell gains when out of view for frontWindow (0: off)")
+    d.parameter("pathGain", &Params::pathGain,
+                "bits a cell along the planned path gains when out of view for pathWindow (0: off)")
         .withUnit("bit")
         .range(0.0, 100.0);
-    d.parameter("frontWindow", &Params::frontWindow, "time out of view at which a front cell's gain is full")
+    d.parameter("pathWindow", &Params::pathWindow, "time out of view at which a path cell's gain is full")
         .withUnit("s")
         .range(1e-3, 600.0);
-    d.parameter("frontLookahead", &Params::frontLookahead,
-                "while turning, the front extends to where it will be this much later")
-        .withUnit("s")
-        .range(0.0, 10.0);
-    d.parameter("frontMargin", &Params::frontMargin, "distance beyond the front within which footprints are recorded")
+    d.parameter("pathLength", &Params::pathLength, "how far along the planned path, from the robot, cells gain")
         .withUnit("m")
-        .range(0.0, 10.0);
-    d.parameter("frontBearing", &Params::frontBearing, "half-angle of the robot's front")
-        .withUnit("rad")
-        .range(0.0, 1.5708);
-    d.parameter("frontMinDistance", &Params::frontMinDistance, "inner radius of the robot's front")
+        .range(0.0, 20.0);
+    d.parameter("pathCorridor", &Params::pathCorridor, "half-width of the corridor along the path whose cells gain")
         .withUnit("m")
-        .range(0.0, 10.0);
-    d.parameter("frontMaxDistance", &Params::frontMaxDistance, "outer radius of the robot's front")
-        .withUnit("m")
-        .range(0.0, 10.0);
+        .range(0.0, 5.0);
     d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius up to which blobs are laid on the map")
         .range(0.5, 5.0);
     d.parameter("candidates", &Params::candidates, "size K of the candidate list").range(1, 64);
@@ -217,8 +210,9 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     addLandmarks(out, factors[1]);
     addBall(out, factors[2]);
     for (const EntropySource& s : out.sources) stamp(out, s);
-    front_.add(out, *pose_, walk_.provided() ? &*walk_ : nullptr, cameraMatrix_.provided() ? &*cameraMatrix_ : nullptr,
-               cameraInfo_.provided() ? &*cameraInfo_ : nullptr, params);
+    front_.add(out, *pose_, robot_->body.radius, path_.provided() ? &*path_ : nullptr,
+               cameraMatrix_.provided() ? &*cameraMatrix_ : nullptr, cameraInfo_.provided() ? &*cameraInfo_ : nullptr,
+               params);
 
     GazeCandidates& candidates = *candidates_;
     candidates.time = out.time;
@@ -294,12 +288,12 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
   fovea::In<RobotRole> role_;
   fovea::In<CameraMatrix> cameraMatrix_;
   fovea::In<CameraInfo> cameraInfo_;
-  fovea::In<WalkRequest> walk_;
+  fovea::In<Path> path_;
   fovea::Out<EntropyMap> entropy_;
   fovea::Out<GazeCandidates> candidates_;
 
   std::array<float, kTableSize> table_{};
-  RobotFront front_;
+  PathFront front_;
 };
 
 FOVEA_MODULE(EntropyMapProvider,

@@ -5,7 +5,7 @@
 #include <vector>
 
 /// The EntropyMapProvider's parameters (declared and documented in EntropyMapProvider.cpp), shared
-/// by the map, the robot's front and the candidate search.
+/// by the map, the way ahead (PathFront) and the candidate search.
 struct EntropyMapProviderParameters {
   /// role -> [occupancy, landmarks, ball] factors
   std::map<std::string, std::vector<double>> roleFactors = {
@@ -21,13 +21,10 @@ struct EntropyMapProviderParameters {
   double ballSigmaFull = 0.5;
   double ballAgeFull = 1.5;
   double ballMinWeight = 0.1;
-  double frontGain = 6.0;
-  double frontBearing = 0.785;
-  double frontMinDistance = 0.2;
-  double frontMaxDistance = 1.5;
-  double frontWindow = 2.0;
-  double frontMargin = 0.6;
-  double frontLookahead = 1.0;
+  double pathGain = 6.0;
+  double pathWindow = 2.0;
+  double pathLength = 2.0;
+  double pathCorridor = 0.3;
   double stampSigmas = 2.5;
   int candidates = 8;
   double suppressionDistance = 0.6;

@@ -6,7 +6,8 @@
 // is taken within `tolerance`, and after the last the trajectory starts over if `loop`, else the
 // robot stands. The walking engine limits speed and acceleration per axis; the velocity is scaled
 // down to those limits here so that the robot keeps to the straight line when it walks sideways
-// or backwards.
+// or backwards. The way ahead is provided as a Path too (the robot's position, then the waypoints
+// still to come, once round for a loop), so that the gaze can watch what the robot walks into.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -16,7 +17,9 @@
 
 #include "fovea/Module.h"
 #include "fovea/math/Angle.h"
+#include "representations/behavior/Path.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/platform/FrameInfo.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
 
@@ -34,8 +37,8 @@ struct TrajectoryWalkerParameters {
 class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
-    d.require(&TrajectoryWalker::pose_).require(&TrajectoryWalker::robot_);
-    d.provide(&TrajectoryWalker::request_);
+    d.require(&TrajectoryWalker::pose_).require(&TrajectoryWalker::robot_).require(&TrajectoryWalker::frame_);
+    d.provide(&TrajectoryWalker::request_).provide(&TrajectoryWalker::path_);
     d.parameter("x", &Params::x, "waypoint x coordinates, field frame").withUnit("m").range(-100.0, 100.0);
     d.parameter("y", &Params::y, "waypoint y coordinates, as many as x").withUnit("m").range(-100.0, 100.0);
     d.parameter("speed", &Params::speed, "walking speed towards the waypoint").withUnit("m/s").range(0.0, 5.0);
@@ -69,6 +72,7 @@ class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
     const RobotPose& pose = *pose_;
     WalkRequest& out = *request_;
     out = WalkRequest{};
+    *path_ = Path{};
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta) || next_ >= params.x.size())
       return;
     Eigen::Vector2d toWaypoint(params.x[next_] - pose.x, params.y[next_] - pose.y);
@@ -101,12 +105,36 @@ class TrajectoryWalker : public fovea::Module<TrajectoryWalkerParameters> {
     out.vx = velocity.x();
     out.vy = velocity.y();
     out.vtheta = params.turnGain * error;
+    providePath(pose);
   }
 
  private:
   fovea::In<RobotPose> pose_;
   fovea::In<RobotDescription> robot_;
+  void providePath(const RobotPose& pose) {
+    Path& path = *path_;
+    path.valid = true;
+    path.targetReachable = true;
+    path.time = frame_->time;
+    path.waypoints = {Eigen::Vector2d(pose.x, pose.y)};
+    const std::size_t n = params.x.size();
+    const std::size_t count = params.loop ? n : n - next_;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = (next_ + k) % n;
+      path.waypoints.emplace_back(params.x[i], params.y[i]);
+    }
+    path.length = 0.0;
+    for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+      path.length += (path.waypoints[k] - path.waypoints[k - 1]).norm();
+    }
+    path.cost = path.length;
+    const Eigen::Vector2d last = path.waypoints.back() - path.waypoints[path.waypoints.size() - 2];
+    path.target = fovea::Pose2(path.waypoints.back(), std::atan2(last.y(), last.x()));
+  }
+
+  fovea::In<FrameInfo> frame_;
   fovea::Out<WalkRequest> request_;
+  fovea::Out<Path> path_;
   std::size_t next_ = 0;
 };
 
