@@ -1,9 +1,10 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "FieldLoader.h"
 #include "RobotLoader.h"
@@ -95,7 +96,8 @@ TEST(FieldFile, ErrorsNameTheLocationAndTheRightValue) {
   EXPECT_EQ(errorOf(load, writeFile("f2.yaml", fieldWith("lineWidth:", "lineWidht:"))),
             "F:8:1: unknown key 'lineWidht' (did you mean 'lineWidth'?)");
   EXPECT_EQ(errorOf(load, writeFile("f3.yaml", fieldWith("    colour: yellow", "    colour: yelow"))),
-            "F:34:13: 'goals.opponent.colour' names colour 'yelow', which 'colours' does not define (did you mean 'yellow'?)");
+            "F:34:13: 'goals.opponent.colour' names colour 'yelow', which 'colours' does not define (did you mean "
+            "'yellow'?)");
   EXPECT_EQ(errorOf(load, writeFile("f4.yaml", fieldWith("  - {position: [0.0, 2.4]", "  - {position: [0.0, x]"))),
             "F:43:22: 'poles[0].position[1]' must be a number m, got 'x'");
   EXPECT_EQ(errorOf(load, writeFile("f5.yaml", fieldWith("  ball: [255, 120, 0]", "  ball: [255, 120]"))),
@@ -116,6 +118,15 @@ TEST(RobotFile, Dd2010) {
   EXPECT_DOUBLE_EQ(r.angularUncertainty.walkingTilt, 0.04);
   const auto m = fovea::loadRobot("robots/modern-kidsize.yaml");
   EXPECT_NEAR(m.camera.horizontalFov, 80.0 * 3.14159265358979 / 180.0, 1e-9);
+  // The NAO's documented numbers agree with each other: a 4:3 image of 56.3 deg horizontal field
+  // of view is 43.7 deg high, and the top camera sits about half a metre above the ground.
+  const auto nao = fovea::loadRobot("robots/nao-v6.yaml");
+  const double vertical =
+      2.0 * std::atan(std::tan(nao.camera.horizontalFov / 2.0) * nao.camera.height / nao.camera.width);
+  EXPECT_NEAR(vertical * 180.0 / 3.14159265358979, 43.7, 0.2);
+  const double cameraHeight = nao.head.neckOffset.z() + nao.head.cameraOffset.z();
+  EXPECT_GT(cameraHeight, 0.45);
+  EXPECT_LT(cameraHeight, nao.body.height);
 }
 
 TEST(RobotFile, ErrorsNameTheLocationAndTheRightValue) {
@@ -132,7 +143,8 @@ TEST(RobotFile, ErrorsNameTheLocationAndTheRightValue) {
             "F:17:12: 'head.tiltMax' must be a number in (-0.5236, 1.6] rad, got '-0.6'");
   EXPECT_EQ(errorOf(load, writeFile("r3.yaml", robotWith("  maxSpeed: 6.0", "  maxSped: 6.0"))),
             "F:18:3: unknown key 'head.maxSped' (did you mean 'maxSpeed'?)");
-  EXPECT_EQ(errorOf(load, writeFile("r4.yaml", robotWith("  neckOffset: [0.0, 0.0, 0.50]", "  neckOffset: [0.0, 0.0, 0.70]"))),
+  EXPECT_EQ(errorOf(load, writeFile("r4.yaml",
+                                    robotWith("  neckOffset: [0.0, 0.0, 0.50]", "  neckOffset: [0.0, 0.0, 0.70]"))),
             "F:11:15: 'head.neckOffset' must put the neck above the ground and below 'body.height' (0.600000 m)");
   fs::remove_all(scratchDir());
 }
@@ -145,7 +157,7 @@ TEST(ScenarioFile, Fig2) {
   EXPECT_FALSE(s.robots[0].opponent);
   EXPECT_DOUBLE_EQ(s.robots[0].start.theta, 0.0);  // facing the yellow goal at +x
   EXPECT_FALSE(s.robots[1].opponent);
-  EXPECT_LT(s.robots[1].start.x, -2.0);            // the teammate near the blue goal
+  EXPECT_LT(s.robots[1].start.x, -2.0);  // the teammate near the blue goal
   // The own team's robots run their own pipelines, each with its own player number.
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(s.robots[i].controller, fovea::Controller::cognition) << i;
@@ -172,7 +184,8 @@ TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
     std::ofstream(file) << "field: " << fs::absolute("configs/fields/kidsize-2011.yaml").string() << "\n"
                         << "robot: " << fs::absolute("robots/dd2010.yaml").string() << "\n"
                         << "ball: {position: [0, 0]}\n"
-                        << "robots:\n" << robots;
+                        << "robots:\n"
+                        << robots;
     return file;
   };
   EXPECT_EQ(errorOf(load, scenario("s1.yaml", "  - {name: a, team: own, controller: cognitoin, pose: [0, 0, 0]}\n")),
