@@ -38,10 +38,10 @@ struct PathPlannerParameters {
   double proximityWidth = 0.2;     ///< m, assumption
   double proximityCost = 2.0;      ///< assumption
   double unknownCost = 0.5;        ///< assumption: half again as costly as known free space
-  /// Fitted to the benchmark (tools/bench/PathPlannerBench.cpp): about 2 ms of search on the
+  /// Fitted to the benchmark (tools/bench/PathPlannerBench.cpp): about 2 ms of CPU on the
   /// machine the figures in docs/navigation.md were taken on; a search across a 9 x 6 m field
   /// with unknown cells takes about 15000.
-  int maxExpansions = 20000;
+  int maxExpansions = 16000;
 };
 
 class PathPlanner : public fovea::Module<PathPlannerParameters> {
