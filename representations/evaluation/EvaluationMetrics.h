@@ -3,9 +3,11 @@
 #include <cereal/details/traits.hpp>
 #include <cereal/types/map.hpp>
 #include <cereal/types/string.hpp>
+#include <cereal/types/vector.hpp>
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "fovea/Representation.h"
 
@@ -36,6 +38,77 @@ struct LocalizationMetrics {
   }
 };
 
+/// Matches within one slice of the map score (a distance band or an obstacle kind), pooled over
+/// the evaluated cycles like MapMetrics' totals.
+struct MatchCounts {
+  std::uint64_t reported = 0;  ///< reported obstacles attributed to the slice
+  std::uint64_t truths = 0;    ///< true obstacles in the slice
+  std::uint64_t matched = 0;   ///< of the reported ones, those matched (equal to the matched true ones for bands)
+  std::uint64_t found = 0;     ///< of the true ones, those matched
+  double precision = 1.0;      ///< matched / reported (1 when nothing was reported)
+  double recall = 1.0;         ///< found / truths (1 when there was nothing to find)
+
+  void finish() {
+    precision = reported ? static_cast<double>(matched) / static_cast<double>(reported) : 1.0;
+    recall = truths ? static_cast<double>(found) / static_cast<double>(truths) : 1.0;
+  }
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(precision), CEREAL_NVP(recall), CEREAL_NVP(reported), CEREAL_NVP(truths), CEREAL_NVP(matched),
+       CEREAL_NVP(found));
+  }
+};
+
+/// A map from names to values whose JSON is an object with one member per name (cereal's default
+/// for std::map is a list of key/value pairs).
+template <class T>
+struct NamedTable {
+  std::map<std::string, T> entries;
+
+  T& operator[](const std::string& name) { return entries[name]; }
+  template <class Archive>
+  void save(Archive& ar) const {
+    if constexpr (cereal::traits::is_text_archive<Archive>::value) {
+      for (const auto& [name, value] : entries) ar(cereal::make_nvp(name, value));
+    } else {
+      ar(entries);
+    }
+  }
+  template <class Archive>
+  void load(Archive& ar) {
+    static_assert(!cereal::traits::is_text_archive<Archive>::value, "NamedTable loads from binary archives only");
+    ar(entries);
+  }
+};
+
+/// How far behind a moving true obstacle (robot or pole) the fused map keeps occupied cells: per
+/// cycle and moving obstacle, the largest distance along its recent path from the back of its body
+/// to an occupied cell that its body covered (docs/evaluation.md "trail").
+struct TrailMetrics {
+  std::uint64_t samples = 0;  ///< (cycle, moving obstacle) pairs
+  double mean = 0.0;          ///< m
+  double max = 0.0;           ///< m
+
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(samples), CEREAL_NVP(mean), CEREAL_NVP(max));
+  }
+};
+
+/// One false positive or miss at a sample time, for the cause figure.
+struct MapError {
+  double time = 0.0;  ///< s
+  double x = 0.0;     ///< m, field frame: the reported centroid (false positive) or the true obstacle (miss)
+  double y = 0.0;     ///< m
+  bool miss = false;  ///< a true obstacle not found; else a reported obstacle matching nothing
+  std::string cause;  ///< docs/evaluation.md "causes"
+
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(time), CEREAL_NVP(x), CEREAL_NVP(y), CEREAL_NVP(miss), CEREAL_NVP(cause));
+  }
+};
+
 /// Obstacle-level accuracy of ObstacleList against the true robots and obstacles (time-averaged
 /// over the evaluated cycles, as the pooled counts below define).
 struct MapMetrics {
@@ -45,10 +118,21 @@ struct MapMetrics {
   /// True obstacles with a reported one within the match radius / all true ones, over all cycles.
   double recall = 0.0;
   double positionError = 0.0;  ///< m, mean distance of the matched pairs
+  /// By distance from the true robot ("0-1", "1-2", "2-3", "3+" m): reported obstacles by their
+  /// centroid's distance, true ones by theirs.
+  NamedTable<MatchCounts> bands;
+  /// By kind ("robot", "pole", "post"): a reported obstacle belongs to the kind of the true one it
+  /// matched, an unmatched one to the kind of the nearest true one.
+  NamedTable<MatchCounts> kinds;
+  TrailMetrics trail;                          ///< with an ObstacleMap provider and a moving obstacle
+  NamedTable<std::uint64_t> falsePositives;    ///< unmatched reported obstacles per cause, over all cycles
+  NamedTable<std::uint64_t> misses;            ///< unmatched true obstacles per cause, over all cycles
+  std::vector<MapError> errors;                ///< every false positive and miss at the sample times
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(precision), CEREAL_NVP(recall), CEREAL_NVP(positionError));
+    ar(CEREAL_NVP(precision), CEREAL_NVP(recall), CEREAL_NVP(positionError), CEREAL_NVP(bands), CEREAL_NVP(kinds),
+       CEREAL_NVP(trail), CEREAL_NVP(falsePositives), CEREAL_NVP(misses), CEREAL_NVP(errors));
   }
 };
 

@@ -15,6 +15,7 @@
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/SectorObstacleModel.h"
 #include "representations/platform/CameraInfo.h"
@@ -50,6 +51,7 @@ class Harness {
       if (m == "BallModel") platform.provides.push_back({m, &fovea::typeOps<BallModel>()});
       if (m == "ObstacleList") platform.provides.push_back({m, &fovea::typeOps<ObstacleList>()});
       if (m == "SectorObstacleModel") platform.provides.push_back({m, &fovea::typeOps<SectorObstacleModel>()});
+      if (m == "ObstacleMap") platform.provides.push_back({m, &fovea::typeOps<ObstacleMap>()});
     }
     platform.restrictedTo["GroundTruth"] = "evaluation";
     pipeline_ = std::make_unique<fovea::Pipeline>(config, registry(), platform);
@@ -308,6 +310,102 @@ TEST(Evaluator, MapPrecisionRecallAndPositionError) {
   EXPECT_DOUBLE_EQ(h.metrics().map.precision, 0.5);
   EXPECT_DOUBLE_EQ(h.metrics().map.recall, 0.5);
   EXPECT_NEAR(h.metrics().map.positionError, 0.1, 1e-9);
+}
+
+Obstacle reportedAt(const Eigen::Vector2d& centroid) {
+  Obstacle o;
+  o.centroid = centroid;
+  return o;
+}
+
+TEST(Evaluator, MapScoresPerDistanceBandAndKind) {
+  Harness h({"ObstacleList"}, {{"warmup", YAML::Node(0.0)}});
+  // The true robot at the centre mark: a robot 0.5 m away (band 0-1), a pole 1.5 m away (1-2), a
+  // robot 2.5 m away (2-3).
+  h.truth().robotPose = {0.0, 0.0, 0.0};
+  h.truth().robots = {{"near", {0.5, 0.0}, 0.0, 0.12, 0.6, false, true}, {"far", {0.0, 2.5}, 0.0, 0.12, 0.6, false, true}};
+  h.truth().obstacles = {{"obstacle0", {-1.5, 0.0}, 0.0, 0.1, 0.9, false, true}};
+  // Found: the near robot; the pole is missed; the far robot is found; a ghost 0.8 m beside the
+  // far robot (2.62 m from the robot: band 2-3, attributed to the far robot's kind).
+  h.get<ObstacleList>().obstacles = {reportedAt({0.55, 0.0}), reportedAt({0.0, 2.45}), reportedAt({0.8, 2.5})};
+  h.step(0.0);
+  const MapMetrics& map = h.metrics().map;
+  EXPECT_EQ(map.bands.entries.at("0-1").reported, 1u);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("0-1").precision, 1.0);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("0-1").recall, 1.0);
+  EXPECT_EQ(map.bands.entries.at("1-2").truths, 1u);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("1-2").recall, 0.0);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("1-2").precision, 1.0);  // nothing reported there
+  EXPECT_EQ(map.bands.entries.at("2-3").reported, 2u);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("2-3").precision, 0.5);
+  EXPECT_DOUBLE_EQ(map.bands.entries.at("2-3").recall, 1.0);
+  EXPECT_EQ(map.bands.entries.at("3+").truths, 0u);
+  EXPECT_EQ(map.kinds.entries.at("robot").reported, 3u);
+  EXPECT_NEAR(map.kinds.entries.at("robot").precision, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(map.kinds.entries.at("robot").recall, 1.0);
+  EXPECT_DOUBLE_EQ(map.kinds.entries.at("pole").recall, 0.0);
+  // The overall figures stay as before: 2 of 3 reported, 2 of 3 true.
+  EXPECT_NEAR(map.precision, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(map.recall, 2.0 / 3.0, 1e-12);
+  const nlohmann::json j = h.json().at("map");
+  EXPECT_DOUBLE_EQ(j.at("bands").at("2-3").at("precision").get<double>(), 0.5);
+  EXPECT_EQ(j.at("kinds").at("pole").at("truths").get<int>(), 1);
+}
+
+TEST(Evaluator, MapErrorsAreClassifiedByCause) {
+  Harness h({"ObstacleList"}, {{"warmup", YAML::Node(0.0)}, {"errorSamples", YAML::Node(true)}});
+  h.truth().robotPose = {0.0, 0.0, 0.0};
+  // Two robots 0.4 m apart, the map has one obstacle between them, nearer the first: the second
+  // is merged into it. The camera looks up, so nothing else is in view.
+  h.truth().robots = {{"a", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true}, {"b", {1.0, 0.4}, 0.0, 0.12, 0.6, false, true},
+                      {"c", {-1.0, -1.0}, 0.0, 0.12, 0.6, false, true}};
+  // Beyond the side line (the default field is 6 x 4 m): the field boundary; 0.45 m from the
+  // matched first robot, on its other side: a split.
+  h.get<ObstacleList>().obstacles = {reportedAt({1.0, 0.1}), reportedAt({0.5, 2.3}), reportedAt({1.0, -0.45})};
+  h.step(0.0);
+  const MapMetrics& map = h.metrics().map;
+  EXPECT_EQ(map.falsePositives.entries.at("fieldBoundary"), 1u);
+  EXPECT_EQ(map.falsePositives.entries.at("split"), 1u);
+  EXPECT_EQ(map.misses.entries.at("merged"), 1u);
+  EXPECT_EQ(map.misses.entries.at("notInView"), 1u);
+  ASSERT_EQ(map.errors.size(), 4u);
+  EXPECT_TRUE(map.errors[3].miss);
+  EXPECT_DOUBLE_EQ(map.errors[3].x, -1.0);
+  EXPECT_EQ(map.errors[3].cause, "notInView");
+}
+
+TEST(Evaluator, TrailIsHowFarBehindAMovingRobotTheMapStaysOccupied) {
+  Harness h({"ObstacleList", "ObstacleMap"}, {{"warmup", YAML::Node(0.0)}});
+  h.truth().robotPose = {-2.0, 0.0, 0.0};
+  ObstacleMap& map = h.get<ObstacleMap>();
+  map.geometry = fovea::GridGeometry::covering({-3.7, -2.7}, {3.7, 2.7}, 0.05);
+  map.probability.assign(map.geometry.cellCount(), 0.5f);
+  map.known.assign(map.geometry.cellCount(), 0);
+  // A robot of radius 0.1 m walks along y = 0 from x = 0 at 0.2 m/s; at 5 s it is at x = 1. The
+  // map keeps the cells with centres from x = 0.525 m on occupied: the back of the body is at
+  // 0.9 m, so the trail is 0.9 - 0.525 = 0.375 m (to within the 0.02 m path steps).
+  for (int column = 0; column < map.geometry.columns(); ++column) {
+    const Eigen::Vector2d c = map.geometry.centreOf({column, map.geometry.cellOf({0.0, 0.01}).y()});
+    if (c.x() < 0.5 || c.x() > 1.1) continue;
+    const std::size_t i = map.geometry.index(map.geometry.cellOf(c));
+    map.probability[i] = 0.9f;
+    map.known[i] = 1;
+  }
+  for (int k = 0; k <= 50; ++k) {
+    h.truth().robots = {{"walker", {0.02 * k, 0.0}, 0.0, 0.1, 0.6, false, false}};
+    h.step(0.1 * k);
+  }
+  const TrailMetrics& trail = h.metrics().map.trail;
+  EXPECT_GT(trail.samples, 0u);
+  EXPECT_NEAR(trail.max, 0.375, 0.021);
+  // A robot that stands still has no trail.
+  Harness still({"ObstacleList", "ObstacleMap"}, {{"warmup", YAML::Node(0.0)}});
+  still.get<ObstacleMap>() = map;
+  for (int k = 0; k <= 20; ++k) {
+    still.truth().robots = {{"stander", {1.0, 0.0}, 0.0, 0.1, 0.6, false, false}};
+    still.step(0.1 * k);
+  }
+  EXPECT_EQ(still.metrics().map.trail.samples, 0u);
 }
 
 TEST(Evaluator, ObstacleErrorsAreSampledEveryHalfSecondAgainstTheTarget) {

@@ -31,7 +31,7 @@ std::string text(const YAML::Node& map, const std::string& key, const std::strin
   return n.Scalar();
 }
 
-const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing"};
+const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "map-quality"};
 
 void checkKeys(const YAML::Node& map, const std::string& file, const std::vector<std::string>& known,
                const std::string& what) {
@@ -69,7 +69,7 @@ ScenarioPoint point(const YAML::Node& map, const std::string& file, const std::s
 }
 
 std::vector<ObstacleEdit> obstacleEdits(const YAML::Node& scenario, const std::string& file) {
-  checkKeys(scenario, file, {"obstacles"}, "a variant's 'scenario'");
+  checkKeys(scenario, file, {"file", "obstacles"}, "a variant's 'scenario'");
   std::vector<ObstacleEdit> edits;
   const YAML::Node list = scenario["obstacles"];
   if (!list) return edits;
@@ -134,6 +134,8 @@ const std::vector<std::string>& knownMetrics() {
                                                  "map.precision",
                                                  "map.recall",
                                                  "map.positionError",
+                                                 "map.trail.mean",
+                                                 "map.trail.max",
                                                  "obstacleErrors.grid.std",
                                                  "obstacleErrors.grid.mean",
                                                  "obstacleErrors.sector.std",
@@ -190,7 +192,13 @@ Experiment loadExperiment(const fs::path& path) {
       if (other.name == variant.name)
         throw ConfigError(locationOf(v["name"], file), "variant '" + variant.name + "' is named twice");
     overlay(v["providers"], v["parameters"], file, variant.providers, variant.parameters);
-    if (v["scenario"]) variant.obstacles = obstacleEdits(v["scenario"], file);
+    if (v["scenario"]) {
+      variant.obstacles = obstacleEdits(v["scenario"], file);
+      if (v["scenario"]["file"]) {
+        const fs::path scene = text(v["scenario"], "file", file);
+        variant.scenarioFile = (scene.is_relative() ? path.parent_path() / scene : scene).lexically_normal();
+      }
+    }
     if (const YAML::Node label = v["label"]) {
       if (!label.IsMap()) throw ConfigError(locationOf(label, file), "'label' must be a map");
       variant.label = label;
@@ -223,7 +231,7 @@ PipelineConfig variantConfig(const PipelineConfig& base, const ExperimentVariant
 }
 
 Scenario variantScenario(const Scenario& base, const ExperimentVariant& variant) {
-  Scenario s = base;
+  Scenario s = variant.scenarioFile.empty() ? base : loadScenario(variant.scenarioFile);
   if (variant.obstacles.empty()) return s;
   const auto robot = std::find_if(s.robots.begin(), s.robots.end(),
                                   [](const ScenarioRobot& r) { return r.controller == Controller::cognition; });

@@ -32,6 +32,7 @@ struct ExperimentVariant {
   std::map<std::string, Located> providers;
   std::map<std::string, std::map<std::string, Located>> parameters;
   std::vector<ObstacleEdit> obstacles;
+  std::filesystem::path scenarioFile;       ///< empty: the pipeline's scenario
   YAML::Node label;                         ///< map copied into the variant's results
   std::map<std::string, double> reference;  ///< metric path -> the paper's value
 };
@@ -66,7 +67,7 @@ std::filesystem::path pipelineFile(const std::string& fileOrExperiment);
 /// The pipeline of one variant: the experiment's pipeline with the variant's providers and
 /// parameters overlaid.
 PipelineConfig variantConfig(const PipelineConfig& base, const ExperimentVariant& variant);
-/// The scenario of one variant: `base` with the variant's obstacle edits.
+/// The scenario of one variant: its own scenario file or `base`, with the variant's obstacle edits.
 Scenario variantScenario(const Scenario& base, const ExperimentVariant& variant);
 
 /// The names the `metrics` list may hold (paths into EvaluationMetrics' JSON).

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "Cli.h"
+#include "MapQualityReport.h"
 
 namespace fovea::cli {
 
@@ -342,6 +343,7 @@ void writeReport(const ExperimentOutcome& outcome, const ExperimentOptions& opti
   if (report == "ghosts") ghosts(outcome, options);
   if (report == "gaze-coverage") gazeCoverage(outcome, options);
   if (report == "timing") timing(outcome, options);
+  if (report == "map-quality") mapQualityReport(outcome, options);
 }
 
 void listExperiments(std::ostream& out) {

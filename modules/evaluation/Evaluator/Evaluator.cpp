@@ -27,6 +27,8 @@
 //    robots, obstacle poles, and the field's goal posts and landmark poles, which the static layer
 //    maps) greedily by increasing distance within matchRadius. precision = matches / reported and
 //    recall = matches / true, both pooled over cycles; positionError = mean matched distance.
+//    The breakdown (MapQuality.h): the same per distance band and obstacle kind, the trail behind
+//    moving obstacles in ObstacleMap, and the cause of every false positive and miss.
 //  - obstacleErrors (Table I): every sampleInterval seconds, for "grid" (ObstacleList centroids)
 //    and "sector" (SectorObstacleModel obstacles: their field positions when the model had a valid
 //    RobotPose, else their relative positions through the true robot pose), the distance of every
@@ -47,6 +49,7 @@
 #include <vector>
 
 #include "GhostMetric.h"
+#include "MapQuality.h"
 #include "Scoring.h"
 #include "UnseenRecall.h"
 #include "fovea/Module.h"
@@ -58,6 +61,7 @@
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/SectorObstacleModel.h"
@@ -85,6 +89,7 @@ struct EvaluatorParameters {
   double ghostThreshold = 0.7;                   ///< ObstacleMapFusion's default occupied threshold
   double ghostAwayAt = 22.0;                     ///< s
   double unseenWindow = 3.0;                     ///< s
+  bool errorSamples = false;                     ///< list the map's errors at the sample times
 };
 
 class Evaluator : public fovea::Module<EvaluatorParameters> {
@@ -93,6 +98,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.require(&Evaluator::truth_).require(&Evaluator::frame_).require(&Evaluator::field_).require(&Evaluator::camera_);
     d.use(&Evaluator::pose_).use(&Evaluator::ball_).use(&Evaluator::obstacles_).use(&Evaluator::sectors_);
     d.use(&Evaluator::visionLayer_, "VisionObstacleLayer");
+    d.use(&Evaluator::map_);
     d.provide(&Evaluator::metrics_);
     d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
         .withUnit("s")
@@ -145,6 +151,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.parameter("unseenWindow", &Params::unseenWindow, "an obstacle not seen this long counts as outside the own view")
         .withUnit("s")
         .range(0.0, 3600.0);
+    d.parameter("errorSamples", &Params::errorSamples,
+                "list every false positive and miss of ObstacleList with its cause at the sample times (map.errors)");
   }
 
   void initialize() override {
@@ -159,10 +167,9 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     const double now = frame_->time;
     prepare(field);
     observe(truth, *camera_, now);
-    unseen_.observe(truth,
-                    fovea::CameraModel(camera_->width, camera_->height, camera_->horizontalFov)
-                        .fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance),
-                    now);
+    const std::vector<TrueObject> objects = trueObjects(truth, field);
+    quality_.observe(objects, truth, view_, now);
+    unseen_.observe(truth, view_, now);
     // From the start, not after the warm-up: a ghost's life begins when the target first passes.
     if (!params.ghostTarget.empty() && visionLayer_.provided()) {
       ghosts_.update(*visionLayer_, truth, params.ghostTarget, now,
@@ -177,12 +184,12 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     scoreCoverage(now, m);
     if ((m.hasBall = ball_.provided())) scoreBall(truth, m);
     if ((m.hasLocalization = pose_.provided())) scoreLocalization(truth, m);
-    const std::vector<TrueObject> objects = trueObjects(truth, field);
+    const bool sample = now >= nextSample_;
     if ((m.hasMap = obstacles_.provided())) {
-      scoreMap(objects, m);
+      scoreMap(objects, truth, field, now, sample, m);
       unseen_.score(truth, usedTrue_, now, params.unseenWindow, m.unseen);
     }
-    if (now >= nextSample_) {
+    if (sample) {
       // Fixed 500 ms steps from the first scored cycle; a gap in time restarts the steps.
       nextSample_ = std::isfinite(nextSample_) && nextSample_ + params.sampleInterval > now
                         ? nextSample_ + params.sampleInterval
@@ -224,8 +231,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       if (!occluded(occluders_, eye, eyeHeight, grid_.centreOf(grid_.cellAt(i)))) lastVisible_[i] = now;
     }
 
-    const std::vector<Eigen::Vector2d> polygon = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
-    fovea::fillPolygon(grid_, polygon, {0, 0}, {grid_.columns() - 1, grid_.rows() - 1}, spans_);
+    view_ = camera.fieldOfViewPolygon(truth.cameraPose, params.maxViewDistance);
+    fovea::fillPolygon(grid_, view_, {0, 0}, {grid_.columns() - 1, grid_.rows() - 1}, spans_);
     for (const fovea::CellSpan& span : spans_) {
       for (int column = span.first; column <= span.last; ++column) {
         const Eigen::Vector2d centre = grid_.centreOf({column, span.row});
@@ -296,7 +303,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     m.localization.lostShare = static_cast<double>(lost_) / n;
   }
 
-  void scoreMap(const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
+  void scoreMap(const std::vector<TrueObject>& objects, const GroundTruth& truth, const FieldDimensions& field,
+                double now, bool sample, EvaluationMetrics& m) {
     const std::vector<Obstacle>& reported = obstacles_->obstacles;
     pairs_.clear();
     for (std::size_t r = 0; r < reported.size(); ++r) {
@@ -309,11 +317,15 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       return a.distance != b.distance ? a.distance < b.distance
                                       : (a.reported != b.reported ? a.reported < b.reported : a.truth < b.truth);
     });
-    usedReported_.assign(reported.size(), 0);
+    matching_.reportedTo.assign(reported.size(), Matching::kUnmatched);
+    matching_.trueTo.assign(objects.size(), Matching::kUnmatched);
     usedTrue_.assign(objects.size(), 0);
     for (const Pair& p : pairs_) {
-      if (usedReported_[p.reported] || usedTrue_[p.truth]) continue;
-      usedReported_[p.reported] = usedTrue_[p.truth] = 1;
+      if (matching_.reportedTo[p.reported] != Matching::kUnmatched || matching_.trueTo[p.truth] != Matching::kUnmatched)
+        continue;
+      matching_.reportedTo[p.reported] = p.truth;
+      matching_.trueTo[p.truth] = p.reported;
+      usedTrue_[p.truth] = 1;
       ++matches_;
       matchedDistance_ += p.distance;
     }
@@ -322,6 +334,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     m.map.precision = reportedTotal_ ? static_cast<double>(matches_) / static_cast<double>(reportedTotal_) : 1.0;
     m.map.recall = trueTotal_ ? static_cast<double>(matches_) / static_cast<double>(trueTotal_) : 1.0;
     m.map.positionError = matches_ ? matchedDistance_ / static_cast<double>(matches_) : 0.0;
+    quality_.score(reported, objects, matching_, truth, field, map_.provided() ? &*map_ : nullptr, now,
+                   sample && params.errorSamples, m.map);
   }
 
   void sampleErrors(const GroundTruth& truth, const std::vector<TrueObject>& objects, EvaluationMetrics& m) {
@@ -362,6 +376,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   fovea::In<ObstacleList> obstacles_;
   fovea::In<SectorObstacleModel> sectors_;
   fovea::In<OccupancyLayer> visionLayer_;
+  fovea::In<ObstacleMap> map_;
   fovea::Out<EvaluationMetrics> metrics_;
 
   fovea::GridGeometry grid_;
@@ -372,6 +387,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   std::uint64_t fieldCells_ = 0;
   std::vector<GroundTruthObject> occluders_;
   std::vector<fovea::CellSpan> spans_;
+  std::vector<Eigen::Vector2d> view_;  ///< this cycle's true ground field of view
+  MapQuality quality_;
   std::uint64_t cycles_ = 0;
   double fieldShareSum_ = 0.0;
   double frontShareSum_ = 0.0;
@@ -382,8 +399,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   double headingSquares_ = 0.0;
   std::uint64_t lost_ = 0;
   std::vector<Pair> pairs_;
-  std::vector<std::uint8_t> usedReported_;
-  std::vector<std::uint8_t> usedTrue_;
+  Matching matching_;
+  std::vector<std::uint8_t> usedTrue_;  ///< per true object, matched this cycle (for UnseenRecall)
   std::uint64_t matches_ = 0;
   double matchedDistance_ = 0.0;
   std::uint64_t reportedTotal_ = 0;

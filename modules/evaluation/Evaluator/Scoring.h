@@ -36,6 +36,9 @@ struct Accumulator {
 struct TrueObject {
   std::string name;
   Eigen::Vector2d position;
+  std::string kind = "robot";  ///< "robot", "pole" (obstacle and landmark poles) or "post"
+  double radius = 0.1;         ///< m
+  bool moving = false;         ///< a robot or obstacle that is not static
 };
 
 inline double percent(std::uint64_t part, std::uint64_t whole) {
@@ -71,12 +74,13 @@ inline bool occluded(const std::vector<GroundTruthObject>& occluders, const Eige
 /// landmark poles.
 inline std::vector<TrueObject> trueObjects(const GroundTruth& truth, const FieldDimensions& field) {
   std::vector<TrueObject> objects;
-  for (const auto* list : {&truth.robots, &truth.obstacles})
-    for (const GroundTruthObject& o : *list) objects.push_back({o.name, o.position});
+  for (const GroundTruthObject& o : truth.robots) objects.push_back({o.name, o.position, "robot", o.radius, !o.isStatic});
+  for (const GroundTruthObject& o : truth.obstacles)
+    objects.push_back({o.name, o.position, "pole", o.radius, !o.isStatic});
   for (const FieldGoal& g : field.goals) {
-    objects.push_back({"post", g.leftPost});
-    objects.push_back({"post", g.rightPost});
+    objects.push_back({"post", g.leftPost, "post", 0.5 * g.postDiameter, false});
+    objects.push_back({"post", g.rightPost, "post", 0.5 * g.postDiameter, false});
   }
-  for (const FieldPole& p : field.poles) objects.push_back({"pole", p.position});
+  for (const FieldPole& p : field.poles) objects.push_back({"pole", p.position, "pole", 0.5 * p.diameter, false});
   return objects;
 }
