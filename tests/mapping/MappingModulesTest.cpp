@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -355,6 +356,35 @@ TEST(ObstacleMapFusion, ExtractsConnectedObstacles) {
     }
   }
   EXPECT_EQ(found, 2);
+}
+
+TEST(ObstacleMapFusion, CoresSplitNeighboursWhoseStampsTouch) {
+  // Two obstacle points 0.25 m apart with 0.1 m sigma: p = 0.5 + w / 2 exceeds 0.7 out to 1.35
+  // sigma, so the stamps form one region; p > 0.9 only within 0.67 sigma of each point.
+  const Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;
+  const std::vector<Eigen::Vector2d> points = {{1.5, 0.125}, {1.5, -0.125}};
+  auto run = [&](double coreThreshold) {
+    Harness h(kFused, {{"ObstacleMapFusion", {{"coreThreshold", YAML::Node(coreThreshold)}}}});
+    for (const Eigen::Vector2d& p : points) h.percept().scanlines.push_back(scanline({0.2, 0.0}, p, true, covariance));
+    for (int k = 0; k < 5; ++k) h.cycle(1.0 + 0.033 * k);
+    std::vector<Obstacle> near;
+    for (const Obstacle& o : h.get<ObstacleList>().obstacles)
+      if (std::abs(o.centroid.x() - 1.5) < 0.3 && std::abs(o.centroid.y()) < 0.4) near.push_back(o);
+    return near;
+  };
+  const std::vector<Obstacle> merged = run(1.0);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_NEAR(merged[0].centroid.y(), 0.0, 0.01);
+  const std::vector<Obstacle> split = run(0.9);
+  ASSERT_EQ(split.size(), 2u);
+  for (const Eigen::Vector2d& p : points) {
+    const auto nearest = std::min_element(split.begin(), split.end(), [&](const Obstacle& a, const Obstacle& b) {
+      return (a.centroid - p).norm() < (b.centroid - p).norm();
+    });
+    EXPECT_LT((nearest->centroid - p).norm(), 0.05) << nearest->centroid.transpose();
+  }
+  // The parts share the region's cells: none lost, none counted twice.
+  EXPECT_EQ(split[0].cellCount + split[1].cellCount, merged[0].cellCount);
 }
 
 TEST(ObstacleMapFusion, RequiresOneGeometry) {
