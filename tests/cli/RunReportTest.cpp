@@ -76,10 +76,25 @@ TEST(RunReport, SaysSoWhenNoCycleWasEvaluated) {
 
 TEST(RunReport, ListsMetricsItDoesNotKnowUnderTheirPaths) {
   nlohmann::json s = summary();
-  s["metrics"]["map"]["bands"] = {{"0-1", {{"precision", 0.75}}}};
+  s["metrics"]["map"]["future"] = {{"part", {{"rate", 0.75}}}};
   const std::string table = metricsReport(s, "");
-  EXPECT_NE(line(table, "map.bands.0-1.precision").find("0.7500"), std::string::npos) << table;
+  EXPECT_NE(line(table, "map.future.part.rate").find("0.7500"), std::string::npos) << table;
   EXPECT_EQ(line(table, "map.precision"), "") << "shown above, not repeated: " << table;
+}
+
+TEST(RunReport, MapBreakdownPerBandKindTrailAndCause) {
+  nlohmann::json s = summary();
+  s["metrics"]["map"]["bands"] = {{"1-2", {{"precision", 0.75}, {"recall", 0.5}, {"reported", 4}, {"truths", 6}}}};
+  s["metrics"]["map"]["trail"] = {{"mean", 0.125}, {"max", 0.25}, {"samples", 10}};
+  s["metrics"]["map"]["falsePositives"] = {{"fieldBoundary", 7}};
+  s["metrics"]["map"]["errors"] = nlohmann::json::array();
+  const std::string table = metricsReport(s, "");
+  EXPECT_NE(line(table, "precision, 1-2 m from the robot").find("0.750"), std::string::npos) << table;
+  EXPECT_NE(line(table, "recall, 1-2 m from the robot").find("0.500"), std::string::npos) << table;
+  EXPECT_NE(line(table, "trail behind moving obstacles, mean").find("0.125 m"), std::string::npos) << table;
+  EXPECT_NE(line(table, "false positives, fieldBoundary").find("7 cycles"), std::string::npos) << table;
+  EXPECT_EQ(line(table, "map.bands.1-2.reported"), "") << "counts stay in summary.json: " << table;
+  EXPECT_EQ(line(table, "map.errors"), "") << table;
 }
 
 TEST(RunReport, NothingWithoutMetrics) {

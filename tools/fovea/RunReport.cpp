@@ -50,7 +50,7 @@ class Metrics {
   void rest(const nlohmann::json& node, const std::string& path, std::vector<Row>& rows) const {
     if (node.is_object()) {
       for (const auto& [key, value] : node.items()) rest(value, path.empty() ? key : path + "." + key, rows);
-    } else if (!shown_.count(path)) {
+    } else if (!node.is_array() && !shown_.count(path)) {
       rows.push_back({path, node.is_number_float() ? fixed(node.get<double>(), 4) : node.dump(), "", ""});
     }
   }
@@ -168,6 +168,27 @@ std::string metricsReport(const nlohmann::json& summary, const std::string& head
     add(map, metrics, "map.precision", "precision", "", 1.0, 3, "target >= 0.90 (#16)");
     add(map, metrics, "map.recall", "recall", "", 1.0, 3, "target >= 0.90 (#16)");
     add(map, metrics, "map.positionError", "position error of the matches", "m", 1.0, 3);
+    // The breakdown (docs/evaluation.md "map"): rates per band and kind, the trail, the causes;
+    // the counts behind the rates are in summary.json only.
+    for (const char* group : {"bands", "kinds"}) {
+      if (!json.contains("map") || !json["map"].contains(group)) continue;
+      for (const auto& [name, counts] : json["map"][group].items()) {
+        const std::string path = std::string("map.") + group + "." + name;
+        const std::string label = std::string(group) == "bands" ? name + " m from the robot" : name + "s";
+        add(map, metrics, path + ".precision", "precision, " + label, "", 1.0, 3);
+        add(map, metrics, path + ".recall", "recall, " + label, "", 1.0, 3);
+        for (const char* count : {"reported", "truths", "matched", "found"}) metrics.number(path + "." + count);
+      }
+    }
+    add(map, metrics, "map.trail.mean", "trail behind moving obstacles, mean", "m", 1.0, 3, "target < 0.3 m (#16)");
+    add(map, metrics, "map.trail.max", "trail behind moving obstacles, max", "m", 1.0, 3);
+    add(map, metrics, "map.trail.samples", "trail samples", "", 1.0, 0);
+    for (const char* group : {"falsePositives", "misses"}) {
+      if (!json.contains("map") || !json["map"].contains(group)) continue;
+      for (const auto& [cause, count] : json["map"][group].items())
+        add(map, metrics, std::string("map.") + group + "." + cause,
+            std::string(group) == "misses" ? "misses, " + cause : "false positives, " + cause, "cycles", 1.0, 0);
+    }
     sections.push_back(map);
 
     Section table{"obstacle position error (Table I), sampled every 500 ms", {}};
