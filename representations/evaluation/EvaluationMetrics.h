@@ -124,10 +124,10 @@ struct MapMetrics {
   /// By kind ("robot", "pole", "post"): a reported obstacle belongs to the kind of the true one it
   /// matched, an unmatched one to the kind of the nearest true one.
   NamedTable<MatchCounts> kinds;
-  TrailMetrics trail;                          ///< with an ObstacleMap provider and a moving obstacle
-  NamedTable<std::uint64_t> falsePositives;    ///< unmatched reported obstacles per cause, over all cycles
-  NamedTable<std::uint64_t> misses;            ///< unmatched true obstacles per cause, over all cycles
-  std::vector<MapError> errors;                ///< every false positive and miss at the sample times
+  TrailMetrics trail;                        ///< with an ObstacleMap provider and a moving obstacle
+  NamedTable<std::uint64_t> falsePositives;  ///< unmatched reported obstacles per cause, over all cycles
+  NamedTable<std::uint64_t> misses;          ///< unmatched true obstacles per cause, over all cycles
+  std::vector<MapError> errors;              ///< every false positive and miss at the sample times
 
   template <class Archive>
   void serialize(Archive& ar) {

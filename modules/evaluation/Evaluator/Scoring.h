@@ -74,7 +74,8 @@ inline bool occluded(const std::vector<GroundTruthObject>& occluders, const Eige
 /// landmark poles.
 inline std::vector<TrueObject> trueObjects(const GroundTruth& truth, const FieldDimensions& field) {
   std::vector<TrueObject> objects;
-  for (const GroundTruthObject& o : truth.robots) objects.push_back({o.name, o.position, "robot", o.radius, !o.isStatic});
+  for (const GroundTruthObject& o : truth.robots)
+    objects.push_back({o.name, o.position, "robot", o.radius, !o.isStatic});
   for (const GroundTruthObject& o : truth.obstacles)
     objects.push_back({o.name, o.position, "pole", o.radius, !o.isStatic});
   for (const FieldGoal& g : field.goals) {
