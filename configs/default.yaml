@@ -29,8 +29,8 @@ parameters:
   # for seconds cannot turn occupied while a robot walks over it (the walking-robot scene's walker
   # was mapped in 0 % of cycles). Fitted on walking-robot and fig2, seed 1, looking at the map
   # precision/recall and trail: 10 maps the walker (robot recall 0.00 -> 0.85), 5 clears no faster
-  # and 30 maps it in 20 % of cycles. Pipelines that extend this one inherit it (Table II moved by
-  # less than a seed's spread: docs/experiments.md).
+  # and 30 maps it in 20 % of cycles. Pipelines that extend this one inherit it (Table II's active gaze
+  # column moved by at most 0.6 points: docs/experiments.md).
   VisionObstacleMapper: { evidenceLimit: 10 }
   RoleProvider: { initialRole: striker }
   # The Fig. 3 (b) debug image (scan grid, free samples, obstacle points in red) for --snapshots;
