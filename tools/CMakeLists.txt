@@ -1,4 +1,5 @@
 add_subdirectory(sim)
+add_subdirectory(view)
 add_subdirectory(fovea)
 if(FOVEA_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <boost/crc.hpp>
+#include <yaml-cpp/yaml.h>
 
 namespace fovea {
 
@@ -55,7 +56,25 @@ LogWriter::LogWriter(const std::filesystem::path& file) : file_(file), out_(file
   out_.write(header.data(), static_cast<std::streamsize>(header.size()));
 }
 
-void LogWriter::write(std::uint64_t cycle, const Blackboard& blackboard, const std::vector<std::string>& names) {
+LogEntry logEntryOf(const ParameterChange& change) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << "module" << YAML::Value << change.module << YAML::Key << "parameter" << YAML::Value
+      << change.parameter << YAML::Key << "value" << YAML::Value << change.value << YAML::EndMap;
+  return {kParameterChange, "ParameterChange", 1, out.c_str()};
+}
+
+std::optional<ParameterChange> parameterChangeOf(const LogEntry& entry) {
+  if (entry.name != kParameterChange) return std::nullopt;
+  try {
+    const YAML::Node n = YAML::Load(entry.payload);
+    return ParameterChange{n["module"].as<std::string>(), n["parameter"].as<std::string>(), n["value"].as<std::string>()};
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error("log entry '" + entry.name + "' is not a parameter change");
+  }
+}
+
+void LogWriter::write(std::uint64_t cycle, const Blackboard& blackboard, const std::vector<std::string>& names,
+                      const std::vector<LogEntry>& notes) {
   std::string block;
   for (const auto& name : names) {
     const Blackboard::Entry* e = blackboard.find(name);
@@ -68,6 +87,13 @@ void LogWriter::write(std::uint64_t cycle, const Blackboard& blackboard, const s
     const std::string bytes = payload.str();
     put<std::uint64_t>(block, bytes.size());
     block += bytes;
+  }
+  for (const LogEntry& note : notes) {
+    putString(block, note.name);
+    putString(block, note.type);
+    put<std::uint32_t>(block, note.version);
+    put<std::uint64_t>(block, note.payload.size());
+    block += note.payload;
   }
   std::string frame(kFrameMagic, sizeof kFrameMagic);
   put<std::uint64_t>(frame, cycle);

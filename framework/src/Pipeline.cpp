@@ -262,6 +262,27 @@ std::string Pipeline::providerOf(const std::string& representation) const {
   return it == providerOf_.end() ? std::string() : it->second;
 }
 
+void Pipeline::setParameter(const std::string& module, const std::string& parameter, const YAML::Node& value) {
+  const auto instance = std::find_if(instances_.begin(), instances_.end(), [&](const Instance& i) { return i.info->name == module; });
+  if (instance == instances_.end()) throw ConfigError("parameters for unknown module '" + module + "'" + didYouMean(module, order_));
+  const ParameterSpec* spec = instance->info->parameter(parameter);
+  if (!spec) {
+    std::vector<std::string> names;
+    for (const auto& p : instance->info->parameters) names.push_back(p.name);
+    throw ConfigError("unknown parameter '" + parameter + "' of module '" + module + "'" + didYouMean(parameter, names));
+  }
+  for (const auto& named : instance->info->requiresNamedBy) {
+    if (named.parameter == parameter) {
+      throw ConfigError("parameter '" + module + "." + parameter + "' names the module's inputs and cannot change while it runs");
+    }
+  }
+  try {
+    spec->apply(instance->module->parameterStorage(), value);
+  } catch (const ParameterError& e) {
+    throw ConfigError("parameter '" + module + "." + parameter + "' " + e.what());
+  }
+}
+
 void Pipeline::runCycle() {
   if (realtime_) {
     const std::int64_t now = steadyNanoseconds();

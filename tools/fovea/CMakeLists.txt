@@ -1,7 +1,7 @@
 file(GLOB FOVEA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The figures and the terminal report are libraries of their own so that tests can draw and
 # format without the program.
-set(FOVEA_FIGURE_SOURCES Figures.cpp FiguresIndex.cpp GazeFigures.cpp)
+set(FOVEA_FIGURE_SOURCES Figures.cpp FiguresIndex.cpp GazeFigures.cpp BlackboardCopy.cpp)
 set(FOVEA_REPORT_SOURCES Progress.cpp RunReport.cpp)
 foreach(source ${FOVEA_FIGURE_SOURCES} ${FOVEA_REPORT_SOURCES})
   list(REMOVE_ITEM FOVEA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
@@ -17,7 +17,7 @@ target_compile_options(fovea_report PRIVATE ${FOVEA_WARNINGS})
 add_executable(fovea ${FOVEA_CLI_SOURCES})
 # The packet codecs live with the modules that speak the protocols; `fovea inspect` reuses them.
 target_link_libraries(fovea PRIVATE fovea::fovea fovea_sim fovea_figures fovea_report fovea_teamcomm_codec
-                                    fovea_gamecontroller_codec CLI11::CLI11 nlohmann_json::nlohmann_json)
+                                    fovea_gamecontroller_codec fovea_view CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(fovea PRIVATE ${FOVEA_WARNINGS})
 # A fovea that runs from this build tree also finds the source tree's experiment files.
 target_compile_definitions(fovea PRIVATE FOVEA_BUILD_DIR="${CMAKE_BINARY_DIR}" FOVEA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

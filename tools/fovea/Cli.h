@@ -49,6 +49,8 @@ std::uint64_t residentBytes();
 
 void addModulesCommand(CLI::App& app);
 void addReplayCommand(CLI::App& app);
+/// `fovea view LOG`: a log in the live viewer.
+void addViewCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);

@@ -60,16 +60,17 @@ cv::Scalar bgr(const FieldColour& c) {
 
 /// A representation the pipeline computes: on the blackboard under `name` with type T and
 /// produced by a module (a representation nobody provides holds only its defaults).
-template <class T>
-const T* provided(const Pipeline& pipeline, const std::string& name) {
+/// `Source` is a Pipeline or the live viewer's BlackboardCopy of one.
+template <class T, class Source>
+const T* provided(const Source& pipeline, const std::string& name) {
   const Blackboard::Entry* entry = pipeline.blackboard().find(name);
   if (!entry || entry->type->name != RepresentationTraits<T>::name || pipeline.providerOf(name).empty()) return nullptr;
   return static_cast<const T*>(entry->data.get());
 }
 
 /// A representation the platform writes (the simulator's GroundTruth, FieldDimensions, ...).
-template <class T>
-const T* platformInput(const Pipeline& pipeline, const std::string& name) {
+template <class T, class Source>
+const T* platformInput(const Source& pipeline, const std::string& name) {
   const Blackboard::Entry* entry = pipeline.blackboard().find(name);
   if (!entry || entry->type->name != RepresentationTraits<T>::name) return nullptr;
   return static_cast<const T*>(entry->data.get());
@@ -106,7 +107,8 @@ struct Scene {
   double time = 0.0;       ///< s
   std::string robot;
 
-  explicit Scene(const Pipeline& p) {
+  template <class Source>
+  explicit Scene(const Source& p) {
     field = platformInput<FieldDimensions>(p, "FieldDimensions");
     truth = platformInput<GroundTruth>(p, "GroundTruth");
     pose = provided<RobotPose>(p, "RobotPose");
@@ -222,6 +224,17 @@ cv::Mat mapPanel(cv::Mat grey, const FieldView& view, const Scene& scene, const 
   return framed(grey, title + ", t = " + fixed(scene.time, 2) + " s", legend);
 }
 
+/// The occupancy layers and the fused map of the paper's Fig. 4.
+struct MapLayer {
+  const char* name;
+  const char* file;
+  const char* title;
+};
+const MapLayer kMapLayers[] = {{"VisionObstacleLayer", "fig4_a_vision.png", "(a) vision layer"},
+                               {"StaticObstacleLayer", "fig4_b_static.png", "(b) static layer"},
+                               {"TeammateObstacleLayer", "fig4_c_teammate.png", "(c) teammate layer"},
+                               {"ObstacleMap", "fig4_d_fused.png", "(d) fused map"}};
+
 cv::Mat unavailablePanel(const FieldView& view, const Scene& scene, const std::string& title, const std::string& name) {
   cv::Mat grey = view.canvas(cv::Scalar(128, 128, 128));
   cv::putText(grey, "no provider for " + name, {view.pixels(0.8), view.pixels(0.45)}, kFont, 0.6,
@@ -229,8 +242,9 @@ cv::Mat unavailablePanel(const FieldView& view, const Scene& scene, const std::s
   return mapPanel(grey, view, scene, title);
 }
 
-cv::Mat topView(const Scene& scene, const Pipeline& pipeline, std::uint64_t cycle) {
-  const FieldView view = FieldView::wholeField(*scene.field, kTopScale);
+template <class Source>
+cv::Mat topView(const Scene& scene, const Source& pipeline, std::uint64_t cycle, double scale = kTopScale) {
+  const FieldView view = FieldView::wholeField(*scene.field, scale);
   cv::Mat image = view.canvas(bgr(scene.field->colour("floor")));
   view.drawField(image, *scene.field, true, bgr(scene.field->colour("line")));
   std::vector<LegendEntry> legend;
@@ -496,19 +510,10 @@ namespace {
 /// The four Fig. 4 panels (file name, image) and their 2 x 2 mosaic; false if no map is provided.
 bool mapFigures(const Pipeline& pipeline, const Scene& scene, std::vector<std::pair<std::string, cv::Mat>>& panels,
                 cv::Mat& mosaic) {
-  struct Layer {
-    const char* name;
-    const char* file;
-    const char* title;
-  };
-  const Layer layers[] = {{"VisionObstacleLayer", "fig4_a_vision.png", "(a) vision layer"},
-                          {"StaticObstacleLayer", "fig4_b_static.png", "(b) static layer"},
-                          {"TeammateObstacleLayer", "fig4_c_teammate.png", "(c) teammate layer"},
-                          {"ObstacleMap", "fig4_d_fused.png", "(d) fused map"}};
   const FieldView view = FieldView::wholeField(*scene.field, kTopScale);
   panels.clear();
   bool anyMap = false;
-  for (const Layer& layer : layers) {
+  for (const MapLayer& layer : kMapLayers) {
     cv::Mat panel;
     if (const auto* map = provided<ObstacleMap>(pipeline, layer.name)) {
       panel = mapPanel(occupancyImage(*map, view), view, scene, layer.title);
@@ -619,6 +624,28 @@ std::string RunFigures::finish() {
                         " snapshots in " + (folders.empty() ? std::string("no folder") : folders);
   summary += video ? "; animation run.avi)" : "; animation as top/top_*.png: this OpenCV cannot write MJPG video)";
   return summary;
+}
+
+std::vector<Figure> viewFigures(const BlackboardCopy& copy, std::uint64_t cycle, double pixelsPerMetre) {
+  std::vector<Figure> figures;
+  if (const auto* image = platformInput<CameraImage>(copy, "CameraImage"); image && !image->image.empty()) {
+    figures.push_back({"camera", image->image});
+  }
+  if (const auto* debug = provided<VisionDebugImage>(copy, "VisionDebugImage"); debug && !debug->image.empty()) {
+    figures.push_back({"vision", debug->image});
+  }
+  const Scene scene(copy);
+  if (!scene.field) return figures;
+  figures.push_back({"top", topView(scene, copy, cycle, pixelsPerMetre)});
+  const FieldView view = FieldView::wholeField(*scene.field, pixelsPerMetre);
+  for (const MapLayer& layer : kMapLayers) {
+    if (const auto* map = provided<ObstacleMap>(copy, layer.name)) {
+      figures.push_back({layer.name, mapPanel(occupancyImage(*map, view), view, scene, layer.title)});
+    } else if (const auto* occupancy = provided<OccupancyLayer>(copy, layer.name)) {
+      figures.push_back({layer.name, mapPanel(occupancyImage(*occupancy, occupancy->time, view), view, scene, layer.title)});
+    }
+  }
+  return figures;
 }
 
 }  // namespace fovea::cli

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "BlackboardCopy.h"
 #include "fovea/Pipeline.h"
 #include "fovea/math/CameraModel.h"
 #include "fovea/math/Pose2.h"
@@ -141,5 +142,18 @@ class RunFigures {
   std::vector<std::pair<std::string, cv::Mat>> lastPanels_;  ///< file name, image
   std::vector<SnapshotRecord> records_;
 };
+
+/// A named image of one cycle.
+struct Figure {
+  std::string name;
+  cv::Mat image;  ///< BGR
+};
+
+/// What the live viewer shows of one cycle (docs/viewer.md), drawn as --snapshots draws it:
+/// "camera" and "vision" (the vision chain's debug image) when present, then, if the copy has the
+/// field, "top" and each Fig. 4 layer the pipeline provides under its blackboard name
+/// (VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer, ObstacleMap), whole-field
+/// views at `pixelsPerMetre`.
+std::vector<Figure> viewFigures(const BlackboardCopy& copy, std::uint64_t cycle, double pixelsPerMetre);
 
 }  // namespace fovea::cli

@@ -1,7 +1,9 @@
 #include "GazeFigures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -56,15 +58,15 @@ std::vector<float> sourcesLayer(const EntropyMap& map, EntropySource::Kind kind)
   return layer;
 }
 
-}  // namespace
-
-std::vector<std::filesystem::path> writeGazeFigures(const Pipeline& pipeline, const std::filesystem::path& dir,
-                                                    const std::string& stem) {
+/// The four panels (a) to (d), or none without an EntropyMap provider. `Source` is a Pipeline or
+/// the live viewer's BlackboardCopy.
+template <class Source>
+std::optional<std::array<cv::Mat, 4>> gazePanels(const Source& pipeline) {
   const Blackboard& bb = pipeline.blackboard();
-  if (pipeline.providerOf("EntropyMap").empty() || !bb.find("EntropyMap")) return {};
+  if (pipeline.providerOf("EntropyMap").empty() || !bb.find("EntropyMap")) return std::nullopt;
   const EntropyMap& map = bb.get<EntropyMap>();
   const GridGeometry& grid = map.geometry;
-  if (grid.cellCount() == 0 || map.entropy.size() != grid.cellCount()) return {};
+  if (grid.cellCount() == 0 || map.entropy.size() != grid.cellCount()) return std::nullopt;
 
   std::vector<float> occupancy(grid.cellCount(), 1.0f);
   if (bb.find("ObstacleMap")) {
@@ -100,6 +102,21 @@ std::vector<std::filesystem::path> writeGazeFigures(const Pipeline& pipeline, co
     }
   }
 
+  return std::array<cv::Mat, 4>{a, b, c, d};
+}
+
+}  // namespace
+
+cv::Mat entropyFigure(const BlackboardCopy& copy) {
+  const auto panels = gazePanels(copy);
+  return panels ? (*panels)[3] : cv::Mat();
+}
+
+std::vector<std::filesystem::path> writeGazeFigures(const Pipeline& pipeline, const std::filesystem::path& dir,
+                                                    const std::string& stem) {
+  auto computed = gazePanels(pipeline);
+  if (!computed) return {};
+  auto& [a, b, c, d] = *computed;
   std::filesystem::create_directories(dir);
   std::vector<std::filesystem::path> files;
   const std::pair<const char*, cv::Mat*> panels[] = {{"_a_occupancy", &a}, {"_b_static", &b}, {"_c_dynamic", &c}, {"_d_fused", &d}};

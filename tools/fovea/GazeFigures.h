@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
+#include "BlackboardCopy.h"
 #include "fovea/Pipeline.h"
 
 namespace fovea::cli {
@@ -16,5 +19,9 @@ namespace fovea::cli {
 /// maximum, in bits). Returns the files written; none if the pipeline has no EntropyMap provider.
 std::vector<std::filesystem::path> writeGazeFigures(const Pipeline& pipeline, const std::filesystem::path& dir,
                                                     const std::string& stem);
+
+/// Panel (d) alone, for the live viewer: the fused entropy map with the candidates, the gaze point
+/// and the robot; empty without an EntropyMap provider.
+cv::Mat entropyFigure(const BlackboardCopy& copy);
 
 }  // namespace fovea::cli

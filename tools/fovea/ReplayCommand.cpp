@@ -2,10 +2,10 @@
 // recorded data, and optionally compare the pipeline's outputs with the recorded ones.
 #include <fstream>
 #include <iostream>
-#include <set>
+#include <sstream>
 
 #include "Cli.h"
-#include "SimulatorPlatform.h"
+#include "LogReplay.h"
 #include "fovea/Log.h"
 #include "fovea/Text.h"
 
@@ -33,60 +33,19 @@ void addReplayCommand(CLI::App& app) {
       "A truncated or corrupt log is reported with the byte offset; the intact frames before it are replayed\n"
       "and the exit code is 1.");
   cmd->callback([o] {
-    LogReader reader = [&] {
-      try {
-        return LogReader(o->file);
-      } catch (const std::runtime_error& e) {
-        throw InputError(e.what());
-      }
-    }();
-    LogFrame frame;
-    const bool any = reader.next(frame);
-    if (!any) throw InputError(reader.problem().empty() ? o->file + ": the log has no frames" : reader.problem());
-
-    const auto config = loadConfig(o->config, pipelineSchema());
-    auto registry = makeRegistry(&config);
-    std::set<std::string> computed;
-    for (const auto& [rep, module] : config.providers)
-      if (module.node.Scalar() != "off") computed.insert(rep);
-
-    const PlatformSpec simulator = simulatorPlatformSpec();
-    PlatformSpec platform;
-    platform.restrictedTo = simulator.restrictedTo;
-    std::vector<std::string> fed;
-    for (const auto& e : frame.entries) {
-      if (computed.count(e.name)) continue;
-      const TypeOps* type = nullptr;
-      for (const auto& d : simulator.provides)
-        if (d.type->name == e.type) type = d.type;
-      if (!type) type = registry->findType(e.type);
-      if (!type) throw InputError(o->file + ": no loaded module knows the type '" + e.type + "' of '" + e.name + "'");
-      platform.provides.push_back({e.name, type});
-      fed.push_back(e.name);
-    }
-    Pipeline pipeline(config, *registry, platform);
+    LogReplay replay(o->file, o->config);
+    Pipeline& pipeline = replay.pipeline();
     std::unique_ptr<LogWriter> rerecord;
-    std::vector<std::string> names;
-    for (const auto& e : frame.entries) names.push_back(e.name);
     if (!o->log.empty()) rerecord = std::make_unique<LogWriter>(o->log);
 
     std::uint64_t frames = 0;
     std::uint64_t compared = 0;
     do {
-      for (const auto& e : frame.entries) {
-        if (computed.count(e.name)) continue;
-        Blackboard::Entry* target = pipeline.blackboard().find(e.name);
-        if (!target) throw InputError(o->file + ": frame of cycle " + std::to_string(frame.cycle) + " has '" + e.name + "', the first frame had not");
-        try {
-          restore(e, *target);
-        } catch (const std::runtime_error& error) {
-          throw InputError(o->file + ": cycle " + std::to_string(frame.cycle) + ": " + error.what());
-        }
-      }
-      pipeline.runCycle();
+      replay.runFrame();
+      const LogFrame& frame = replay.frame();
       if (o->compare) {
         for (const auto& e : frame.entries) {
-          if (!computed.count(e.name)) continue;
+          if (!replay.computed(e.name)) continue;
           const Blackboard::Entry* mine = pipeline.blackboard().find(e.name);
           std::ostringstream bytes;
           mine->type->saveBinary(mine->data.get(), bytes);
@@ -97,20 +56,20 @@ void addReplayCommand(CLI::App& app) {
           ++compared;
         }
       }
-      if (rerecord) rerecord->write(frame.cycle, pipeline.blackboard(), names);
+      if (rerecord) rerecord->write(frame.cycle, pipeline.blackboard(), replay.recorded(), replay.changes());
       ++frames;
-    } while (reader.next(frame));
+    } while (replay.next());
 
     printTimingTable(pipeline, std::cout);
     nlohmann::json summary = timingJson(pipeline);
     summary["metrics"] = metricsOf(pipeline);
-    std::cout << "replayed " << frames << " frames; fed from the log: " << join(fed, ", ") << "\n";
+    std::cout << "replayed " << frames << " frames; fed from the log: " << join(replay.fed(), ", ") << "\n";
     if (o->compare) std::cout << "compared " << compared << " recorded outputs: all identical\n";
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
       std::ofstream(std::filesystem::path(o->out) / "summary.json") << summary.dump(2) << "\n";
     }
-    if (!reader.problem().empty()) throw InputError(reader.problem());
+    if (!replay.problem().empty()) throw InputError(replay.problem());
   });
 }
 

@@ -8,6 +8,7 @@
 #include "Cli.h"
 #include "Experiment.h"
 #include "Figures.h"
+#include "LiveView.h"
 #include "Progress.h"
 #include "RunReport.h"
 #include "SimulationRun.h"
@@ -71,6 +72,8 @@ void addRunCommand(CLI::App& app) {
     std::uint64_t snapshotEvery = 30;
     std::string log;
     bool realtime = false;
+    std::string view;
+    ViewFlags viewFlags;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "Run a pipeline (on the simulator if it names a scenario) and write DIR/summary.json");
@@ -84,7 +87,11 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--snapshot-every", o->snapshotEvery, "cycles between snapshots")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--log", o->log, "record the configuration's `log:` representations (default: the platform's inputs) of the first robot");
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
-  cmd->callback([o] {
+  cmd->add_option("--view", o->view, "serve the live viewer (docs/viewer.md) on PORT (default 8600; 0 picks a free port)")
+      ->expected(0, 1)
+      ->type_name("[PORT]");
+  addViewFlags(*cmd, o->viewFlags);
+  cmd->callback([o, cmd] {
     const auto config = loadConfig(pipelineFile(o->config), pipelineSchema());
     auto registry = makeRegistry(&config);
     const std::uint64_t cycles = o->cycles ? o->cycles : static_cast<std::uint64_t>(std::lround(60.0 / config.cycleTime));
@@ -109,6 +116,16 @@ void addRunCommand(CLI::App& app) {
       logged = loggedRepresentations(config, main, simulation ? simulatorPlatformSpec() : PlatformSpec{});
       log = std::make_unique<LogWriter>(o->log);
     }
+    std::unique_ptr<LiveView> view;
+    std::vector<Pipeline*> pipelines{&main};
+    if (cmd->count("--view")) {
+      std::vector<std::string> names{simulation ? simulation->robotName(0) : std::string("robot")};
+      for (std::size_t r = 1; simulation && r < simulation->robotCount(); ++r) {
+        pipelines.push_back(&simulation->pipeline(r));
+        names.push_back(simulation->robotName(r));
+      }
+      view = std::make_unique<LiveView>(serverOptions(o->viewFlags, o->view), names, std::cout);
+    }
     // Memory after a tenth of the run (maps, buffers and caches have reached their size) and at the
     // end: their difference is the growth a soak run checks.
     std::uint64_t rssWarm = 0;
@@ -132,7 +149,8 @@ void addRunCommand(CLI::App& app) {
       } else {
         standalone->runCycle();
       }
-      if (log) log->write(i, main.blackboard(), logged);
+      if (log) log->write(i, main.blackboard(), logged, view ? view->takeLogEntries() : std::vector<LogEntry>{});
+      if (view) view->afterCycle(i, pipelines);
       progress.update({i + 1, cycles, static_cast<double>(i + 1) * config.cycleTime, progress.elapsed()});
     }
     progress.finish();

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   fovea::cli::addInspectCommand(app);
   fovea::cli::addExperimentCommand(app);
   fovea::cli::addReplayCommand(app);
+  fovea::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

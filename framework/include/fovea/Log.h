@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,20 @@ struct LogFrame {
   std::vector<LogEntry> entries;
 };
 
+/// A module parameter changed while the run was recorded (the viewer's --allow-control), kept in
+/// the frame of the first cycle that ran with it as an entry named kParameterChange whose payload
+/// is the change as a YAML map; a replay applies it before running that cycle.
+struct ParameterChange {
+  std::string module;
+  std::string parameter;
+  std::string value;  ///< YAML text
+};
+inline constexpr const char* kParameterChange = "@parameter";
+LogEntry logEntryOf(const ParameterChange& change);
+/// The change an entry records, or nothing if it is a representation. Throws std::runtime_error
+/// for a kParameterChange entry that does not parse.
+std::optional<ParameterChange> parameterChangeOf(const LogEntry& entry);
+
 /// Writes a log: representations of one pipeline, cycle by cycle. The format (docs/log-format.md):
 ///   file:  "FOVEALOG" (8 bytes), u32 format version
 ///   frame: "FRM1" (4 bytes), u64 cycle, u64 size of the entry block, the entry block, u32 CRC-32
@@ -37,7 +52,9 @@ class LogWriter {
   static constexpr std::uint32_t kFormatVersion = 1;
   explicit LogWriter(const std::filesystem::path& file);
   /// Records the named entries of the blackboard (names that are absent are an error).
-  void write(std::uint64_t cycle, const Blackboard& blackboard, const std::vector<std::string>& names);
+  /// `notes` (parameter changes) follow the representations in the frame.
+  void write(std::uint64_t cycle, const Blackboard& blackboard, const std::vector<std::string>& names,
+             const std::vector<LogEntry>& notes = {});
   const std::filesystem::path& file() const { return file_; }
 
  private:

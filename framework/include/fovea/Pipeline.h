@@ -47,6 +47,13 @@ class Pipeline {
   /// The module that provides a representation, or "" (platform or nobody).
   std::string providerOf(const std::string& representation) const;
 
+  /// Changes a parameter of one of this pipeline's modules between cycles, checked as a value in
+  /// the configuration is (unknown module or parameter, type, range: the same messages, without
+  /// a file location). Throws ConfigError and changes nothing if the value is refused. The module
+  /// sees the new value from its next update(); what it derived in initialize() stays as it was,
+  /// and a list<string> parameter that names the module's inputs cannot change.
+  void setParameter(const std::string& module, const std::string& parameter, const YAML::Node& value);
+
   struct ModuleTiming {
     std::string name;
     DurationStatistics time;
