@@ -239,7 +239,9 @@ TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(8);
     while (std::chrono::steady_clock::now() < end) {
       const json state = json::parse(reader.readText(""));
-      if (frames > 0) EXPECT_GT(state["cycle"].get<std::uint64_t>(), last);
+      if (frames > 0) {
+        EXPECT_GT(state["cycle"].get<std::uint64_t>(), last);
+      }
       last = state["cycle"];
       ++frames;
     }

@@ -1,5 +1,8 @@
 #include "LiveView.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -237,6 +240,9 @@ std::optional<std::uint64_t> LiveView::handle(const view::Command& command, cons
 }
 
 void LiveView::encode() {
+  // The viewer is best effort: where it shares a core with the cognition cycle, the cycle gets the
+  // core (nice 19 against 0 is a CFS weight of 15 against 1024).
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
   for (;;) {
     std::unique_ptr<Snapshot> snapshot;
     {
