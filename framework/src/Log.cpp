@@ -1,12 +1,12 @@
 #include "fovea/Log.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
+#include <boost/crc.hpp>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
-
-#include <boost/crc.hpp>
-#include <yaml-cpp/yaml.h>
 
 namespace fovea {
 
@@ -58,8 +58,8 @@ LogWriter::LogWriter(const std::filesystem::path& file) : file_(file), out_(file
 
 LogEntry logEntryOf(const ParameterChange& change) {
   YAML::Emitter out;
-  out << YAML::BeginMap << YAML::Key << "module" << YAML::Value << change.module << YAML::Key << "parameter" << YAML::Value
-      << change.parameter << YAML::Key << "value" << YAML::Value << change.value << YAML::EndMap;
+  out << YAML::BeginMap << YAML::Key << "module" << YAML::Value << change.module << YAML::Key << "parameter"
+      << YAML::Value << change.parameter << YAML::Key << "value" << YAML::Value << change.value << YAML::EndMap;
   return {kParameterChange, "ParameterChange", 1, out.c_str()};
 }
 
@@ -67,7 +67,8 @@ std::optional<ParameterChange> parameterChangeOf(const LogEntry& entry) {
   if (entry.name != kParameterChange) return std::nullopt;
   try {
     const YAML::Node n = YAML::Load(entry.payload);
-    return ParameterChange{n["module"].as<std::string>(), n["parameter"].as<std::string>(), n["value"].as<std::string>()};
+    return ParameterChange{n["module"].as<std::string>(), n["parameter"].as<std::string>(),
+                           n["value"].as<std::string>()};
   } catch (const YAML::Exception&) {
     throw std::runtime_error("log entry '" + entry.name + "' is not a parameter change");
   }

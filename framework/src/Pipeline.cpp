@@ -263,17 +263,21 @@ std::string Pipeline::providerOf(const std::string& representation) const {
 }
 
 void Pipeline::setParameter(const std::string& module, const std::string& parameter, const YAML::Node& value) {
-  const auto instance = std::find_if(instances_.begin(), instances_.end(), [&](const Instance& i) { return i.info->name == module; });
-  if (instance == instances_.end()) throw ConfigError("parameters for unknown module '" + module + "'" + didYouMean(module, order_));
+  const auto instance =
+      std::find_if(instances_.begin(), instances_.end(), [&](const Instance& i) { return i.info->name == module; });
+  if (instance == instances_.end())
+    throw ConfigError("parameters for unknown module '" + module + "'" + didYouMean(module, order_));
   const ParameterSpec* spec = instance->info->parameter(parameter);
   if (!spec) {
     std::vector<std::string> names;
     for (const auto& p : instance->info->parameters) names.push_back(p.name);
-    throw ConfigError("unknown parameter '" + parameter + "' of module '" + module + "'" + didYouMean(parameter, names));
+    throw ConfigError("unknown parameter '" + parameter + "' of module '" + module + "'" +
+                      didYouMean(parameter, names));
   }
   for (const auto& named : instance->info->requiresNamedBy) {
     if (named.parameter == parameter) {
-      throw ConfigError("parameter '" + module + "." + parameter + "' names the module's inputs and cannot change while it runs");
+      throw ConfigError("parameter '" + module + "." + parameter +
+                        "' names the module's inputs and cannot change while it runs");
     }
   }
   try {

@@ -642,7 +642,8 @@ std::vector<Figure> viewFigures(const BlackboardCopy& copy, std::uint64_t cycle,
     if (const auto* map = provided<ObstacleMap>(copy, layer.name)) {
       figures.push_back({layer.name, mapPanel(occupancyImage(*map, view), view, scene, layer.title)});
     } else if (const auto* occupancy = provided<OccupancyLayer>(copy, layer.name)) {
-      figures.push_back({layer.name, mapPanel(occupancyImage(*occupancy, occupancy->time, view), view, scene, layer.title)});
+      figures.push_back(
+          {layer.name, mapPanel(occupancyImage(*occupancy, occupancy->time, view), view, scene, layer.title)});
     }
   }
   return figures;

@@ -12,9 +12,9 @@
 #include "Progress.h"
 #include "RunReport.h"
 #include "SimulationRun.h"
+#include "SimulatorPlatform.h"
 #include "fovea/Log.h"
 #include "fovea/Text.h"
-#include "SimulatorPlatform.h"
 
 namespace fovea::cli {
 
@@ -87,7 +87,8 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--snapshot-every", o->snapshotEvery, "cycles between snapshots")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--log", o->log, "record the configuration's `log:` representations (default: the platform's inputs) of the first robot");
   cmd->add_flag("--realtime", o->realtime, "pace cycles to the configured cycle time");
-  cmd->add_option("--view", o->view, "serve the live viewer (docs/viewer.md) on PORT (default 8600; 0 picks a free port)")
+  cmd->add_option("--view", o->view,
+                  "serve the live viewer (docs/viewer.md) on PORT (default 8600; 0 picks a free port)")
       ->expected(0, 1)
       ->type_name("[PORT]");
   addViewFlags(*cmd, o->viewFlags);

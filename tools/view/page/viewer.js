@@ -1,10 +1,17 @@
 // The fovea viewer's page (docs/viewer.md): state frames as JSON text, figures as binary frames
 // with a 16-byte header, and commands back to the run as JSON text.
-const order = ['top', 'ObstacleMap', 'VisionObstacleLayer', 'StaticObstacleLayer', 'TeammateObstacleLayer',
-               'EntropyMap', 'camera', 'vision'];
+const order = [
+  'top', 'ObstacleMap', 'VisionObstacleLayer', 'StaticObstacleLayer', 'TeammateObstacleLayer', 'EntropyMap', 'camera',
+  'vision'
+];
 const captions = {
-  top: 'top view', ObstacleMap: 'fused map', VisionObstacleLayer: 'vision layer', StaticObstacleLayer: 'static layer',
-  TeammateObstacleLayer: 'teammate layer', EntropyMap: 'entropy map and gaze candidates', camera: 'camera image',
+  top: 'top view',
+  ObstacleMap: 'fused map',
+  VisionObstacleLayer: 'vision layer',
+  StaticObstacleLayer: 'static layer',
+  TeammateObstacleLayer: 'teammate layer',
+  EntropyMap: 'entropy map and gaze candidates',
+  camera: 'camera image',
   vision: 'camera image with percepts and field boundary',
 };
 const $ = (id) => document.getElementById(id);
@@ -14,14 +21,25 @@ let sliderHeld = false;
 let last = null;
 
 // What a test reads through the DevTools protocol.
-window.fovea = { states: 0, images: 0, state: null, replies: [] };
+window.fovea = {
+  states: 0,
+  images: 0,
+  state: null,
+  replies: []
+};
 
 const socket = new WebSocket(`ws://${location.host}/ws`);
 socket.binaryType = 'arraybuffer';
-const send = (message) => { if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(message)); };
+const send = (message) => {
+  if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(message));
+};
 
-socket.addEventListener('open', () => { $('status').textContent = 'connected'; });
-socket.addEventListener('close', () => { $('status').textContent = 'disconnected (the run has ended?)'; });
+socket.addEventListener('open', () => {
+  $('status').textContent = 'connected';
+});
+socket.addEventListener('close', () => {
+  $('status').textContent = 'disconnected (the run has ended?)';
+});
 socket.addEventListener('message', (event) => {
   if (typeof event.data === 'string') {
     const message = JSON.parse(event.data);
@@ -61,7 +79,7 @@ async function showImage(buffer) {
   const nameLength = header.getUint16(2, true);
   if (kind !== 1 || from !== robot) return;
   const name = new TextDecoder().decode(new Uint8Array(buffer, 16, nameLength));
-  const bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 16 + nameLength)], { type: 'image/png' }));
+  const bitmap = await createImageBitmap(new Blob([new Uint8Array(buffer, 16 + nameLength)], {type: 'image/png'}));
   const canvas = canvasFor(name);
   if (canvas.width !== bitmap.width || canvas.height !== bitmap.height) {
     canvas.width = bitmap.width;
@@ -77,7 +95,8 @@ function showState(state) {
   window.fovea.state = state;
   window.fovea.states += 1;
   const time = state.time === null ? '' : `, t = ${state.time.toFixed(2)} s`;
-  $('status').textContent = `cycle ${state.cycle}${time}${state.paused ? ' (paused)' : ''}${state.atEnd ? ', end of log' : ''}`;
+  $('status').textContent =
+      `cycle ${state.cycle}${time}${state.paused ? ' (paused)' : ''}${state.atEnd ? ', end of log' : ''}`;
   const select = $('robot');
   if (select.options.length !== state.robots.length) {
     select.replaceChildren(...state.robots.map((r, i) => new Option(r.name, String(i))));
@@ -98,7 +117,7 @@ function showState(state) {
 
 function drawTiming(timing) {
   const canvas = $('timing');
-  const rows = [{ name: 'whole cycle', mean: timing.cycle.mean, max: timing.cycle.max }, ...timing.modules];
+  const rows = [{name: 'whole cycle', mean: timing.cycle.mean, max: timing.cycle.max}, ...timing.modules];
   const rowHeight = 14;
   canvas.height = rows.length * rowHeight + 20;
   const g = canvas.getContext('2d');
@@ -124,8 +143,9 @@ function drawTiming(timing) {
   g.lineTo(left + width, canvas.height);
   g.stroke();
   g.fillStyle = '#ccc';
-  g.fillText(`bar: mean, tick: max; full width = ${(budget * 1000).toFixed(0)} ms budget; ${timing.overruns} overruns`,
-             4, canvas.height - 5);
+  g.fillText(
+      `bar: mean, tick: max; full width = ${(budget * 1000).toFixed(0)} ms budget; ${timing.overruns} overruns`, 4,
+      canvas.height - 5);
 }
 
 function showMetrics(metrics) {
@@ -142,26 +162,29 @@ function showMetrics(metrics) {
   walk(metrics, '');
   $('metrics').replaceChildren(...rows.map(([key, value]) => {
     const tr = document.createElement('tr');
-    tr.append(Object.assign(document.createElement('td'), { textContent: key }),
-              Object.assign(document.createElement('td'), { textContent: value }));
+    tr.append(
+        Object.assign(document.createElement('td'), {textContent: key}),
+        Object.assign(document.createElement('td'), {textContent: value}));
     return tr;
   }));
 }
 
-$('play').addEventListener('click', () => send({ type: 'play' }));
-$('pause').addEventListener('click', () => send({ type: 'pause' }));
-$('step').addEventListener('click', () => send({ type: 'step' }));
+$('play').addEventListener('click', () => send({type: 'play'}));
+$('pause').addEventListener('click', () => send({type: 'pause'}));
+$('step').addEventListener('click', () => send({type: 'step'}));
 $('robot').addEventListener('change', (event) => {
   robot = Number(event.target.value);
-  send({ type: 'robot', robot });
+  send({type: 'robot', robot});
   if (last) showState(last);
 });
-$('slider').addEventListener('input', () => { sliderHeld = true; });
+$('slider').addEventListener('input', () => {
+  sliderHeld = true;
+});
 $('slider').addEventListener('change', (event) => {
   sliderHeld = false;
-  send({ type: 'seek', cycle: Number(event.target.value) });
+  send({type: 'seek', cycle: Number(event.target.value)});
 });
 $('control').addEventListener('submit', (event) => {
   event.preventDefault();
-  send({ type: 'set', robot, module: $('module').value, parameter: $('parameter').value, value: $('value').value });
+  send({type: 'set', robot, module: $('module').value, parameter: $('parameter').value, value: $('value').value});
 });
