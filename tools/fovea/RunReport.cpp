@@ -163,10 +163,10 @@ std::string metricsReport(const nlohmann::json& summary, const std::string& head
     add(localization, metrics, "localization.lostShare", "cycles lost (error > 0.5 m)", "%", 100.0, 2);
     sections.push_back(localization);
 
-    // Issue #16 sets 0.90 for ObstacleList on the fig2 scene, the scene of tools/run.
+    // docs/mapping.md "Map quality" sets 0.90 for ObstacleList on the fig2 scene, the scene of tools/run.
     Section map{"obstacle map (ObstacleList against the true objects)", {}};
-    add(map, metrics, "map.precision", "precision", "", 1.0, 3, "target >= 0.90 (#16)");
-    add(map, metrics, "map.recall", "recall", "", 1.0, 3, "target >= 0.90 (#16)");
+    add(map, metrics, "map.precision", "precision", "", 1.0, 3, "target >= 0.90");
+    add(map, metrics, "map.recall", "recall", "", 1.0, 3, "target >= 0.90");
     add(map, metrics, "map.positionError", "position error of the matches", "m", 1.0, 3);
     // The breakdown (docs/evaluation.md "map"): rates per band and kind, the trail, the causes;
     // the counts behind the rates are in summary.json only.
@@ -180,7 +180,7 @@ std::string metricsReport(const nlohmann::json& summary, const std::string& head
         for (const char* count : {"reported", "truths", "matched", "found"}) metrics.number(path + "." + count);
       }
     }
-    add(map, metrics, "map.trail.mean", "trail behind moving obstacles, mean", "m", 1.0, 3, "target < 0.3 m (#16)");
+    add(map, metrics, "map.trail.mean", "trail behind moving obstacles, mean", "m", 1.0, 3, "target < 0.3 m");
     add(map, metrics, "map.trail.max", "trail behind moving obstacles, max", "m", 1.0, 3);
     add(map, metrics, "map.trail.samples", "trail samples", "", 1.0, 0);
     for (const char* group : {"falsePositives", "misses"}) {

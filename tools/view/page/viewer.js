@@ -12,7 +12,7 @@ const captions = {
   TeammateObstacleLayer: 'teammate layer',
   EntropyMap: 'entropy map and gaze candidates',
   camera: 'camera image',
-  vision: 'camera image with percepts and field boundary',
+  vision: 'camera image with the scan grid and percepts',
 };
 const $ = (id) => document.getElementById(id);
 const canvases = new Map();
