@@ -14,13 +14,6 @@
 
 namespace fovea::cli {
 
-namespace {
-
-struct Spread {
-  double mean = 0.0;
-  double std = 0.0;
-};
-
 Spread spread(const std::vector<double>& values) {
   Spread s;
   if (values.empty()) return s;
@@ -30,6 +23,8 @@ Spread spread(const std::vector<double>& values) {
   s.std = std::sqrt(s.std / static_cast<double>(values.size()));
   return s;
 }
+
+namespace {
 
 /// A metric of a run by its path ("localization.positionRmse"); NaN when the run lacks it.
 double metric(const nlohmann::json& metrics, const std::string& path) {

@@ -18,6 +18,14 @@ namespace fovea::cli {
 /// s: when gaze-coverage draws its Fig. 5 panels (seed 1 of each variant, with --out).
 constexpr double kFigureTime = 30.0;
 
+/// Mean and standard deviation (of the population: the seeds run are all there are) of a figure
+/// over runs, as every report prints them.
+struct Spread {
+  double mean = 0.0;
+  double std = 0.0;
+};
+Spread spread(const std::vector<double>& values);
+
 struct ExperimentOptions {
   std::uint64_t seeds = 0;  ///< 0: the file's
   std::uint64_t seed = 1;

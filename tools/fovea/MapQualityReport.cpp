@@ -32,21 +32,6 @@ cv::Scalar causeColour(const std::string& cause) {
   return it == colours.end() ? cv::Scalar(128, 128, 128) : it->second;
 }
 
-struct MeanStd {
-  double mean = 0.0;
-  double std = 0.0;
-};
-
-MeanStd meanStd(const std::vector<double>& values) {
-  MeanStd s;
-  if (values.empty()) return s;
-  for (const double v : values) s.mean += v;
-  s.mean /= static_cast<double>(values.size());
-  for (const double v : values) s.std += (v - s.mean) * (v - s.mean);
-  s.std = std::sqrt(s.std / static_cast<double>(values.size()));
-  return s;
-}
-
 double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
   const nlohmann::json* node = &j;
   for (const char* part : path) {
@@ -56,7 +41,7 @@ double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
   return node->is_number() ? node->get<double>() : std::nan("");
 }
 
-std::string cell(const MeanStd& s, int precision = 2) {
+std::string cell(const Spread& s, int precision = 2) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(precision) << s.mean << " +- " << s.std;
   return out.str();
@@ -142,7 +127,7 @@ void mapQualityReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
     }
     nlohmann::json scene = nlohmann::json::object();
     for (const auto& [key, values] : samples) {
-      const MeanStd s = meanStd(values);
+      const Spread s = spread(values);
       scene[key] = {{"mean", s.mean}, {"std", s.std}};
     }
     scene["falsePositives"] = fp;
