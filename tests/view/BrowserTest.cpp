@@ -135,7 +135,9 @@ TEST(Browser, LiveRunShowsEveryFigureAndPauses) {
   const std::string binary = chromium();
   if (binary.empty()) GTEST_SKIP() << "Chromium is not installed (tools/setup installs Debian's chromium package)";
   TemporaryDirectory dir("fovea-browser");
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 1800 --view 0", dir, "run");
+  // --view-nice 0: the page must get frames even where the test shares the machine's cores with
+  // others (at the default 19 a saturated machine starves it, docs/viewer.md).
+  Background run(kFovea + " run configs/default.yaml --realtime --cycles 1800 --view 0 --view-nice 0", dir, "run");
   const std::string url = viewerUrl(run);
   Browser browser(binary, url, dir);
   // The top view, the three layers and the fused map, the entropy map, the camera and vision
@@ -172,7 +174,7 @@ TEST(Browser, LogSliderMovesTheTime) {
   const std::string log = (dir / "run.log").string();
   const auto record = fovea::testing::runProgram(kFovea + " run configs/default.yaml --cycles 45 --log " + log);
   ASSERT_EQ(record.status, 0) << record.err;
-  Background view(kFovea + " view " + log + " --port 0", dir, "view");
+  Background view(kFovea + " view " + log + " --port 0 --view-nice 0", dir, "view");
   Browser browser(binary, viewerUrl(view), dir);
   ASSERT_TRUE(browser.waitFor("window.fovea && fovea.images >= 2 && !document.getElementById('slider').hidden"));
   EXPECT_EQ(browser.evaluate("[document.getElementById('slider').min, document.getElementById('slider').max]"),

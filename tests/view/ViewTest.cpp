@@ -228,7 +228,8 @@ TEST(View, ParameterChangesAreValidatedAsInYamlAndLogged) {
 
 TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
   TemporaryDirectory dir("fovea-view");
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 330 --view 0", dir, "run");
+  // --view-nice 0: the reader must get frames even where the test shares the machine's cores.
+  Background run(kFovea + " run configs/default.yaml --realtime --cycles 330 --view 0 --view-nice 0", dir, "run");
   const unsigned short port = portOf(run);
   fovea::viewtest::StalledClient stalled(port);
   {

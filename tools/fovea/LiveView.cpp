@@ -68,6 +68,12 @@ void addViewFlags(CLI::App& command, ViewFlags& flags) {
       ->capture_default_str();
   command.add_flag("--allow-control", flags.allowControl,
                    "let the viewer's page change module parameters (recorded in --log)");
+  command
+      .add_option("--view-nice", flags.nice,
+                  "niceness of the viewer's drawing thread: 19 gives the cognition cycle a shared core first, "
+                  "but on a saturated machine the page then gets few frames; 0 shares the core evenly")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 19));
 }
 
 view::ServerOptions serverOptions(const ViewFlags& flags, const std::string& port) {
@@ -101,8 +107,8 @@ struct LiveView::Snapshot {
   std::set<int> drawn;  ///< robots whose figures go into the frame
 };
 
-LiveView::LiveView(view::ServerOptions options, std::vector<std::string> robots, std::ostream& out)
-    : robots_(std::move(robots)), allowControl_(options.allowControl) {
+LiveView::LiveView(view::ServerOptions options, std::vector<std::string> robots, std::ostream& out, int nice)
+    : robots_(std::move(robots)), allowControl_(options.allowControl), nice_(nice) {
   const bool loopback = view::isLoopback(options.bind);
   options.commands = {"pause", "play", "step", "seek"};
   server_ = std::make_unique<view::ViewServer>(options);
@@ -241,8 +247,8 @@ std::optional<std::uint64_t> LiveView::handle(const view::Command& command, cons
 
 void LiveView::encode() {
   // The viewer is best effort: where it shares a core with the cognition cycle, the cycle gets the
-  // core (nice 19 against 0 is a CFS weight of 15 against 1024).
-  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
+  // core first (at the default nice 19 against 0, a CFS weight of 15 against 1024).
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), nice_);
   for (;;) {
     std::unique_ptr<Snapshot> snapshot;
     {

@@ -22,8 +22,9 @@ namespace fovea::cli {
 struct ViewFlags {
   std::string bind = "127.0.0.1";
   bool allowControl = false;
+  int nice = 19;  ///< niceness of the thread that draws and encodes the frames
 };
-/// Adds --bind and --allow-control to a command.
+/// Adds --bind, --allow-control and --view-nice to a command.
 void addViewFlags(CLI::App& command, ViewFlags& flags);
 /// The server's options from the flags and a port given as text ("" is the default port 8600);
 /// throws CLI::ValidationError for a port that is not a number from 0 to 65535.
@@ -37,7 +38,8 @@ class LiveView {
  public:
   /// Starts the server; prints its URL to `out`, and a warning to standard error when it is bound
   /// to an address other than loopback. `robots` names the pipelines afterCycle() passes.
-  LiveView(view::ServerOptions options, std::vector<std::string> robots, std::ostream& out);
+  /// `nice`: the niceness (0-19) of the thread that draws and encodes frames.
+  LiveView(view::ServerOptions options, std::vector<std::string> robots, std::ostream& out, int nice = 19);
   ~LiveView();
   LiveView(const LiveView&) = delete;
   LiveView& operator=(const LiveView&) = delete;
@@ -71,6 +73,7 @@ class LiveView {
   std::vector<std::string> robots_;
   std::ostream* out_ = nullptr;
   bool allowControl_;
+  int nice_;
   std::unique_ptr<view::ViewServer> server_;
   bool paused_ = false;
   bool step_ = false;  ///< run one cycle, then pause again

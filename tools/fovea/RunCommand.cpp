@@ -125,7 +125,7 @@ void addRunCommand(CLI::App& app) {
         pipelines.push_back(&simulation->pipeline(r));
         names.push_back(simulation->robotName(r));
       }
-      view = std::make_unique<LiveView>(serverOptions(o->viewFlags, o->view), names, std::cout);
+      view = std::make_unique<LiveView>(serverOptions(o->viewFlags, o->view), names, std::cout, o->viewFlags.nice);
     }
     // Memory after a tenth of the run (maps, buffers and caches have reached their size) and at the
     // end: their difference is the growth a soak run checks.

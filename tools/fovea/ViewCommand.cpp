@@ -49,7 +49,8 @@ void addViewCommand(CLI::App& app) {
       return replay;
     };
     auto replay = start();
-    LiveView view(serverOptions(o->viewFlags, o->port), {std::filesystem::path(o->file).stem().string()}, std::cout);
+    LiveView view(serverOptions(o->viewFlags, o->port), {std::filesystem::path(o->file).stem().string()}, std::cout,
+                  o->viewFlags.nice);
     view.setSeekRange(first, last);
     for (;;) {
       replay->runFrame();
