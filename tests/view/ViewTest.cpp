@@ -227,6 +227,12 @@ TEST(View, ParameterChangesAreValidatedAsInYamlAndLogged) {
 }
 
 TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The stalled client is cut off once the frames it does not read fill its socket's buffers;
+  // under the sanitizers, with the suite running beside it, the run makes too few frames (5 in
+  // 8 s) to fill them before it ends. The Release suite (tools/test) runs it.
+  GTEST_SKIP() << "needs the Release build's frame rate: run it in the Release suite (tools/test)";
+#endif
   TemporaryDirectory dir("fovea-view");
   // --view-nice 0: the reader must get frames even where the test shares the machine's cores.
   Background run(kFovea + " run configs/default.yaml --realtime --cycles 330 --view 0 --view-nice 0", dir, "run");
