@@ -94,9 +94,13 @@ class Browser {
     }))");
   }
 
+  /// The whole page as PNG: the window grown to the page's height first, so that the layout has
+  /// no scroll bar (capturing beyond the viewport would cut a scroll bar's width off the right).
   void screenshot(const std::string& file) {
-    const std::string data =
-        call("Page.captureScreenshot", {{"format", "png"}, {"captureBeyondViewport", true}})["data"];
+    const json size = evaluate("[document.documentElement.scrollWidth, document.documentElement.scrollHeight]");
+    call("Emulation.setDeviceMetricsOverride",
+         {{"width", size[0]}, {"height", size[1]}, {"deviceScaleFactor", 1}, {"mobile", false}});
+    const std::string data = call("Page.captureScreenshot", {{"format", "png"}})["data"];
     std::string png(boost::beast::detail::base64::decoded_size(data.size()), '\0');
     png.resize(boost::beast::detail::base64::decode(png.data(), data.data(), data.size()).first);
     std::ofstream(file, std::ios::binary) << png;
@@ -163,7 +167,21 @@ TEST(Browser, LiveRunShowsEveryFigureAndPauses) {
   browser.evaluate("document.getElementById('play').click()");
   EXPECT_TRUE(browser.waitFor("!fovea.state.paused && fovea.state.cycle > " + paused.dump() + " + 1"));
 
-  if (const char* file = std::getenv("FOVEA_VIEW_SCREENSHOT")) browser.screenshot(file);
+  // Nothing runs past the window's right edge: the metrics' values, the timing bars.
+  EXPECT_EQ(browser.evaluate("JSON.stringify([document.documentElement.scrollWidth, "
+                             "document.documentElement.clientWidth, "
+                             "Math.ceil(document.getElementById('metrics').getBoundingClientRect().right), "
+                             "Math.ceil(document.getElementById('timing').getBoundingClientRect().right)])"),
+            browser.evaluate("{ const w = document.documentElement.clientWidth; "
+                             "JSON.stringify([w, w, Math.min(w, Math.ceil(document.getElementById('metrics')"
+                             ".getBoundingClientRect().right)), Math.min(w, Math.ceil(document.getElementById("
+                             "'timing').getBoundingClientRect().right))]) }"));
+
+  if (const char* file = std::getenv("FOVEA_VIEW_SCREENSHOT")) {
+    // Past the Evaluator's warm-up (10 s), so that the metrics table has figures in it.
+    browser.waitFor("fovea.state.time > 12", std::chrono::seconds(40));
+    browser.screenshot(file);
+  }
   EXPECT_EQ(browser.errors(), std::vector<std::string>{});
 }
 

@@ -227,12 +227,8 @@ TEST(View, ParameterChangesAreValidatedAsInYamlAndLogged) {
 }
 
 TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
-#if defined(__SANITIZE_ADDRESS__)
-  // The stalled client is cut off once the frames it does not read fill its socket's buffers;
-  // under the sanitizers, with the suite running beside it, the run makes too few frames (5 in
-  // 8 s) to fill them before it ends. The Release suite (tools/test) runs it.
-  GTEST_SKIP() << "needs the Release build's frame rate: run it in the Release suite (tools/test)";
-#endif
+  // The stalled client never reads, so it never answers the server's pings: it is cut off after
+  // the stall timeout however few frames the run makes (under the sanitizers, a handful).
   TemporaryDirectory dir("fovea-view");
   // --view-nice 0: the reader must get frames even where the test shares the machine's cores.
   Background run(kFovea + " run configs/default.yaml --realtime --cycles 330 --view 0 --view-nice 0", dir, "run");
@@ -252,9 +248,12 @@ TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
       last = state["cycle"];
       ++frames;
     }
-    EXPECT_GT(frames, 10);
+    // A few frames suffice: the reader stays connected for 8 s, longer than the stall timeout,
+    // so answering pings keeps a reading client on however slowly the frames come.
+    EXPECT_GE(frames, 3);
   }
   ASSERT_EQ(run.wait(std::chrono::seconds(30)), 0) << run.err();
+  // One client, not two: the reader was not cut off.
   EXPECT_NE(run.out().find("viewer: 1 client cut off for not reading"), std::string::npos) << run.out();
 }
 

@@ -102,7 +102,13 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void start(http::request<http::string_body> request) {
     ws_.read_message_max(kMaxMessage);
-    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    // A client that neither reads nor answers pings is stalled however few frames the run makes:
+    // Beast pings after half the idle time without data from the client and times the connection
+    // out after the whole. Browsers and WebSocket libraries answer pings while they read.
+    websocket::stream_base::timeout timeout = websocket::stream_base::timeout::suggested(beast::role_type::server);
+    timeout.idle_timeout = server_.options.stallTimeout;
+    timeout.keep_alive_pings = true;
+    ws_.set_option(timeout);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code error) {
       if (error) return;
       ++self->server_.connected;
@@ -159,6 +165,7 @@ class Session : public std::enable_shared_from_this<Session> {
         self->queueReply(errorMessage("message too large (at most 65536 bytes)").dump());
         return;  // Beast closes the connection after this error.
       }
+      if (error == beast::error::timeout) ++self->server_.stalled;
       if (error) return self->close();
       std::string reply;
       if (!self->ws_.got_text()) {

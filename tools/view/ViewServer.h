@@ -40,7 +40,8 @@ struct ServerOptions {
   unsigned short port = 8600;  ///< 0: the kernel picks a free port
   /// Whether "set" commands (parameter changes) pass; without it they get an error frame.
   bool allowControl = false;
-  /// A client whose send has not completed for this long is disconnected.
+  /// A client whose send has not completed for this long, or that has sent nothing (not even the
+  /// answer to a ping) for this long, is disconnected.
   std::chrono::milliseconds stallTimeout{3000};
   /// The command types the run understands besides "set" and the server's own "robot".
   std::set<std::string> commands = {"pause", "play", "step"};
