@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "GameControllerPacket.h"
+#include "GameControllerPacketV12.h"
 #include "GameControllerReturnPacket.h"
 #include "TeamMessage.h"
 #include "fovea/testing/Harness.h"
@@ -436,7 +437,7 @@ TEST(GameControllerReceiver, RejectsBadPacketsWithACounter) {
   version[4] = 18;
   gameController.send("127.0.0.1", port, version);
   ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsRejected == 2; }));
-  EXPECT_EQ(robot.get<GameState>().lastRejectReason, "GameController packet version is 18, expected 19");
+  EXPECT_EQ(robot.get<GameState>().lastRejectReason, "GameController packet version is 18, expected 19 or 12");
   auto longer = packet;
   longer.resize(300, 0);
   gameController.send("127.0.0.1", port, longer);
@@ -450,4 +451,58 @@ TEST(GameControllerReceiver, RejectsBadPacketsWithACounter) {
   EXPECT_EQ(robot.get<GameState>().packetsReceived, 0U);
   EXPECT_FALSE(robot.get<GameState>().connected);
   EXPECT_EQ(robot.get<GameState>().state, GameState::State::initial);
+}
+
+TEST(GameControllerReceiver, SpeaksTheOlderVersion12AndAnswersInKind) {
+  const int port = basePort() + 8;
+  const int returnPort = basePort() + 9;
+  TestSocket gameController(returnPort);
+  Robot robot("GameControllerReceiver", gameControllerParameters(port, returnPort));
+  robot.cycle(0.0);
+  GameControllerPacketV12 p;
+  p.state = 2;           // set
+  p.secondaryState = 8;  // goal kick
+  p.secondaryStateInfo[0] = 12;
+  p.kickOffTeam = 7;
+  p.secsRemaining = 401;
+  p.teams[0].teamNumber = 7;
+  p.teams[0].score = 3;
+  p.teams[0].players[1] = {31, 20, 1, 1, 0, 0};  // this robot (player 2): physical contact
+  p.teams[0].players[0].goalKeeper = 1;
+  p.teams[1].teamNumber = 12;
+  gameController.send("127.0.0.1", port, buildGameControllerPacketV12(p));
+  ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsReceived == 1; }))
+      << robot.get<GameState>().lastRejectReason;
+  const auto& gs = robot.get<GameState>();
+  EXPECT_TRUE(gs.connected);
+  EXPECT_EQ(gs.state, GameState::State::set);
+  // The set play's team is the opponent's, not the kick-off team.
+  EXPECT_EQ(gs.setPlay, GameState::SetPlay::goalKick);
+  EXPECT_EQ(gs.kickingTeam, 12);
+  EXPECT_FALSE(gs.ownTeamKicking);
+  EXPECT_EQ(gs.gamePhase, GameState::GamePhase::normal);
+  EXPECT_DOUBLE_EQ(gs.secsRemaining, 401.0);
+  EXPECT_EQ(gs.ownScore, 3);
+  EXPECT_EQ(gs.opponentTeamNumber, 12);
+  EXPECT_EQ(gs.ownPenalty, 31);
+  EXPECT_TRUE(gs.penalised);
+  EXPECT_EQ(gs.players[1].cautions, 1);
+
+  // The answer is the 8-byte version-2 "alive", not version 19's 32-byte return.
+  const auto answer = gameController.receive();
+  const auto parsed = parseGameControllerReturnPacketV2(answer);
+  ASSERT_TRUE(std::holds_alternative<GameControllerReturnPacketV2>(parsed)) << answer.size();
+  const auto& r = std::get<GameControllerReturnPacketV2>(parsed);
+  EXPECT_EQ(r.teamNumber, 7);
+  EXPECT_EQ(r.playerNumber, 2);
+  EXPECT_EQ(r.message, GameControllerReturnPacketV2::alive);
+
+  // An overtime phase maps onto version 19's extra time.
+  p.secondaryState = 2;
+  ++p.packetNumber;
+  gameController.send("127.0.0.1", port, buildGameControllerPacketV12(p));
+  ASSERT_TRUE(stepUntil(robot, 0.2, [&] { return robot.get<GameState>().packetsReceived == 2; }));
+  EXPECT_EQ(robot.get<GameState>().gamePhase, GameState::GamePhase::extraTime);
+  EXPECT_EQ(robot.get<GameState>().setPlay, GameState::SetPlay::none);
+  EXPECT_EQ(robot.get<GameState>().kickingTeam, 7);
 }

@@ -70,13 +70,38 @@ TEST(InspectCli, DecodesAHandMadeVersion19Packet) {
   EXPECT_NE(text.out.find("600"), std::string::npos) << text.out;
 }
 
+TEST(InspectCli, DecodesTheOlderVersion12PacketByItsVersionField) {
+  std::vector<std::uint8_t> b(688, 0);
+  b[0] = 'R', b[1] = 'G', b[2] = 'm', b[3] = 'e';
+  b[4] = 12;                // version, u16
+  b[9] = 1;                 // state ready
+  b[11] = 255;              // kickOffTeam: drop ball
+  b[12] = 9;                // secondaryState throw-in
+  b[24] = 7;                // teams[0].teamNumber
+  b[24 + 266 + 6 + 5] = 1;  // teams[0].players[1].goalKeeper
+  b[356] = 9;               // teams[1].teamNumber
+  writeBytes(scratch("v12.bin"), b);
+  const Result r = inspect("gamecontroller " + scratch("v12.bin").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["version"], 12);
+  EXPECT_EQ(j["state"], "ready");
+  EXPECT_EQ(j["secondaryState"], "throw-in");
+  EXPECT_EQ(j["kickOffTeam"], 255);
+  EXPECT_EQ(j["teams"][0]["teamNumber"], 7);
+  EXPECT_EQ(j["teams"][0]["players"][1]["goalKeeper"], true);
+  EXPECT_EQ(j["teams"][1]["teamNumber"], 9);
+  const Result text = inspect("gamecontroller " + scratch("v12.bin").string());
+  EXPECT_NE(text.out.find("kickOffTeam: drop ball\n"), std::string::npos) << text.out;
+}
+
 TEST(InspectCli, RejectsABadPacketWithOneLine) {
   auto bytes = handMadeGameControllerPacket();
   bytes[4] = 18;
   writeBytes(scratch("old.bin"), bytes);
   const Result r = inspect("gamecontroller " + scratch("old.bin").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, scratch("old.bin").string() + ": GameController packet version is 18, expected 19\n");
+  EXPECT_EQ(r.err, scratch("old.bin").string() + ": GameController packet version is 18, expected 19 or 12\n");
   const Result missing = inspect("gamecontroller " + scratch("absent.bin").string());
   EXPECT_EQ(missing.status, 1);
   EXPECT_EQ(missing.err, scratch("absent.bin").string() + ": cannot read file\n");

@@ -35,7 +35,7 @@ endfunction()
 
 fovea_add_fuzzer(GameControllerPacketFuzzer
                  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/GameControllerPacketFuzzer.cpp ${gc_dir}/GameControllerPacket.cpp
-                         ${gc_dir}/GameControllerReturnPacket.cpp
+                         ${gc_dir}/GameControllerPacketV12.cpp ${gc_dir}/GameControllerReturnPacket.cpp
                  INCLUDES ${gc_dir})
 fovea_add_fuzzer(TeamMessageFuzzer
                  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TeamMessageFuzzer.cpp ${team_dir}/TeamMessage.cpp ${team_proto_sources}

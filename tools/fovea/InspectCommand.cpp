@@ -38,7 +38,8 @@ void addPacketCommand(CLI::App* inspect, const std::string& name, const std::str
 void addInspectCommand(CLI::App& app) {
   auto* inspect = app.add_subcommand("inspect", "Decode a captured packet");
   inspect->require_subcommand(1);
-  addPacketCommand(inspect, "gamecontroller", "a RoboCup GameController packet (version 19, 'RGme')",
+  addPacketCommand(inspect, "gamecontroller",
+                   "a RoboCup GameController packet ('RGme', version 19 or the Humanoid League's older 12)",
                    [](const std::vector<std::uint8_t>& b, bool json) { return describeGameControllerPacket(b, json); });
   addPacketCommand(inspect, "teammessage", "a RoboCup Humanoid League standard team message (protobuf)",
                    [](const std::vector<std::uint8_t>& b, bool json) { return describeTeamMessage(b, json); });

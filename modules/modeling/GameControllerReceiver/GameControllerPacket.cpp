@@ -1,15 +1,18 @@
 #include "GameControllerPacket.h"
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
+#include "GameControllerCodes.h"
+#include "GameControllerPacketV12.h"
 #include "LittleEndian.h"
 
 namespace {
 
 using namespace little_endian;
+using gamecontroller::quoteHeader;
+using gamecontroller::stateName;
 
 constexpr char kHeader[4] = {'R', 'G', 'm', 'e'};
 constexpr std::size_t kTeamsOffset = 18;
@@ -17,27 +20,6 @@ constexpr std::size_t kTeamSize = 90;
 constexpr std::size_t kPlayersOffset = 10;
 constexpr std::size_t kRobotSize = 4;
 
-// Printable rendering of a 4-byte header, with non-printable bytes as \xNN.
-std::string quoteHeader(std::span<const std::uint8_t> b) {
-  std::string out;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const auto c = b[i];
-    if (c >= 0x20 && c < 0x7F && c != '\\' && c != '\'') {
-      out += static_cast<char>(c);
-    } else {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 0xF];
-    }
-  }
-  return out;
-}
-
-const char* stateName(int s) {
-  static constexpr const char* kNames[] = {"initial", "ready", "set", "playing", "finished"};
-  return kNames[s];
-}
 const char* setPlayName(int s) {
   static constexpr const char* kNames[] = {"none",     "direct free kick", "indirect free kick", "penalty kick",
                                            "throw-in", "goal kick",        "corner kick"};
@@ -64,9 +46,10 @@ GameControllerParseResult parseGameControllerPacket(std::span<const std::uint8_t
     }
   }
   if (b[4] != GameControllerPacket::kVersion) {
-    return "GameController packet version is " + std::to_string(b[4]) + ", expected 19";
+    return "GameController packet version is " + std::to_string(b[4]) + ", expected 19 or 12";
   }
-  if (b.size() != GameControllerPacket::kSize) return "GameController packet has " + size + " bytes, expected " + expected;
+  if (b.size() != GameControllerPacket::kSize)
+    return "GameController packet has " + size + " bytes, expected " + expected;
 
   GameControllerPacket p;
   p.packetNumber = b[5];
@@ -143,6 +126,8 @@ std::vector<std::uint8_t> buildGameControllerPacket(const GameControllerPacket& 
 }
 
 std::string describeGameControllerPacket(const std::vector<std::uint8_t>& bytes, bool json) {
+  if (gameControllerVersionOf(bytes) == GameControllerPacketV12::kVersion)
+    return describeGameControllerPacketV12(bytes, json);
   const auto result = parseGameControllerPacket(bytes);
   if (const auto* error = std::get_if<std::string>(&result)) throw std::invalid_argument(*error);
   const auto& p = std::get<GameControllerPacket>(result);
@@ -199,8 +184,8 @@ std::string describeGameControllerPacket(const std::vector<std::uint8_t>& bytes,
       << "state: " << stateName(p.state) << "\n"
       << "setPlay: " << setPlayName(p.setPlay) << "\n"
       << "firstHalf: " << (p.firstHalf ? "yes" : "no") << "\n"
-      << "kickingTeam: " << (p.kickingTeam == GameControllerPacket::kNoKickingTeam ? std::string("none")
-                                                                                    : std::to_string(p.kickingTeam))
+      << "kickingTeam: "
+      << (p.kickingTeam == GameControllerPacket::kNoKickingTeam ? std::string("none") : std::to_string(p.kickingTeam))
       << "\n"
       << "secsRemaining: " << p.secsRemaining << " s\n"
       << "secondaryTime: " << p.secondaryTime << " s\n";

@@ -51,13 +51,14 @@ struct GameControllerPacket {
 /// Either the packet or one line saying what is wrong with the datagram.
 using GameControllerParseResult = std::variant<GameControllerPacket, std::string>;
 
-/// Decodes a datagram. Rejects, in this order: fewer than 5 bytes, a header other than "RGme", a
-/// version other than 19, a size other than 198 bytes, and out-of-range enum codes.
+/// Decodes a version-19 datagram. Rejects, in this order: fewer than 5 bytes, a header other than
+/// "RGme", a version other than 19, a size other than 198 bytes, and out-of-range enum codes.
+/// (Version 12 has a parser of its own: GameControllerPacketV12.h.)
 GameControllerParseResult parseGameControllerPacket(std::span<const std::uint8_t> bytes);
 
 /// Encodes a packet as the GameController sends it (198 bytes), for tests and scripted games.
 std::vector<std::uint8_t> buildGameControllerPacket(const GameControllerPacket& packet);
 
-/// The decoded packet as text (one field per line) or as a JSON object. Throws
-/// std::invalid_argument with the parse error on a bad datagram.
+/// The decoded packet, version 19 or 12 as its version field says, as text (one field per line)
+/// or as a JSON object. Throws std::invalid_argument with the parse error on a bad datagram.
 std::string describeGameControllerPacket(const std::vector<std::uint8_t>& bytes, bool json);

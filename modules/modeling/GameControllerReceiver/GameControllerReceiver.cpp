@@ -3,6 +3,7 @@
 #include <string>
 
 #include "GameControllerPacket.h"
+#include "GameControllerPacketV12.h"
 #include "GameControllerReturnPacket.h"
 #include "fovea/Module.h"
 #include "fovea/net/UdpSocket.h"
@@ -82,21 +83,73 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
       const std::size_t size = *n;
       const std::span<const std::uint8_t> bytes(buffer, std::min(size, kBufferSize));
       if (size > kBufferSize) {
-        reject("GameController packet has " + std::to_string(size) + " bytes, expected 198");
+        reject("GameController packet has " + std::to_string(size) +
+               " bytes, expected 198 (version 19) or 688 (version 12)");
         continue;
       }
-      auto result = parseGameControllerPacket(bytes);
-      if (const auto* error = std::get_if<std::string>(&result)) {
-        reject(*error);
-        continue;
+      // Both versions come on the same port with the same header; the version field tells them apart.
+      const int version = gameControllerVersionOf(bytes);
+      GameControllerPacket packet;
+      if (version == GameControllerPacketV12::kVersion) {
+        auto result = parseGameControllerPacketV12(bytes);
+        if (const auto* error = std::get_if<std::string>(&result)) {
+          reject(*error);
+          continue;
+        }
+        packet = fromVersion12(std::get<GameControllerPacketV12>(result));
+      } else {
+        auto result = parseGameControllerPacket(bytes);
+        if (const auto* error = std::get_if<std::string>(&result)) {
+          reject(*error);
+          continue;
+        }
+        packet = std::get<GameControllerPacket>(result);
       }
-      if (apply(std::get<GameControllerPacket>(result))) {
+      if (apply(packet)) {
+        version_ = version;
         ++state_.packetsReceived;
         state_.timeOfLastPacket = now;
         gameController_ = from;
         gameController_.address.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
       }
     }
+  }
+
+  // The version-12 packet in version 19's terms, which GameState speaks: its secondary state is
+  // either a game phase or a set play, whose team is in secondaryStateInfo[0]. Version 12 has no
+  // clock-stopped flag and no message budget; they stay false and 0.
+  static GameControllerPacket fromVersion12(const GameControllerPacketV12& v12) {
+    GameControllerPacket p;
+    p.packetNumber = v12.packetNumber;
+    p.playersPerTeam = v12.playersPerTeam;
+    p.state = v12.state;
+    p.firstHalf = v12.firstHalf;
+    p.kickingTeam = v12.kickOffTeam;
+    p.secsRemaining = v12.secsRemaining;
+    p.secondaryTime = v12.secondaryTime;
+    if (v12.secondaryState <= 3) {
+      p.gamePhase = v12.secondaryState;  // normal, penalty shoot-out, overtime (extra time), timeout
+    } else {
+      // 4 direct free kick, 5 indirect free kick, 6 penalty kick, 7 corner kick, 8 goal kick, 9 throw-in
+      static constexpr std::uint8_t kSetPlay[] = {1, 2, 3, 6, 5, 4};
+      p.setPlay = kSetPlay[v12.secondaryState - 4];
+      p.kickingTeam = v12.secondaryStateInfo[0];
+    }
+    for (std::size_t t = 0; t < 2; ++t) {
+      const auto& from = v12.teams[t];
+      auto& to = p.teams[t];
+      to.teamNumber = from.teamNumber;
+      to.fieldPlayerColour = from.fieldPlayerColour;
+      to.score = from.score;
+      to.penaltyShot = from.penaltyShot;
+      to.singleShots = from.singleShots;
+      for (std::size_t r = 0; r < GameControllerPacketV12::kMaxPlayers; ++r) {
+        const auto& robot = from.players[r];
+        to.players[r] = {robot.penalty, robot.secsTillUnpenalised, robot.warnings, robot.yellowCards};
+        if (robot.goalKeeper) to.goalkeeper = static_cast<std::uint8_t>(r + 1);
+      }
+    }
+    return p;
   }
 
   void reject(const std::string& reason) {
@@ -143,6 +196,14 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
   }
 
   void sendReturn() {
+    if (version_ == GameControllerPacketV12::kVersion) {
+      // The older GameController only wants to hear that the robot is alive.
+      const auto bytes = buildGameControllerReturnPacketV2({static_cast<std::uint8_t>(params.teamNumber),
+                                                            static_cast<std::uint8_t>(params.playerNumber),
+                                                            GameControllerReturnPacketV2::alive});
+      socket_->send(gameController_, bytes.data(), bytes.size());
+      return;
+    }
     const auto& pose = *pose_;
     const auto& ball = *ball_;
     GameControllerReturnPacket r;
@@ -162,6 +223,8 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
   GameState state_;
   fovea::UdpEndpoint gameController_;
   double lastReturn_ = -1.0;
+  int version_ = GameControllerPacket::kVersion;  ///< of the last accepted packet; the return speaks it
 };
 
-FOVEA_MODULE(GameControllerReceiver, "GameController (Humanoid League v19) receiver with v4 return packets over UDP")
+FOVEA_MODULE(GameControllerReceiver,
+             "GameController receiver over UDP: Humanoid League v19 (v4 return packets) and the older v12 (v2 returns)")

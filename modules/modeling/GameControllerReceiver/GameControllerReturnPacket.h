@@ -26,4 +26,5 @@ std::array<std::uint8_t, GameControllerReturnPacket::kSize> buildGameControllerR
 
 /// Decodes a return packet (what a scripted GameController receives); the error names header,
 /// version or size.
-std::variant<GameControllerReturnPacket, std::string> parseGameControllerReturnPacket(std::span<const std::uint8_t> bytes);
+std::variant<GameControllerReturnPacket, std::string> parseGameControllerReturnPacket(
+    std::span<const std::uint8_t> bytes);

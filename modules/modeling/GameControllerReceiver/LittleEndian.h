@@ -29,6 +29,8 @@ inline void writeU16(std::span<std::uint8_t> b, std::size_t at, std::uint16_t v)
 inline void writeU32(std::span<std::uint8_t> b, std::size_t at, std::uint32_t v) {
   for (std::size_t i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>((v >> (8 * i)) & 0xFF);
 }
-inline void writeF32(std::span<std::uint8_t> b, std::size_t at, float v) { writeU32(b, at, std::bit_cast<std::uint32_t>(v)); }
+inline void writeF32(std::span<std::uint8_t> b, std::size_t at, float v) {
+  writeU32(b, at, std::bit_cast<std::uint32_t>(v));
+}
 
 }  // namespace little_endian
