@@ -45,17 +45,20 @@ struct TeammateData {
     double timeOfLastMessage = 0.0;                            ///< s, FrameInfo time at which the message was received
     double age = 0.0;                                          ///< s since the message was received
     std::vector<ReportedObstacle> obstacles;                   ///< what the teammate detected, from the same message
+    /// s, the teammate's time to the ball as the role negotiation compares it; negative: not sent
+    double timeToBall = -1.0;
 
     template <class Archive>
     void serialize(Archive& ar) {
       ar(CEREAL_NVP(playerNumber), CEREAL_NVP(state), CEREAL_NVP(poseKnown), CEREAL_NVP(x), CEREAL_NVP(y),
          CEREAL_NVP(theta), CEREAL_NVP(poseCovariance), CEREAL_NVP(ballKnown), CEREAL_NVP(ballPosition),
          CEREAL_NVP(ballVelocity), CEREAL_NVP(ballCovariance), CEREAL_NVP(timeOfLastMessage), CEREAL_NVP(age),
-         CEREAL_NVP(obstacles));
+         CEREAL_NVP(obstacles), CEREAL_NVP(timeToBall));
     }
   };
 
   std::vector<Teammate> teammates;     ///< sorted by player number; teammates silent too long are dropped
+  int ownPlayerNumber = 0;             ///< this robot's player number (the messages' sender id)
   std::uint64_t packetsReceived = 0;   ///< accepted teammate messages since the start
   std::uint64_t packetsSent = 0;       ///< own messages sent since the start
   std::uint64_t droppedMalformed = 0;  ///< datagrams that were not a valid robocup.humanoid.Message
@@ -64,8 +67,8 @@ struct TeammateData {
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(teammates), CEREAL_NVP(packetsReceived), CEREAL_NVP(packetsSent), CEREAL_NVP(droppedMalformed),
-       CEREAL_NVP(droppedOversized), CEREAL_NVP(droppedForeign));
+    ar(CEREAL_NVP(teammates), CEREAL_NVP(ownPlayerNumber), CEREAL_NVP(packetsReceived), CEREAL_NVP(packetsSent),
+       CEREAL_NVP(droppedMalformed), CEREAL_NVP(droppedOversized), CEREAL_NVP(droppedForeign));
   }
 };
-FOVEA_REPRESENTATION(TeammateData, 2);
+FOVEA_REPRESENTATION(TeammateData, 3);

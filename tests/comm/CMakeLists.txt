@@ -9,3 +9,7 @@ add_dependencies(comm_modules_test TeamCommunication GameControllerReceiver Team
 fovea_add_test(inspect_cli_tests SOURCES InspectCliTest.cpp LIBS fovea_teamcomm_codec nlohmann_json::nlohmann_json fovea::testing)
 add_dependencies(inspect_cli_tests fovea)
 target_compile_definitions(inspect_cli_tests PRIVATE FOVEA_EXECUTABLE="$<TARGET_FILE:fovea>")
+
+# RoleProvider's team roles: the negotiation on its own and two robots agreeing over loopback UDP.
+fovea_add_test(role_tests SOURCES RoleNegotiationTest.cpp LIBS fovea::testing)
+add_dependencies(role_tests RoleProvider TeamCommunication)

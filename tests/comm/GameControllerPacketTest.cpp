@@ -332,6 +332,10 @@ TEST(GameControllerPacketV12, DescribeRendersTextAndJson) {
   ASSERT_EQ(j["teams"][0]["players"].size(), 4U);
   EXPECT_EQ(j["teams"][0]["players"][2]["penalty"], 31);
   EXPECT_EQ(j["teams"][0]["players"][0]["goalKeeper"], true);
+  // A coach message that is not text still prints, and as valid JSON (found by the fuzzer).
+  auto binary = b;
+  binary[33] = 0x9D;
+  EXPECT_EQ(nlohmann::json::parse(describeGameControllerPacket(binary, true))["teams"][0]["coachMessage"], "go\\x9d");
 }
 
 TEST(GameControllerReturnPacketV2, EightBytesAsSpecified) {

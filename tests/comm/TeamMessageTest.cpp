@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -276,4 +277,30 @@ TEST(TeamMessage, OthersBeyondTheByteLimitAreDroppedFromTheBack) {
   // One more would not have fitted.
   m.others.resize(sent + 1);
   EXPECT_THROW(encodeTeamMessage(m), std::length_error);
+}
+
+TEST(TeamMessage, TimeToBallTravelsInExtensionField104) {
+  // Hand-made: current_pose { player_id = 2 } and field 104, wire type 5 (fixed32):
+  // (104 << 3) | 5 = 837 = varint 0xC5 0x06.
+  std::vector<std::uint8_t> b = {0x1A, 0x02, 0x08, 0x02, 0xC5, 0x06};
+  appendFloat(b, 4.25F);
+  const auto decoded = decodeTeamMessage(b);
+  ASSERT_TRUE(std::holds_alternative<TeamMessage>(decoded)) << errorOf(decoded);
+  EXPECT_DOUBLE_EQ(std::get<TeamMessage>(decoded).timeToBall, 4.25);
+
+  TeamMessage m;
+  m.playerNumber = 2;
+  m.timeToBall = 4.25;
+  const auto encoded = encodeTeamMessage(m);
+  EXPECT_NE(std::search(encoded.begin(), encoded.end(), b.begin() + 4, b.end()), encoded.end());  // field 104
+  EXPECT_DOUBLE_EQ(std::get<TeamMessage>(decodeTeamMessage(encoded)).timeToBall, 4.25);
+  // Not sent when there is no estimate; a message without it reads as "not sent".
+  m.timeToBall = -1.0;
+  const auto without = decodeTeamMessage(encodeTeamMessage(m));
+  EXPECT_DOUBLE_EQ(std::get<TeamMessage>(without).timeToBall, -1.0);
+
+  std::vector<std::uint8_t> negative = {0x1A, 0x02, 0x08, 0x02, 0xC5, 0x06};
+  appendFloat(negative, -2.0F);
+  EXPECT_EQ(errorOf(decodeTeamMessage(negative)),
+            "team message has an invalid time_to_ball (must be finite and at least 0)");
 }

@@ -41,12 +41,20 @@ void writeRobot(std::span<std::uint8_t> b, std::size_t at, const Packet::Robot& 
   for (std::size_t i = 0; i < kRobotSize; ++i) b[at + i] = bytes[i];
 }
 
-// The coach message is text up to its first NUL.
+// The coach message is text up to its first NUL; bytes outside printable ASCII are shown as
+// \xNN, so that any message prints and is valid JSON.
 std::string coachText(const Packet::Team& team) {
   std::string text;
   for (const std::uint8_t c : team.coachMessage) {
     if (c == 0) break;
-    text += static_cast<char>(c);
+    if (c >= 0x20 && c < 0x7F && c != '\\') {
+      text += static_cast<char>(c);
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      text += "\\x";
+      text += kHex[c >> 4];
+      text += kHex[c & 0xF];
+    }
   }
   return text;
 }

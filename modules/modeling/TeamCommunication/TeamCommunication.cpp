@@ -23,6 +23,7 @@
 #include "TeamMessage.h"
 #include "fovea/Module.h"
 #include "fovea/net/UdpSocket.h"
+#include "representations/behavior/TimeToBall.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/GameState.h"
 #include "representations/modeling/ObstacleList.h"
@@ -52,6 +53,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
         .use(&TeamCommunication::gameState_)
         .use(&TeamCommunication::obstacles_)
         .use(&TeamCommunication::visionLayer_, "VisionObstacleLayer")
+        .use(&TeamCommunication::timeToBall_)
         .provide(&TeamCommunication::teammateData_);
     d.parameter("playerNumber", &Params::playerNumber, "own player number (1-based); own messages are ignored")
         .range(1, 20);
@@ -100,6 +102,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     }
     auto& out = *teammateData_;
     out = counters_;
+    out.ownPlayerNumber = params.playerNumber;
     for (const auto& [number, mate] : teammates_) out.teammates.push_back(mate);
   }
 
@@ -110,6 +113,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
   fovea::In<GameState> gameState_;
   fovea::In<ObstacleList> obstacles_;
   fovea::In<OccupancyLayer> visionLayer_;
+  fovea::In<TimeToBall> timeToBall_;  ///< last cycle's: the role negotiation runs after this module
   fovea::Out<TeammateData> teammateData_;
 
   // Bounds the work per cycle even under a flood; what is left waits for the next cycle.
@@ -158,6 +162,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     t.ballCovariance = m.ballCovariance;
     t.timeOfLastMessage = now;
     t.age = 0.0;
+    t.timeToBall = m.timeToBall;
     t.obstacles.clear();
     for (const TeamMessage::Other& o : m.others) {
       t.obstacles.push_back({o.playerNumber, static_cast<std::uint8_t>(o.team), o.position, o.covariance});
@@ -223,6 +228,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
       m.ballVelocity = ball.velocity;
       m.ballCovariance = ball.covariance.topLeftCorner<2, 2>();
     }
+    if (timeToBall_.provided() && timeToBall_->valid) m.timeToBall = timeToBall_->negotiated;
     addObstacles(m, now);
     const auto bytes = encodeTeamMessageWithinLimit(m);
     // A lost message is harmless; the next one follows within sendInterval.

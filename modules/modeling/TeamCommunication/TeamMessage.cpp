@@ -68,6 +68,7 @@ std::vector<std::uint8_t> encodeTeamMessage(const TeamMessage& m) {
     c.topLeftCorner<2, 2>() = m.ballCovariance;
     toProto(c, *ball.mutable_covariance());
   }
+  if (m.timeToBall >= 0.0) msg.set_time_to_ball(static_cast<float>(m.timeToBall));
   for (const TeamMessage::Other& o : m.others) {
     auto& other = *msg.add_others();
     other.set_player_id(static_cast<std::uint32_t>(o.playerNumber));
@@ -138,6 +139,11 @@ std::variant<TeamMessage, std::string> decodeTeamMessage(std::span<const std::ui
       return std::string("team message has a non-finite ball position or velocity");
     }
     if (!covarianceOk(m.ballCovariance)) return std::string("team message has an invalid ball.covariance");
+  }
+  if (msg.has_time_to_ball()) {
+    if (!std::isfinite(msg.time_to_ball()) || msg.time_to_ball() < 0.0F)
+      return std::string("team message has an invalid time_to_ball (must be finite and at least 0)");
+    m.timeToBall = msg.time_to_ball();
   }
   m.others.reserve(static_cast<std::size_t>(msg.others_size()));
   for (int i = 0; i < msg.others_size(); ++i) {

@@ -38,6 +38,9 @@ struct TeamMessage {
   Eigen::Vector2d ballVelocity = Eigen::Vector2d::Zero();    ///< m/s, field frame
   Eigen::Matrix2d ballCovariance = Eigen::Matrix2d::Zero();  ///< m^2, of the ball position
   std::vector<Other> others;  ///< detected robots and obstacles, nearest to the sender first
+  /// s, the sender's time to the ball as the role negotiation compares it (extension field 104);
+  /// negative: not sent.
+  double timeToBall = -1.0;
 };
 
 /// Serialises to the standard protobuf wire format. Throws std::length_error if the result
