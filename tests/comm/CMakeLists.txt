@@ -11,5 +11,8 @@ add_dependencies(inspect_cli_tests fovea)
 target_compile_definitions(inspect_cli_tests PRIVATE FOVEA_EXECUTABLE="$<TARGET_FILE:fovea>")
 
 # RoleProvider's team roles: the negotiation on its own and two robots agreeing over loopback UDP.
-fovea_add_test(role_tests SOURCES RoleNegotiationTest.cpp LIBS fovea::testing)
-add_dependencies(role_tests RoleProvider TeamCommunication)
+fovea_add_test(role_tests SOURCES RoleNegotiationTest.cpp ${PROJECT_SOURCE_DIR}/tools/fovea/SimulationRun.cpp
+               LIBS fovea_sim fovea::testing)
+target_include_directories(role_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/fovea)
+target_compile_definitions(role_tests PRIVATE FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(role_tests RoleProvider TeamCommunication PathPlanner PathFollower Striker)

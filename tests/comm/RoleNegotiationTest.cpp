@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <iostream>
 #include <string>
 
+#include "SimulationRun.h"
+#include "fovea/Config.h"
 #include "fovea/testing/Harness.h"
 #include "representations/behavior/Path.h"
 #include "representations/behavior/RobotRole.h"
@@ -208,4 +212,38 @@ TEST(RoleNegotiation, TwoRobotsAgreeOverTeamCommunication) {
   }
   EXPECT_TRUE(agreed) << "one: " << roleName(one.get<RobotRole>().role)
                       << ", two: " << roleName(two.get<RobotRole>().role);
+}
+
+// The team striker pipeline on the Fig. 2 scene: the keeper stays goalie, and of the two field
+// players exactly one strikes once they hear each other, without the roles flickering. 300 cycles
+// (10 s); FOVEA_TEAM_ROLES_CYCLES=1800 runs the scene's whole minute.
+TEST(TeamRoles, OnTheFig2SceneOneFieldPlayerStrikesWithoutFlicker) {
+  fovea::ConfigSchema schema;
+  schema.pathKeys = {"field", "scenario"};
+  const auto config = fovea::loadConfig(FOVEA_SOURCE_DIR "/configs/team-striker.yaml", schema);
+  fovea::cli::SimulationRun run(config, fovea::testing::plugins(), 1, FOVEA_SOURCE_DIR "/configs/scenarios/fig2.yaml");
+  ASSERT_EQ(run.robotCount(), 3u);
+  std::vector<Role> last(3, Role::striker);
+  std::vector<int> changes(3, 0);
+  int cycles = 0, oneStriker = 0;
+  const int total = std::getenv("FOVEA_TEAM_ROLES_CYCLES") ? std::atoi(std::getenv("FOVEA_TEAM_ROLES_CYCLES")) : 300;
+  for (int cycle = 0; cycle < total; ++cycle) {
+    run.runCycle();
+    int strikers = 0;
+    for (std::size_t r = 0; r < 3; ++r) {
+      const Role role = run.pipeline(r).blackboard().get<RobotRole>().role;
+      if (cycle > 0 && role != last[r]) ++changes[r];
+      last[r] = role;
+      strikers += role == Role::striker;
+    }
+    if (cycle * 0.033 < 2.0) continue;  // until the first messages have gone round
+    ++cycles;
+    oneStriker += strikers == 1;
+    for (std::size_t r = 0; r < 3; ++r)
+      if (run.robotName(r) == "keeper") EXPECT_EQ(last[r], Role::goalie);
+  }
+  std::cout << "one striker in " << oneStriker << " of " << cycles << " cycles; role changes " << changes[0] << " "
+            << changes[1] << " " << changes[2] << "\n";
+  EXPECT_GE(oneStriker, cycles * 95 / 100);
+  for (int c : changes) EXPECT_LE(c, 2);
 }
