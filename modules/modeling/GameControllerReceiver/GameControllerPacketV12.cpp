@@ -47,14 +47,7 @@ std::string coachText(const Packet::Team& team) {
   std::string text;
   for (const std::uint8_t c : team.coachMessage) {
     if (c == 0) break;
-    if (c >= 0x20 && c < 0x7F && c != '\\') {
-      text += static_cast<char>(c);
-    } else {
-      static constexpr char kHex[] = "0123456789abcdef";
-      text += "\\x";
-      text += kHex[c >> 4];
-      text += kHex[c & 0xF];
-    }
+    gamecontroller::appendPrintable(text, c);
   }
   return text;
 }
