@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <limits>
 
 #include "VisionMeasures.h"
+#include "representations/platform/HeadJointRequest.h"
+#include "representations/platform/WalkRequest.h"
 
 namespace {
 
@@ -31,3 +35,42 @@ TEST(ObstaclePerceptor, NoObstaclePointsOnAnEmptyField) {
 }
 
 }  // namespace
+
+// Two robot-sized black obstacles 1.4 and 2.2 m ahead, the carpet's end 2.5 m behind them, the
+// head panning to and fro at up to 3 rad/s (blur up to 15 px): every obstacle point lies on an
+// obstacle's foot. Beside a blurred side, the floor above the carpet's end mixes with the body
+// into something black; a scanline passing the side met that first and put a foot at the carpet's
+// end, far behind the obstacle along the line of sight (issue 16's shadow phantoms).
+TEST(ObstaclePerceptor, NoFootBesideAnObstacleWhenTheHeadTurns) {
+  VisionRig::Setup setup;
+  setup.robot = fovea::Pose2(-0.3, 0.0, 3.14159);
+  fovea::ScenarioObstacle near, far;
+  near.position = {-1.7, 0.15};
+  far.position = {-2.5, -0.35};
+  near.radius = far.radius = 0.12;
+  near.height = far.height = 0.6;
+  setup.obstacles = {near, far};
+  VisionRig rig(setup);
+  HeadJointRequest head;
+  head.tilt = 0.35;
+  head.maxSpeed = 3.0;
+  int endpoints = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 90; ++i) {
+    head.pan = (i / 15) % 2 == 0 ? 0.6 : -0.6;
+    rig.world().applyRequests(0, head, WalkRequest{});
+    rig.world().step(1.0 / 30.0);
+    rig.frame();
+    for (const auto& s : rig.obstacles().scanlines) {
+      if (!s.endsOnObstacle) continue;
+      ++endpoints;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& o : setup.obstacles)
+        nearest = std::min(nearest, (s.groundEnd - rig.toRobot(o.position)).norm() - o.radius);
+      worst = std::max(worst, nearest);
+    }
+  }
+  EXPECT_GT(endpoints, 500);
+  // The projection error at 2.4 m (the pole test's limit at 2-3 m).
+  EXPECT_LT(worst, 0.5);
+}

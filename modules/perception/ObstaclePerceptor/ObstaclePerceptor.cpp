@@ -9,6 +9,7 @@
 // start at the image bottom already on black: an obstacle at the robot's feet. Both ends are
 // projected onto the ground, the end with the covariance of the camera's angular uncertainty.
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "fovea/Module.h"
@@ -79,12 +80,20 @@ class ObstaclePerceptor : public fovea::Module<> {
   bool blackBelow(const fovea::CameraModel& camera, int u, int footRow) const {
     const int v = footRow + kSideProbeRows;
     if (v >= camera.height()) return false;
-    const auto black = [&](int column) { return table_->at(image_->image, column, v) == ColorClass::black; };
-    return (u >= kSideProbeColumns && black(u - kSideProbeColumns)) ||
-           (u + kSideProbeColumns < camera.width() && black(u + kSideProbeColumns));
+    const int first = std::max(0, u - kSideProbeColumns);
+    const int last = std::min(camera.width() - 1, u + kSideProbeColumns);
+    for (int column = first; column <= last; ++column)
+      if (table_->at(image_->image, column, v) == ColorClass::black) return true;
+    return false;
   }
-  static constexpr int kSideProbeColumns = 2;  // px; a foot edge steeper than 5 rows per 2 columns is a side
-  static constexpr int kSideProbeRows = 5;     // px
+  // A foot edge steeper than 5 rows per 16 columns is a side. A cylinder's foot arc is that steep
+  // only at its outermost ends; an obstacle's side is, and under the camera's roll it slants
+  // into a column from beside it. The probe reaches past the band in which a turning head's motion
+  // blur mixes the side with the ground (a few to 15 px): blurred floor beside a robot above the
+  // carpet's end is dark enough to pass for black, and a probe inside that band sees only the
+  // blend, not the body.
+  static constexpr int kSideProbeColumns = 16;  // px
+  static constexpr int kSideProbeRows = 5;      // px
 
   fovea::In<ColorScanlines> scanlines_;
   fovea::In<CameraImage> image_;
