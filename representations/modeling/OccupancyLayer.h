@@ -1,13 +1,13 @@
 #pragma once
 
 #include <algorithm>
+#include <cereal/types/vector.hpp>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include <cereal/types/vector.hpp>
-
 #include "fovea/Representation.h"
+#include "fovea/math/GaussianStamp.h"
 #include "fovea/math/Grid.h"
 
 /// One cell of an OccupancyLayer: the evidence gathered since it was last reset.
@@ -52,11 +52,12 @@ struct OccupancyLayer {
   /// that old evidence is forgotten geometrically and a moved obstacle clears in bounded time.
   /// 0: unlimited (the paper's model).
   double evidenceLimit = 0.0;
-  double logOddsMin = -1.99243;  ///< log-odds clamp, logit(0.12) (OctoMap's default)
-  double logOddsMax = 3.47610;   ///< log-odds clamp, logit(0.97) (OctoMap's default)
+  double logOddsMin = -1.99243;      ///< log-odds clamp, logit(0.12) (OctoMap's default)
+  double logOddsMax = 3.47610;       ///< log-odds clamp, logit(0.97) (OctoMap's default)
   std::vector<OccupancyCell> cells;  ///< row-major, geometry.cellCount() entries
-  double time = 0.0;  ///< s, FrameInfo time of the last update
-  std::uint64_t rejectedObservations = 0;  ///< inputs the provider skipped as non-finite or implausible, since the start
+  double time = 0.0;                 ///< s, FrameInfo time of the last update
+  std::uint64_t rejectedObservations =
+      0;  ///< inputs the provider skipped as non-finite or implausible, since the start
 
   /// Discards all evidence and adopts a geometry.
   void reset(const fovea::GridGeometry& g) {
@@ -139,10 +140,44 @@ struct OccupancyLayer {
   /// Returns cell i to the initial state.
   void clear(std::size_t i) { cells[i] = OccupancyCell{}; }
 
+  /// For a layer of footprints rebuilt every cycle (teammates, shared reports): adopts `g` (and
+  /// discards everything) if it differs, otherwise clears only the cells in `touched`, the ones
+  /// the last cycle's footprints stamped; `touched` is emptied.
+  void restartFootprints(const fovea::GridGeometry& g, std::vector<std::size_t>& touched) {
+    if (!(g == geometry) || cells.size() != g.cellCount()) {
+      reset(g);
+    } else {
+      for (const std::size_t i : touched) clear(i);
+    }
+    touched.clear();
+  }
+
+  /// A footprint: cells within `sigmas` Mahalanobis distance of the Gaussian (mean, covariance),
+  /// m and m^2, get the weight w = exp(-d^2 / 2) as occupied evidence (c_o, c_f) = (0.5 + w / 2,
+  /// 0.5 - w / 2), observed at `time` (s): p >= 0.5, since a footprint says where something is, not
+  /// where nothing is. Where footprints overlap the stronger wins (two reports of one obstacle are
+  /// not twice the evidence). Cells stamped for the first time since restartFootprints() are
+  /// appended to `touched`.
+  void stampFootprint(const Eigen::Vector2d& mean, const Eigen::Matrix2d& covariance, double sigmas, double time,
+                      std::vector<std::size_t>& touched) {
+    fovea::GaussianStamp(mean, covariance, sigmas).visit(geometry, [&](int column, int row, double weight, double) {
+      const std::size_t i = geometry.index(column, row);
+      const float w = static_cast<float>(weight);
+      if (observed(i)) {
+        if (2.0f * cells[i].occupied - 1.0f >= w) return;
+        clear(i);
+      } else {
+        touched.push_back(i);
+      }
+      observe(i, time, 0.5f + 0.5f * w, 0.5f - 0.5f * w, 0.0f);
+    });
+  }
+
   template <class Archive>
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(geometry), CEREAL_NVP(model), CEREAL_NVP(reliabilityTimeout), CEREAL_NVP(evidenceLimit),
-       CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time), CEREAL_NVP(rejectedObservations));
+       CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time),
+       CEREAL_NVP(rejectedObservations));
   }
 };
 FOVEA_REPRESENTATION(OccupancyLayer, 1);

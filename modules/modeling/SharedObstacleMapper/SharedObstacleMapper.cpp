@@ -27,7 +27,6 @@
 #include <vector>
 
 #include "fovea/Module.h"
-#include "fovea/math/GaussianStamp.h"
 #include "fovea/math/Grid.h"
 #include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
@@ -79,15 +78,10 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
     OccupancyLayer& layer = *layer_;
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
-    if (!(grid == layer.geometry) || layer.cells.size() != grid.cellCount()) {
-      layer.reset(grid);
-      touched_.clear();
-    }
+    layer.restartFootprints(grid, touched_);
     layer.model = OccupancyLayer::Model::counting;
     layer.reliabilityTimeout = params.fadeTime;
     layer.time = now;
-    for (const std::size_t i : touched_) layer.clear(i);
-    touched_.clear();
 
     const OccupancyLayer* own = ownView(grid);
     const bool selfKnown = pose_.provided() && std::isfinite(pose_->x) && std::isfinite(pose_->y);
@@ -107,7 +101,8 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
         if (selfKnown && (report.position - self).norm() < params.selfRadius) continue;
         if (isTeammate(report.position, mates)) continue;
         if (own && own->known(grid.index(grid.cellOf(report.position)), now)) continue;
-        stamp(layer, grid, report, footprint, sender.timeOfLastMessage);
+        layer.stampFootprint(report.position, report.covariance + footprint, params.stampSigmas,
+                             sender.timeOfLastMessage, touched_);
       }
     }
   }
@@ -133,22 +128,6 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
       if (t.poseKnown && (p - Eigen::Vector2d(t.x, t.y)).norm() < params.teammateRadius) return true;
     }
     return false;
-  }
-
-  void stamp(OccupancyLayer& layer, const fovea::GridGeometry& grid, const TeammateData::ReportedObstacle& report,
-             const Eigen::Matrix2d& footprint, double time) {
-    fovea::GaussianStamp(report.position, report.covariance + footprint, params.stampSigmas)
-        .visit(grid, [&](int column, int row, double weight, double) {
-          const std::size_t i = grid.index(column, row);
-          const float w = static_cast<float>(weight);
-          if (layer.observed(i)) {
-            if (2.0f * layer.cells[i].occupied - 1.0f >= w) return;
-            layer.clear(i);
-          } else {
-            touched_.push_back(i);
-          }
-          layer.observe(i, time, 0.5f + 0.5f * w, 0.5f - 0.5f * w, 0.0f);
-        });
   }
 };
 

@@ -13,12 +13,10 @@
 // The layer is rebuilt every cycle; only the cells stamped last cycle are cleared.
 
 #include <Eigen/Core>
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "fovea/Module.h"
-#include "fovea/math/GaussianStamp.h"
 #include "fovea/math/Grid.h"
 #include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/TeammateData.h"
@@ -55,15 +53,10 @@ class TeammateObstacleMapper : public fovea::Module<TeammateObstacleMapperParame
     OccupancyLayer& layer = *layer_;
     const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
-    if (!(grid == layer.geometry) || layer.cells.size() != grid.cellCount()) {
-      layer.reset(grid);
-      touched_.clear();
-    }
+    layer.restartFootprints(grid, touched_);
     layer.model = OccupancyLayer::Model::counting;
     layer.reliabilityTimeout = params.fadeTime;
     layer.time = now;
-    for (const std::size_t i : touched_) layer.clear(i);
-    touched_.clear();
 
     const Eigen::Matrix2d footprint = Eigen::Matrix2d::Identity() * (0.25 * params.robotRadius * params.robotRadius);
     for (const TeammateData::Teammate& t : teammates_->teammates) {
@@ -79,19 +72,7 @@ class TeammateObstacleMapper : public fovea::Module<TeammateObstacleMapperParame
       // variance is a corrupt message and only the footprint is kept.
       const Eigen::Matrix2d spread =
           poseCovariance.diagonal().minCoeff() >= 0.0 ? poseCovariance : Eigen::Matrix2d::Zero();
-      fovea::GaussianStamp(mean, spread + footprint, params.stampSigmas)
-          .visit(grid, [&](int column, int row, double weight, double) {
-            const std::size_t i = grid.index(column, row);
-            const float w = static_cast<float>(weight);
-            if (layer.observed(i)) {
-              // Overlapping teammates: the stronger footprint wins.
-              if (2.0f * layer.cells[i].occupied - 1.0f >= w) return;
-              layer.clear(i);
-            } else {
-              touched_.push_back(i);
-            }
-            layer.observe(i, t.timeOfLastMessage, 0.5f + 0.5f * w, 0.5f - 0.5f * w, 0.0f);
-          });
+      layer.stampFootprint(mean, spread + footprint, params.stampSigmas, t.timeOfLastMessage, touched_);
     }
   }
 
