@@ -22,3 +22,6 @@ variants:
   - name: side-by-side
     scenario: { file: ../scenarios/side-by-side.yaml }
     parameters: { Evaluator: { errorSamples: true } }
+  - name: crowded-far-half
+    scenario: { file: ../scenarios/crowded-far-half.yaml }
+    parameters: { Evaluator: { errorSamples: true } }
