@@ -65,6 +65,9 @@ struct Rig {
     c.providers["ObstacleMap"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.providers["ObstacleList"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.parameters["ObstacleMapFusion"]["layers"] = {names, {}};
+    // As configs/default.yaml: per-cell forgetting and one obstacle per core.
+    c.parameters["VisionObstacleMapper"]["evidenceLimit"] = {YAML::Node(10.0), {}};
+    c.parameters["ObstacleMapFusion"]["coreThreshold"] = {YAML::Node(0.9), {}};
     pipeline = std::make_unique<fovea::Pipeline>(c, registry(), platform);
 
     fovea::Blackboard& bb = pipeline->blackboard();
