@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cereal/types/array.hpp>
 #include <cereal/types/vector.hpp>
 #include <cstddef>
 #include <cstdint>
@@ -39,15 +41,30 @@ inline bool isFree(ColorClass c) { return c == ColorClass::green || c == ColorCl
 inline bool isLandmark(ColorClass c) { return c == ColorClass::yellow || c == ColorClass::blue; }
 
 /// The colour class of every BGR pixel value (ColorTableProvider), as a lookup table over the
-/// upper six bits of each channel, so that classifying a pixel is one memory access.
+/// upper six bits of each channel, so that classifying a pixel is one memory access, after a
+/// per-channel map that adapts the image to the colours the table was calibrated on (the image's
+/// white balance and exposure, estimated from its carpet).
 struct ColorTable {
   /// ColorClass of each of the 64 x 64 x 64 cells, index (b >> 2) << 12 | (g >> 2) << 6 | (r >> 2);
   /// empty until the provider has compiled it.
   std::vector<std::uint8_t> classes;
+  /// Per channel (b, g, r), the value each camera value stands for in the calibrated colours;
+  /// the identity unless the provider adapts to the image.
+  std::array<std::array<std::uint8_t, 256>, 3> channelMap = identityMap();
+  /// The per-channel gains (b, g, r) channelMap applies: calibrated carpet / carpet in this image.
+  std::array<double, 3> gains = {1.0, 1.0, 1.0};
+
+  static std::array<std::array<std::uint8_t, 256>, 3> identityMap() {
+    std::array<std::array<std::uint8_t, 256>, 3> m{};
+    for (auto& channel : m)
+      for (std::size_t i = 0; i < 256; ++i) channel[i] = static_cast<std::uint8_t>(i);
+    return m;
+  }
 
   ColorClass classify(std::uint8_t b, std::uint8_t g, std::uint8_t r) const {
     return static_cast<ColorClass>(
-        classes[(std::size_t{b} >> 2 << 12) | (std::size_t{g} >> 2 << 6) | (std::size_t{r} >> 2)]);
+        classes[(std::size_t{channelMap[0][b]} >> 2 << 12) | (std::size_t{channelMap[1][g]} >> 2 << 6) |
+                (std::size_t{channelMap[2][r]} >> 2)]);
   }
   /// Pixel (u, v) = (column, row) of a CV_8UC3 BGR image.
   ColorClass at(const cv::Mat& image, int u, int v) const {
@@ -57,10 +74,10 @@ struct ColorTable {
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(classes));
+    ar(CEREAL_NVP(classes), CEREAL_NVP(channelMap), CEREAL_NVP(gains));
   }
 };
-FOVEA_REPRESENTATION(ColorTable, 1);
+FOVEA_REPRESENTATION(ColorTable, 2);
 
 /// Lowest row of an object in column u between the last free sample below it (lastFree, -1 if
 /// none) and its first sample (firstObject), walking pixel by pixel, so that an object's foot does

@@ -6,6 +6,7 @@ providers:
   CameraMatrix: CameraMatrixProvider
   ColorTable: ColorTableProvider
   ColorScanlines: ColorScanlineProvider
+  FieldBoundary: FieldBoundaryProvider
   BallPercept: BallPerceptor
   RobotPose: GroundTruthPose
   BallModel: BallLocator

@@ -3,7 +3,7 @@
 # experiment file errors and `experiment list` through the fovea program.
 fovea_add_test(evaluation_tests SOURCES EvaluatorTest.cpp SectorObstacleModelTest.cpp ExperimentTest.cpp
                LIBS fovea_sim nlohmann_json::nlohmann_json)
-add_dependencies(evaluation_tests Evaluator SectorObstacleModel fovea CameraMatrixProvider ColorTableProvider ColorScanlineProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor VisionDebugImageProvider SelfLocator
+add_dependencies(evaluation_tests Evaluator SectorObstacleModel fovea CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator
                  VisionObstacleMapper StaticObstacleMapper ObstacleMapFusion BallLocator EntropyMapProvider
                  ActiveGazeControl HeadMotionController LookAtBall ScanPattern RoleProvider TrajectoryWalker
                  TeamCommunication TeammateObstacleMapper FixedHead WalkInPlace GroundTruthPose)

@@ -6,9 +6,11 @@ providers:
   CameraMatrix: CameraMatrixProvider
   ColorTable: ColorTableProvider
   ColorScanlines: ColorScanlineProvider
+  FieldBoundary: FieldBoundaryProvider
   ObstaclePercept: ObstaclePerceptor
   BallPercept: BallPerceptor
   LandmarkPercept: LandmarkPerceptor
+  LinePercept: LinePerceptor
   VisionDebugImage: VisionDebugImageProvider
   RobotPose: SelfLocator
   BallModel: BallLocator

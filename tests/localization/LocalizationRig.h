@@ -99,6 +99,7 @@ class LocalizationRig {
     fovea::testing::Providers providers{{"CameraMatrix", "CameraMatrixProvider"},
                                         {"ColorTable", "ColorTableProvider"},
                                         {"ColorScanlines", "ColorScanlineProvider"},
+                                        {"FieldBoundary", "FieldBoundaryProvider"},
                                         {"ObstaclePercept", "ObstaclePerceptor"},
                                         {"BallPercept", "BallPerceptor"},
                                         {"LandmarkPercept", "LandmarkPerceptor"},

@@ -2,10 +2,11 @@
 fovea_add_test(perception_tests
   SOURCES GroundProjectionTest.cpp CameraMatrixProviderTest.cpp ColorTableProviderTest.cpp ColorScanlineProviderTest.cpp
           ObstaclePerceptorTest.cpp BallPerceptorTest.cpp LandmarkPerceptorTest.cpp VisionDebugImageProviderTest.cpp
+          FieldBoundaryProviderTest.cpp LinePerceptorTest.cpp ColorAdaptationTest.cpp
           ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider/ColorClassifier.cpp
   LIBS fovea_sim)
 target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider)
-set(FOVEA_VISION_CHAIN CameraMatrixProvider ColorTableProvider ColorScanlineProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor
+set(FOVEA_VISION_CHAIN CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor
     VisionDebugImageProvider)
 add_dependencies(perception_tests ${FOVEA_VISION_CHAIN})
 

@@ -17,6 +17,7 @@
 #include "representations/perception/BallPercept.h"
 #include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/perception/VisionDebugImage.h"
@@ -73,9 +74,11 @@ class VisionRig {
     config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
     for (const auto& [representation, module] : {std::pair{"ColorTable", "ColorTableProvider"},
                                                  {"ColorScanlines", "ColorScanlineProvider"},
+                                                 {"FieldBoundary", "FieldBoundaryProvider"},
                                                  {"ObstaclePercept", "ObstaclePerceptor"},
                                                  {"BallPercept", "BallPerceptor"},
                                                  {"LandmarkPercept", "LandmarkPerceptor"},
+                                                 {"LinePercept", "LinePerceptor"},
                                                  {"VisionDebugImage", "VisionDebugImageProvider"}}) {
       config.providers[representation] = {YAML::Node(module), {}};
     }
@@ -108,6 +111,7 @@ class VisionRig {
   void rerun() { pipeline_->runCycle(); }
 
   const ColorScanlines& scanlines() { return blackboard().get<ColorScanlines>(); }
+  const FieldBoundary& boundary() { return blackboard().get<FieldBoundary>(); }
   const ObstaclePercept& obstacles() { return blackboard().get<ObstaclePercept>(); }
   const BallPercept& ball() { return blackboard().get<BallPercept>(); }
   const LandmarkPercept& landmarks() { return blackboard().get<LandmarkPercept>(); }
@@ -120,6 +124,25 @@ class VisionRig {
   std::unique_ptr<fovea::SimulatedWorld> world_;
   std::unique_ptr<fovea::Pipeline> pipeline_;
 };
+
+/// The carpet's far edge in robot 0's image from the true camera pose, ignoring what stands in
+/// front of it: per column, the highest row whose pixel centre's ray meets the carpet, or -1 if
+/// none does (0 when the carpet reaches above the image).
+inline std::vector<int> trueFieldBoundary(VisionRig& rig, const FieldDimensions& field) {
+  const fovea::CameraModel& camera = rig.world().camera(0);
+  const fovea::Pose3 pose = rig.world().cameraPose(0);
+  std::vector<int> rows(static_cast<std::size_t>(camera.width()), -1);
+  for (int u = 0; u < camera.width(); ++u) {
+    for (int v = 0; v < camera.height(); ++v) {
+      const auto p = camera.groundPoint(pose, {u + 0.5, v + 0.5});
+      if (p && std::abs(p->x()) <= field.carpetHalfLength() && std::abs(p->y()) <= field.carpetHalfWidth()) {
+        rows[static_cast<std::size_t>(u)] = v;
+        break;
+      }
+    }
+  }
+  return rows;
+}
 
 /// Head tilt, rad, that puts a ground point at distance d, m, in the image centre for DD2010.
 inline double tiltToLookAt(double d) { return std::atan2(0.55, d); }

@@ -4,6 +4,7 @@ providers:
   CameraMatrix: CameraMatrixProvider
   ColorTable: ColorTableProvider
   ColorScanlines: ColorScanlineProvider
+  FieldBoundary: FieldBoundaryProvider
   ObstaclePercept: ObstaclePerceptor
   BallPercept: BallPerceptor
   LandmarkPercept: LandmarkPerceptor

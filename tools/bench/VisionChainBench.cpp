@@ -1,7 +1,7 @@
 // The vision chain per 640 x 480 frame: the paper's Fig. 2 scene (robots around the own robot,
 // the ball to its left front), rendered once with DD2010's pixel noise. VisionChain/640x480 runs
-// CameraMatrixProvider and the chain (colour table, colour scanlines, obstacle, ball and landmark
-// perceptors) through fovea::Pipeline, as a cycle does. Each stage alone runs in a pipeline of its
+// CameraMatrixProvider and the chain (colour table, colour scanlines, field boundary, obstacle, ball,
+// landmark and line perceptors) through fovea::Pipeline, as a cycle does. Each stage alone runs in a pipeline of its
 // own whose inputs are copied from that chain's blackboard, so the figures add up to the chain's.
 
 #include <benchmark/benchmark.h>
@@ -20,7 +20,9 @@
 #include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
 #include "representations/perception/ColorTable.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/perception/VisionDebugImage.h"
 #include "representations/platform/CameraImage.h"
@@ -40,12 +42,11 @@ const fovea::Registry& registry() {
   return reg;
 }
 
-const std::vector<std::pair<const char*, const char*>> kChain = {{"CameraMatrix", "CameraMatrixProvider"},
-                                                                 {"ColorTable", "ColorTableProvider"},
-                                                                 {"ColorScanlines", "ColorScanlineProvider"},
-                                                                 {"ObstaclePercept", "ObstaclePerceptor"},
-                                                                 {"BallPercept", "BallPerceptor"},
-                                                                 {"LandmarkPercept", "LandmarkPerceptor"}};
+const std::vector<std::pair<const char*, const char*>> kChain = {
+    {"CameraMatrix", "CameraMatrixProvider"},    {"ColorTable", "ColorTableProvider"},
+    {"ColorScanlines", "ColorScanlineProvider"}, {"FieldBoundary", "FieldBoundaryProvider"},
+    {"ObstaclePercept", "ObstaclePerceptor"},    {"BallPercept", "BallPerceptor"},
+    {"LandmarkPercept", "LandmarkPerceptor"},    {"LinePercept", "LinePerceptor"}};
 
 // The simulator's inputs of one frame of the Fig. 2 scene, and the chain that ran on them.
 struct Frame {
@@ -107,6 +108,7 @@ std::unique_ptr<fovea::Pipeline> stage(const std::string& representation, const 
       platformInput<CameraImage>("CameraImage"),         platformInput<CameraInfo>("CameraInfo"),
       platformInput<CameraMatrix>("CameraMatrix"),       platformInput<FieldDimensions>("FieldDimensions"),
       platformInput<ColorTable>("ColorTable"),           platformInput<ColorScanlines>("ColorScanlines"),
+      platformInput<FieldBoundary>("FieldBoundary"),     platformInput<LinePercept>("LinePercept"),
       platformInput<ObstaclePercept>("ObstaclePercept"), platformInput<BallPercept>("BallPercept"),
       platformInput<LandmarkPercept>("LandmarkPercept")};
   fovea::PipelineConfig config;
@@ -129,6 +131,9 @@ void oneStage(benchmark::State& state, const std::string& representation, const 
 BENCHMARK_CAPTURE(oneStage, scanlines, "ColorScanlines", "ColorScanlineProvider")
     ->Name("VisionChain/ColorScanlineProvider")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(oneStage, boundary, "FieldBoundary", "FieldBoundaryProvider")
+    ->Name("VisionChain/FieldBoundaryProvider")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(oneStage, obstacles, "ObstaclePercept", "ObstaclePerceptor")
     ->Name("VisionChain/ObstaclePerceptor")
     ->Unit(benchmark::kMicrosecond);
@@ -137,6 +142,9 @@ BENCHMARK_CAPTURE(oneStage, ball, "BallPercept", "BallPerceptor")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(oneStage, landmarks, "LandmarkPercept", "LandmarkPerceptor")
     ->Name("VisionChain/LandmarkPerceptor")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(oneStage, lines, "LinePercept", "LinePerceptor")
+    ->Name("VisionChain/LinePerceptor")
     ->Unit(benchmark::kMicrosecond);
 // The debug image is drawn only when asked for (`fovea run --snapshots` configs).
 BENCHMARK_CAPTURE(oneStage, debug, "VisionDebugImage", "VisionDebugImageProvider", {{"debugImage", YAML::Node(true)}})

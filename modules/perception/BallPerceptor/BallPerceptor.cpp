@@ -4,7 +4,8 @@
 // (its row, then the column through the row's centre, then the row through the column's centre);
 // the box is accepted if its size is within [minBallSizeRatio, maxBallSizeRatio] of the ball's
 // expected size at that pixel, and the largest accepted one is the ball, projected through its
-// centre onto the plane at ball-radius height.
+// centre onto the plane at ball-radius height. Only candidates whose bottom lies on the field side of
+// the FieldBoundary count: an orange thing above the carpet's end (a shirt in the hall) is no ball.
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
 #include "representations/perception/ColorTable.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/platform/CameraImage.h"
 #include "representations/platform/CameraInfo.h"
 #include "representations/platform/FieldDimensions.h"
@@ -26,6 +28,7 @@
 struct BallPerceptorParameters {
   double minBallSizeRatio = 0.5;  ///< smallest accepted measured / expected ball diameter
   double maxBallSizeRatio = 1.8;  ///< largest accepted measured / expected ball diameter
+  double boundaryMargin = 4.0;    ///< px a ball's bottom may lie above the field boundary
 };
 
 class BallPerceptor : public fovea::Module<BallPerceptorParameters> {
@@ -33,11 +36,16 @@ class BallPerceptor : public fovea::Module<BallPerceptorParameters> {
   static void declare(fovea::Declaration& d) {
     d.require(&BallPerceptor::scanlines_).require(&BallPerceptor::image_).require(&BallPerceptor::info_);
     d.require(&BallPerceptor::matrix_).require(&BallPerceptor::field_).require(&BallPerceptor::table_);
+    d.require(&BallPerceptor::boundary_);
     d.provide(&BallPerceptor::percept_);
     d.parameter("minBallSizeRatio", &Params::minBallSizeRatio, "smallest accepted measured / expected ball diameter")
         .range(0.05, 1.0);
     d.parameter("maxBallSizeRatio", &Params::maxBallSizeRatio, "largest accepted measured / expected ball diameter")
         .range(1.0, 10.0);
+    d.parameter("boundaryMargin", &Params::boundaryMargin,
+                "how far a ball's bottom may lie above the field boundary (the boundary is sampled)")
+        .withUnit("px")
+        .range(0.0, 100.0);
   }
 
   void update() override {
@@ -98,6 +106,7 @@ class BallPerceptor : public fovea::Module<BallPerceptorParameters> {
       const double ratioLo = (b.diameter + 1.0) / expected;
       const double ratioHi = std::max(b.diameter - 1.0, 1.0) / expected;
       if (ratioLo < params.minBallSizeRatio || ratioHi > params.maxBallSizeRatio) return;
+      if (!boundary_->onField(b.u, b.v + 0.5 * b.diameter, params.boundaryMargin)) return;
       if (!best || b.diameter > best->diameter) best = b;
     };
     const std::vector<int>& step = scanlines_->rowStep;
@@ -116,6 +125,7 @@ class BallPerceptor : public fovea::Module<BallPerceptorParameters> {
   fovea::In<CameraMatrix> matrix_;
   fovea::In<FieldDimensions> field_;
   fovea::In<ColorTable> table_;
+  fovea::In<FieldBoundary> boundary_;
   fovea::Out<BallPercept> percept_;
 };
 

@@ -9,6 +9,8 @@
 // image of the vertical through it, which leans with the camera's pitch. Detections whose columns
 // overlap are one object; the most complete is kept. A post's side comes from the order of two
 // same-coloured posts as far apart as a goal's, else from the crossbar's direction near its top.
+// A goal post stands on the carpet: one whose foot lies above the FieldBoundary (a white door
+// frame, a pillar in the hall) is none.
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +27,7 @@
 #include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
 #include "representations/perception/ColorTable.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/platform/CameraImage.h"
 #include "representations/platform/CameraInfo.h"
@@ -32,6 +35,7 @@
 
 struct LandmarkPerceptorParameters {
   double minGoalPostHeight = 0.35;  ///< m of one colour that make a goal post rather than a band
+  double boundaryMargin = 4.0;      ///< px a goal post's foot may lie above the field boundary
 };
 
 class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
@@ -39,10 +43,15 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
   static void declare(fovea::Declaration& d) {
     d.require(&LandmarkPerceptor::scanlines_).require(&LandmarkPerceptor::image_).require(&LandmarkPerceptor::info_);
     d.require(&LandmarkPerceptor::matrix_).require(&LandmarkPerceptor::field_).require(&LandmarkPerceptor::table_);
+    d.require(&LandmarkPerceptor::boundary_);
     d.provide(&LandmarkPerceptor::percept_);
     d.parameter("minGoalPostHeight", &Params::minGoalPostHeight, "height of one colour that makes a goal post")
         .withUnit("m")
         .range(0.0, 5.0);
+    d.parameter("boundaryMargin", &Params::boundaryMargin,
+                "how far a goal post's foot may lie above the field boundary (the boundary is sampled)")
+        .withUnit("px")
+        .range(0.0, 100.0);
   }
 
   void update() override {
@@ -151,7 +160,8 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
     for (auto& c : merged) {
       if (c.isPole) {
         out.poles.push_back(std::move(c.pole));
-      } else {
+      } else if (boundary_->onField(c.post.observation.imageFoot.x(), c.post.observation.imageFoot.y(),
+                                    params.boundaryMargin)) {
         out.goalPosts.push_back(std::move(c.post));
       }
     }
@@ -338,6 +348,7 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
   fovea::In<CameraMatrix> matrix_;
   fovea::In<FieldDimensions> field_;
   fovea::In<ColorTable> table_;
+  fovea::In<FieldBoundary> boundary_;
   fovea::Out<LandmarkPercept> percept_;
   fovea::CameraModel camera_;
   fovea::Pose3 pose_;

@@ -1,18 +1,27 @@
 // The vision chain's debug image (paper Fig. 3 (b)): the camera image with the scanlines reported
 // as obstacle scanlines in cyan, the free samples in white, obstacle points in red, and the ball
-// and landmarks in magenta; "image rejected" on an implausible image.
+// and landmarks in magenta; the field boundary in yellow, line segments in blue with their
+// intersections (L, T, X), the centre circle's centre and the marks in orange; "image rejected" on
+// an implausible image.
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "fovea/Module.h"
+#include "fovea/math/CameraModel.h"
+#include "fovea/math/GroundProjection.h"
 #include "representations/perception/BallPercept.h"
+#include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/perception/VisionDebugImage.h"
 #include "representations/platform/CameraImage.h"
+#include "representations/platform/CameraInfo.h"
 
 struct VisionDebugImageProviderParameters {
   bool debugImage = false;  ///< draw VisionDebugImage
@@ -23,7 +32,9 @@ class VisionDebugImageProvider : public fovea::Module<VisionDebugImageProviderPa
   static void declare(fovea::Declaration& d) {
     d.require(&VisionDebugImageProvider::image_).require(&VisionDebugImageProvider::scanlines_);
     d.require(&VisionDebugImageProvider::obstacles_).require(&VisionDebugImageProvider::ball_);
-    d.require(&VisionDebugImageProvider::landmarks_);
+    d.require(&VisionDebugImageProvider::landmarks_).require(&VisionDebugImageProvider::boundary_);
+    d.require(&VisionDebugImageProvider::lines_).require(&VisionDebugImageProvider::matrix_);
+    d.require(&VisionDebugImageProvider::info_);
     d.provide(&VisionDebugImageProvider::debug_);
     d.parameter("debugImage", &Params::debugImage, "draw the scan grid, samples and percepts into VisionDebugImage");
   }
@@ -80,8 +91,36 @@ class VisionDebugImageProvider : public fovea::Module<VisionDebugImageProviderPa
       for (const auto& b : p.bands) name += b.substr(0, 1);
       mark(p.observation, "pole " + name);
     }
+    drawBoundaryAndLines(image);
     if (!scanlines_->plausible)
       cv::putText(image, "image rejected", {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 255), 2);
+  }
+
+  void drawBoundaryAndLines(cv::Mat& image) const {
+    const FieldBoundary& b = *boundary_;
+    for (std::size_t i = 1; i < b.points.size(); ++i) {
+      cv::line(image, cv::Point2d(b.points[i - 1].x(), b.points[i - 1].y()),
+               cv::Point2d(b.points[i].x(), b.points[i].y()), cv::Scalar(0, 255, 255), 2);
+    }
+    const LinePercept& lines = *lines_;
+    for (const auto& s : lines.segments) {
+      cv::line(image, cv::Point2d(s.imageFrom.x(), s.imageFrom.y()), cv::Point2d(s.imageTo.x(), s.imageTo.y()),
+               cv::Scalar(255, 80, 0), 2);
+    }
+    if (!matrix_->valid) return;
+    const fovea::CameraModel camera(info_->width, info_->height, info_->horizontalFov);
+    const auto mark = [&](const Eigen::Vector2d& ground, const std::string& label) {
+      const auto p = fovea::groundToImage(camera, matrix_->cameraInRobot, ground);
+      if (!p) return;
+      const cv::Point2d c(p->x(), p->y());
+      cv::circle(image, c, 4, cv::Scalar(0, 128, 255), cv::FILLED);
+      cv::putText(image, label, c + cv::Point2d(5, -5), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 128, 255), 1);
+    };
+    for (const auto& x : lines.intersections) {
+      mark(x.position, x.type == LineIntersection::Type::L ? "L" : x.type == LineIntersection::Type::T ? "T" : "X");
+    }
+    if (lines.circle.seen) mark(lines.circle.centre, "circle");
+    for (const auto& m : lines.penaltyMarks) mark(m.position, "mark");
   }
 
   fovea::In<CameraImage> image_;
@@ -89,6 +128,10 @@ class VisionDebugImageProvider : public fovea::Module<VisionDebugImageProviderPa
   fovea::In<ObstaclePercept> obstacles_;
   fovea::In<BallPercept> ball_;
   fovea::In<LandmarkPercept> landmarks_;
+  fovea::In<FieldBoundary> boundary_;
+  fovea::In<LinePercept> lines_;
+  fovea::In<CameraMatrix> matrix_;
+  fovea::In<CameraInfo> info_;
   fovea::Out<VisionDebugImage> debug_;
 };
 

@@ -1,0 +1,1 @@
+fovea_add_module(FieldBoundaryProvider SOURCES FieldBoundaryProvider.cpp LIBS fovea::opencv)

@@ -1,0 +1,1 @@
+fovea_add_module(LinePerceptor SOURCES LinePerceptor.cpp LIBS fovea::opencv)
