@@ -15,3 +15,8 @@ add_executable(fovea-vision-report PerceptionReport.cpp)
 target_link_libraries(fovea-vision-report PRIVATE fovea::fovea fovea_sim)
 target_compile_options(fovea-vision-report PRIVATE ${FOVEA_WARNINGS})
 add_dependencies(fovea-vision-report ${FOVEA_VISION_CHAIN})
+
+# `fovea perceive` on rendered PNGs, through the program.
+fovea_add_test(perceive_tests SOURCES PerceiveCommandTest.cpp LIBS fovea_sim fovea::testing nlohmann_json::nlohmann_json)
+add_dependencies(perceive_tests fovea ${FOVEA_VISION_CHAIN})
+target_compile_definitions(perceive_tests PRIVATE FOVEA_EXECUTABLE="$<TARGET_FILE:fovea>" FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

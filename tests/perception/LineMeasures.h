@@ -6,6 +6,8 @@
 #include <limits>
 #include <random>
 #include <vector>
+#include <cstdio>
+#include <cstdlib>
 
 #include "VisionRig.h"
 #include "representations/perception/LinePercept.h"
@@ -196,6 +198,7 @@ inline LineFigures measureLines(int frames, std::uint64_t seed = 1) {
         return (p - m.position).norm() < 0.15 + 0.05 * o.position.norm();
       });
       if (!near) ++fig.marksFalse;
+      if (!near && std::getenv("LINE_DEBUG")) std::printf("false mark frame %d at field (%.2f %.2f) robot (%.2f %.2f)\n", frame, p.x(), p.y(), o.position.x(), o.position.y());
     }
   }
   for (std::size_t b = 0; b < 3; ++b) {

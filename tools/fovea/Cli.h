@@ -56,5 +56,7 @@ void addRunCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
 /// `experiment list`, `experiment run NAME|FILE` and the paper's experiments by name.
 void addExperimentCommand(CLI::App& app);
+/// `fovea perceive IMAGE...`: the perception chain on image files.
+void addPerceiveCommand(CLI::App& app);
 
 }  // namespace fovea::cli

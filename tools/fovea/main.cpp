@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   fovea::cli::addExperimentCommand(app);
   fovea::cli::addReplayCommand(app);
   fovea::cli::addViewCommand(app);
+  fovea::cli::addPerceiveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -20,7 +20,8 @@
 //
 // Marks. A white spot on no line whose surroundings at `markClearance` are green all round (24
 // samples, closer together than a line is wide) is a painted cross; its position is the centroid
-// of the white ground samples around it.
+// of the white ground samples around it. Far away, where that circle spans fewer than
+// `minMarkPixels` rows, a line slips between the samples, so no marks are looked for there.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -57,7 +58,11 @@ struct LinePerceptorParameters {
   double endTolerance = 0.2;        ///< m, how far from an end a crossing still counts as at the end
   double circleTolerance = 0.15;    ///< share of the radius a fitted circle may be off
   int minCircleSpots = 6;           ///< spots a circle is fitted to at least
-  double markClearance = 0.14;      ///< m from a mark's centre at which the carpet is green all round
+  /// rad, angle around its centre a curved chain must cover to count as the circle's (a corner's
+  /// two arms bend through a short arc only)
+  double minCircleArc = 0.8;
+  double markClearance = 0.14;  ///< m from a mark's centre at which the carpet is green all round
+  double minMarkPixels = 8.0;   ///< px the clearance circle must span in the image, radially
 };
 
 class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
@@ -104,10 +109,17 @@ class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
         .range(0.0, 1.0);
     d.parameter("minCircleSpots", &Params::minCircleSpots, "spots the centre circle is fitted to at least")
         .range(3, 1000);
+    d.parameter("minCircleArc", &Params::minCircleArc, "angle around its centre a curved chain must cover")
+        .withUnit("rad")
+        .range(0.0, 6.3);
     d.parameter("markClearance", &Params::markClearance,
                 "distance from a mark's centre at which the carpet must be green all round")
         .withUnit("m")
         .range(0.01, 1.0);
+    d.parameter("minMarkPixels", &Params::minMarkPixels,
+                "image rows the clearance circle must span (far away a line slips between its samples)")
+        .withUnit("px")
+        .range(1.0, 100.0);
   }
 
   void update() override {
@@ -281,15 +293,15 @@ class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
   void fitChain(const std::vector<int>& chain, std::vector<Segment>& segments) {
     const int n = static_cast<int>(chain.size());
     if (n < params.minSpots) return;
-    for (const int i : chain) spots_[i].onLine = true;
     if (n >= 5 && farthestFromChord(chain, 0, n - 1).first > 1.0 && onCircle(chain)) {
       circleSpots_.insert(circleSpots_.end(), chain.begin(), chain.end());
+      for (const int i : chain) spots_[i].onLine = true;
       return;
     }
     split(chain, 0, n - 1, segments);
   }
 
-  void split(const std::vector<int>& chain, int first, int last, std::vector<Segment>& segments) const {
+  void split(const std::vector<int>& chain, int first, int last, std::vector<Segment>& segments) {
     if (last - first + 1 < params.minSpots) return;
     const auto [worst, at] = farthestFromChord(chain, first, last);
     if (worst > 1.0) {
@@ -317,6 +329,9 @@ class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
       hi = std::max(hi, t);
     }
     segments.push_back({mean + lo * dir, mean + hi * dir, last - first + 1});
+    // A painted mark is shorter than a segment; its spots stay candidates for findMarks.
+    if (hi - lo >= params.minSegmentLength)
+      for (int k = first; k <= last; ++k) spots_[chain[k]].onLine = true;
   }
 
   // Algebraic circle fit (Kasa): x^2 + y^2 + D x + E y + F = 0 by least squares.
@@ -346,7 +361,17 @@ class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
     if (!fit || radius <= 0.0 || std::abs(fit->second - radius) > params.circleTolerance * radius) return false;
     for (const auto& p : points)
       if (std::abs((p - fit->first).norm() - fit->second) > tolerance(p)) return false;
-    return true;
+    return arcSpan(points, fit->first) >= params.minCircleArc;
+  }
+
+  // rad, the angle around `centre` that the points cover: 2 pi minus the largest gap between them.
+  static double arcSpan(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& centre) {
+    std::vector<double> angles;
+    for (const auto& p : points) angles.push_back(std::atan2(p.y() - centre.y(), p.x() - centre.x()));
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 2.0 * std::numbers::pi - angles.back();
+    for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+    return 2.0 * std::numbers::pi - gap;
   }
 
   void mergeSegments(std::vector<Segment>& segments) const {
@@ -482,6 +507,10 @@ class LinePerceptor : public fovea::Module<LinePerceptorParameters> {
     const double r = params.markClearance;
     for (const Spot& s : spots_) {
       if (s.onLine) continue;
+      const Eigen::Vector2d radial = s.ground.normalized() * r;
+      const auto nearSide = fovea::groundToImage(camera_, pose_, s.ground - radial);
+      const auto farSide = fovea::groundToImage(camera_, pose_, s.ground + radial);
+      if (!nearSide || !farSide || (*nearSide - *farSide).norm() < params.minMarkPixels) continue;
       bool clear = true;
       for (int k = 0; k < 24 && clear; ++k) {
         const double a = k * std::numbers::pi / 12.0;

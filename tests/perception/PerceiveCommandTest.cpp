@@ -1,0 +1,144 @@
+// `fovea perceive` on PNGs the simulator rendered: the same percepts as the pipeline on the same
+// frames, bad files reported one line each with exit code 1, debug images written.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "VisionRig.h"
+#include "fovea/testing/Program.h"
+#include "representations/perception/LinePercept.h"
+
+namespace {
+
+using fovea::testing::ProgramResult;
+
+ProgramResult runFovea(const std::string& arguments) {
+  return fovea::testing::runProgram(std::string(FOVEA_EXECUTABLE) + " " + arguments, FOVEA_SOURCE_DIR);
+}
+
+std::string number(double x) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::vector<nlohmann::json> jsonLines(const std::string& out) {
+  std::vector<nlohmann::json> objects;
+  std::istringstream lines(out);
+  for (std::string l; std::getline(lines, l);)
+    if (!l.empty()) objects.push_back(nlohmann::json::parse(l));
+  return objects;
+}
+
+// A view of the opponent goal on the 2024 field with the ball and lines in front of it.
+struct RenderedFrame {
+  std::unique_ptr<VisionRig> rig;
+  std::string arguments;  // --robot, --field, --head and --imu as the rig's sensors measured them
+};
+
+RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::string& name) {
+  VisionRig::Setup setup;
+  setup.robot = fovea::Pose2(2.2, 0.4, 0.1);
+  setup.ball = {3.2, 0.2};
+  setup.robotFile = "robots/modern-kidsize.yaml";
+  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
+  RenderedFrame f;
+  f.rig = std::make_unique<VisionRig>(setup);
+  f.rig->setHead(0.0, 0.3);
+  f.rig->frame();
+  EXPECT_TRUE(cv::imwrite((dir / name).string(), f.rig->blackboard().get<CameraImage>().image));
+  const auto& joints = f.rig->blackboard().get<JointAngles>();
+  const auto& imu = f.rig->blackboard().get<InertialData>();
+  f.arguments = "--robot " + setup.robotFile + " --field " + setup.fieldFile + " --head " + number(joints.headPan) +
+                " " + number(joints.headTilt) + " --imu " + number(imu.roll) + " " + number(imu.pitch);
+  return f;
+}
+
+TEST(PerceiveCommand, GivesThePipelinesPerceptsOnTheSameFrame) {
+  const fovea::testing::TemporaryDirectory dir("fovea-perceive");
+  const RenderedFrame f = render(dir, "goal.png");
+  const ProgramResult r = runFovea("perceive " + (dir / "goal.png").string() + " " + f.arguments + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto objects = jsonLines(r.out);
+  ASSERT_EQ(objects.size(), 1u);
+  const nlohmann::json& j = objects[0];
+  EXPECT_EQ(j.at("image").get<std::string>(), (dir / "goal.png").string());
+  const auto& posts = f.rig->landmarks().goalPosts;
+  ASSERT_GE(posts.size(), 1u);
+  ASSERT_EQ(j.at("goalPosts").size(), posts.size());
+  for (std::size_t i = 0; i < posts.size(); ++i) {
+    EXPECT_NEAR(j["goalPosts"][i].at("bearing").get<double>(), posts[i].observation.bearing, 1e-9);
+    EXPECT_NEAR(j["goalPosts"][i].at("distance").get<double>(), posts[i].observation.distance, 1e-9);
+  }
+  const LinePercept& lines = f.rig->blackboard().get<LinePercept>();
+  ASSERT_GE(lines.segments.size(), 2u);
+  ASSERT_EQ(j.at("lines").size(), lines.segments.size());
+  for (std::size_t i = 0; i < lines.segments.size(); ++i)
+    EXPECT_NEAR(j["lines"][i]["from"][0].get<double>(), lines.segments[i].from.x(), 1e-9);
+  EXPECT_EQ(j.at("intersections").size(), lines.intersections.size());
+  EXPECT_EQ(j.at("penaltyMarks").size(), lines.penaltyMarks.size());
+  EXPECT_EQ(j.at("centreCircle").is_null(), !lines.circle.seen);
+  ASSERT_TRUE(f.rig->ball().seen);
+  ASSERT_EQ(j.at("balls").size(), 1u);
+  EXPECT_NEAR(j["balls"][0].at("distance").get<double>(), f.rig->ball().distance, 1e-9);
+  EXPECT_EQ(j.at("fieldBoundary").size(), f.rig->boundary().points.size());
+  EXPECT_TRUE(j.at("obstacles").is_array());
+}
+
+TEST(PerceiveCommand, BadFilesOneLineEachAndExitCodeOne) {
+  const fovea::testing::TemporaryDirectory dir("fovea-perceive");
+  const RenderedFrame f = render(dir, "good.png");
+  {
+    std::FILE* text = std::fopen((dir / "notes.png").string().c_str(), "w");
+    std::fputs("not an image\n", text);
+    std::fclose(text);
+  }
+  ASSERT_TRUE(cv::imwrite((dir / "small.png").string(), cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 128, 0))));
+  const ProgramResult r =
+      runFovea("perceive " + (dir / "notes.png").string() + " " + (dir / "good.png").string() + " " +
+               (dir / "small.png").string() + " " + (dir / "missing.png").string() + " " + f.arguments + " --json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(jsonLines(r.out).size(), 1u) << r.out;
+  std::vector<std::string> errors;
+  std::istringstream lines(r.err);
+  for (std::string l; std::getline(lines, l);) errors.push_back(l);
+  ASSERT_EQ(errors.size(), 3u) << r.err;
+  EXPECT_EQ(errors[0], (dir / "notes.png").string() + ": not a readable PNG or JPEG image");
+  EXPECT_EQ(errors[1], (dir / "small.png").string() +
+                           ": image is 160 x 120 px, robots/modern-kidsize.yaml's camera takes 640 x 480");
+  EXPECT_EQ(errors[2], (dir / "missing.png").string() + ": no such file");
+}
+
+TEST(PerceiveCommand, DebugImagesShowTheBoundaryOnTheField) {
+  const fovea::testing::TemporaryDirectory dir("fovea-perceive");
+  const RenderedFrame f = render(dir, "goal.png");
+  const ProgramResult r =
+      runFovea("perceive " + (dir / "goal.png").string() + " " + f.arguments + " --debug " + (dir / "debug").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("goal.png: "), std::string::npos) << r.out;
+  const cv::Mat debug = cv::imread((dir / "debug" / "goal.png").string());
+  ASSERT_EQ(debug.cols, 640);
+  ASSERT_EQ(debug.rows, 480);
+  // The boundary is drawn in yellow (BGR 0, 255, 255) where the carpet ends.
+  const FieldBoundary& b = f.rig->boundary();
+  const int row = static_cast<int>(b.rowAt(320.5));
+  bool yellow = false;
+  for (int v = std::max(0, row - 2); v <= std::min(479, row + 2); ++v)
+    yellow = yellow || debug.at<cv::Vec3b>(v, 320) == cv::Vec3b(0, 255, 255);
+  EXPECT_TRUE(yellow);
+}
+
+TEST(PerceiveCommand, MissingHeadAnglesAreAUsageError) {
+  const ProgramResult r =
+      runFovea("perceive x.png --robot robots/modern-kidsize.yaml --field configs/fields/kidsize-2024.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--head"), std::string::npos) << r.err;
+}
+
+}  // namespace
