@@ -50,10 +50,11 @@ const std::vector<std::pair<const char*, const char*>> kChain = {
 
 // The simulator's inputs of one frame of the Fig. 2 scene, and the chain that ran on them.
 struct Frame {
-  std::unique_ptr<fovea::SimulatedWorld> world = fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1);
+  std::unique_ptr<fovea::SimulatedWorld> world;
   std::unique_ptr<fovea::Pipeline> chain;
 
-  Frame() {
+  explicit Frame(const char* field = "")
+      : world(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1, field)) {
     const std::size_t self = world->cognitionRobots().front();
     world->setHeadAngles(self, 0.0, 0.45);
     fovea::PipelineConfig config;
@@ -88,6 +89,19 @@ void visionChain(benchmark::State& state) {
   state.counters["scanlines"] = static_cast<double>(pipeline.blackboard().get<ObstaclePercept>().scanlines.size());
 }
 BENCHMARK(visionChain)->Name("VisionChain/640x480")->Unit(benchmark::kMicrosecond);
+
+// The same scene on the current rules' field: more lines, the centre circle and the penalty mark in
+// view, and white goals, so the line perceptor has its most work.
+void visionChain2024(benchmark::State& state) {
+  static Frame f("configs/fields/kidsize-2024.yaml");
+  fovea::Pipeline& pipeline = *f.chain;
+  for (auto _ : state) {
+    pipeline.runCycle();
+    benchmark::DoNotOptimize(pipeline.blackboard().get<LinePercept>().segments.data());
+  }
+  state.counters["segments"] = static_cast<double>(pipeline.blackboard().get<LinePercept>().segments.size());
+}
+BENCHMARK(visionChain2024)->Name("VisionChain/640x480/kidsize-2024")->Unit(benchmark::kMicrosecond);
 
 // One input the stage pipelines take from the platform: its entry and how to copy it over.
 struct Input {
