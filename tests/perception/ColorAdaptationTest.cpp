@@ -52,14 +52,11 @@ double medianBoundaryDifference(const Percepts& a, const Percepts& b) {
 }
 
 Percepts underCast(const std::array<double, 3>& gains, bool adapt, Percepts* original) {
-  VisionRig::Setup setup;
-  setup.robot = fovea::Pose2(2.0, 0.6, 0.0);
+  VisionRig::Setup setup = field2024Setup(fovea::Pose2(2.0, 0.6, 0.0));
   setup.ball = {3.0, 0.3};
-  setup.robotFile = "robots/modern-kidsize.yaml";
-  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
   setup.parameters["ColorTableProvider"]["adaptToImage"] = YAML::Node(adapt);
   VisionRig rig(setup);
-  rig.setHead(0.0, 0.3);
+  rig.setHead(0.3, 0.4);
   rig.frame();
   if (original) *original = percepts(rig);
   cast(rig.blackboard().get<CameraImage>().image, gains);
@@ -73,7 +70,8 @@ TEST(ColorAdaptation, CastImagesGiveTheUnshiftedPercepts) {
   for (const auto& gains : {std::array{0.49, 0.665, 0.875}, std::array{2.0, 0.8, 0.6}}) {
     Percepts original;
     const Percepts adapted = underCast(gains, true, &original);
-    ASSERT_TRUE(original.boundary && original.ball && original.segments >= 3 && original.goalPosts >= 1);
+    ASSERT_TRUE(original.boundary && original.ball && original.segments >= 3 && original.goalPosts >= 1)
+        << original.boundary << original.ball << " " << original.segments << " " << original.goalPosts;
     ASSERT_TRUE(adapted.boundary) << gains[0];
     EXPECT_LT(medianBoundaryDifference(adapted, original), 3.0) << gains[0];
     EXPECT_GE(adapted.segments, original.segments - 1) << gains[0];

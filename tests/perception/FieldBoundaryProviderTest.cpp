@@ -13,14 +13,6 @@
 
 namespace {
 
-VisionRig::Setup field2024(const fovea::Pose2& robot) {
-  VisionRig::Setup setup;
-  setup.robot = robot;
-  setup.robotFile = "robots/modern-kidsize.yaml";
-  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
-  return setup;
-}
-
 struct BoundaryError {
   int columns = 0;      // columns whose carpet edge lies inside the image
   double median = 0.0;  // px, |boundary - true edge|
@@ -50,7 +42,7 @@ TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdge) {
        {std::tuple{fovea::Pose2(2.5, 0.5, 0.0), 0.0, 0.15}, std::tuple{fovea::Pose2(0.0, 1.5, 1.5708), 0.3, 0.2},
         std::tuple{fovea::Pose2(3.0, 1.5, 0.7854), 0.0, 0.12},
         std::tuple{fovea::Pose2(-3.5, -2.0, -2.3), -0.4, 0.25}}) {
-    VisionRig rig(field2024(pose));
+    VisionRig rig(field2024Setup(pose));
     rig.setHead(pan, tilt);
     rig.frame();
     ASSERT_TRUE(rig.boundary().valid);
@@ -63,7 +55,7 @@ TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdge) {
 
 // Robots standing on the carpet's edge hide the edge behind them; the convex hull spans them.
 TEST(FieldBoundaryProvider, RobotsAtTheEdgeDoNotPullTheBoundaryDown) {
-  auto setup = field2024(fovea::Pose2(0.0, 1.5, 1.5708));
+  auto setup = field2024Setup(fovea::Pose2(0.0, 1.5, 1.5708));
   for (const double x : {-0.6, 0.4}) {
     fovea::ScenarioObstacle robot;
     robot.position = {x, 3.85};
@@ -83,7 +75,7 @@ TEST(FieldBoundaryProvider, RobotsAtTheEdgeDoNotPullTheBoundaryDown) {
 
 // Looking at the sky there is no carpet, so no boundary and nothing counts as field.
 TEST(FieldBoundaryProvider, NoCarpetNoBoundary) {
-  VisionRig rig(field2024(fovea::Pose2(0.0, 0.0, 0.0)));
+  VisionRig rig(field2024Setup(fovea::Pose2(0.0, 0.0, 0.0)));
   rig.setHead(0.0, -0.9);
   rig.frame();
   EXPECT_FALSE(rig.boundary().valid);
@@ -95,7 +87,7 @@ TEST(FieldBoundaryProvider, NoCarpetNoBoundary) {
 // The same scene with the boundary's margin opened wide (the check off) does give a ball there.
 TEST(FieldBoundaryProvider, NothingAboveTheBoundaryIsABall) {
   for (const double margin : {4.0, 100.0}) {
-    auto setup = field2024(fovea::Pose2(0.0, 1.5, 1.5708));
+    auto setup = field2024Setup(fovea::Pose2(0.0, 1.5, 1.5708));
     setup.parameters["BallPerceptor"]["boundaryMargin"] = YAML::Node(margin);
     VisionRig rig(setup);
     rig.setHead(0.0, 0.2);

@@ -6,8 +6,6 @@
 #include <limits>
 #include <random>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
 
 #include "VisionRig.h"
 #include "representations/perception/LinePercept.h"
@@ -97,10 +95,8 @@ inline LineFigures measureLines(int frames, std::uint64_t seed = 1) {
   std::array<double, 3> endpointSum{}, intersectionSum{};
   double circleSum = 0.0;
   for (int frame = 0; frame < frames; ++frame) {
-    VisionRig::Setup setup;
-    setup.robot = fovea::Pose2(ux(rng), uy(rng), uth(rng));
-    setup.robotFile = "robots/modern-kidsize.yaml";
-    setup.fieldFile = "configs/fields/kidsize-2024.yaml";
+    const double x = ux(rng), y = uy(rng), theta = uth(rng);
+    VisionRig::Setup setup = field2024Setup(fovea::Pose2(x, y, theta));
     setup.seed = seed * 1000 + static_cast<std::uint64_t>(frame);
     VisionRig rig(setup);
     rig.setHead(upan(rng), utilt(rng));
@@ -198,7 +194,6 @@ inline LineFigures measureLines(int frames, std::uint64_t seed = 1) {
         return (p - m.position).norm() < 0.15 + 0.05 * o.position.norm();
       });
       if (!near) ++fig.marksFalse;
-      if (!near && std::getenv("LINE_DEBUG")) std::printf("false mark frame %d at field (%.2f %.2f) robot (%.2f %.2f)\n", frame, p.x(), p.y(), o.position.x(), o.position.y());
     }
   }
   for (std::size_t b = 0; b < 3; ++b) {

@@ -4,38 +4,45 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "LineMeasures.h"
 
 namespace {
 
-VisionRig::Setup field2024(const fovea::Pose2& robot) {
-  VisionRig::Setup setup;
-  setup.robot = robot;
-  setup.robotFile = "robots/modern-kidsize.yaml";
-  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
-  return setup;
-}
-
 const LinePercept& lines(VisionRig& rig) { return rig.blackboard().get<LinePercept>(); }
 
+// 100 random views (fovea-vision-report prints the same table). The thresholds were set from the
+// measured figures with a margin (docs/experiments.md, fitted values); a change that makes the
+// perceptor worse than that fails here.
 TEST(LinePerceptor, AccuracyPerDistanceBand) {
-  const LineFigures f = measureLines(40);
-  for (const auto& b : f.bands) {
-    std::printf(
-        "%.0f-%.0f m: %d ends, mean %.3f max %.3f m; intersections %d visible, %d found, %d false, mean %.3f m\n", b.lo,
-        b.hi, b.endpoints, b.meanEndpointError, b.maxEndpointError, b.visibleIntersections, b.found,
-        b.falseIntersections, b.meanIntersectionError);
-  }
-  std::printf("circle %d visible %d found %d false err %.3f; marks %d visible %d found %d false\n", f.circleVisible,
-              f.circleFound, f.circleFalse, f.meanCircleError, f.marksVisible, f.marksFound, f.marksFalse);
+  const LineFigures f = measureLines(100);
+  const auto& near = f.bands[0];
+  const auto& mid = f.bands[1];
+  const auto& far = f.bands[2];
+  for (const auto& b : f.bands) ASSERT_GT(b.endpoints, 20) << b.lo;
+  EXPECT_LT(near.meanEndpointError, 0.02);
+  EXPECT_LT(mid.meanEndpointError, 0.03);
+  EXPECT_LT(far.meanEndpointError, 0.08);
+  EXPECT_LT(near.maxEndpointError, 0.15);
+  EXPECT_LT(mid.maxEndpointError, 0.15);
+  ASSERT_GT(mid.visibleIntersections, 20);
+  ASSERT_GT(far.visibleIntersections, 80);
+  EXPECT_GE(mid.found, 0.7 * mid.visibleIntersections);
+  EXPECT_GE(far.found, 0.45 * far.visibleIntersections);
+  EXPECT_LT(mid.meanIntersectionError, 0.05);
+  EXPECT_LT(far.meanIntersectionError, 0.15);
+  for (const auto& b : f.bands) EXPECT_LE(b.falseIntersections, std::max(3, b.found / 4)) << b.lo;
+  EXPECT_GE(f.circleFound, f.circleVisible / 2);
+  EXPECT_LE(f.circleFalse, std::max(2, f.circleFound / 4));
+  EXPECT_LT(f.meanCircleError, 0.1);
+  EXPECT_GE(f.marksFound, 0.3 * f.marksVisible);
+  EXPECT_LE(f.marksFalse, 1);
 }
 
 // From the centre mark's side, looking at the circle: one circle around the true centre.
 TEST(LinePerceptor, CentreCircleFound) {
-  VisionRig rig(field2024(fovea::Pose2(-1.6, 0.2, 0.0)));
+  VisionRig rig(field2024Setup(fovea::Pose2(-1.6, 0.2, 0.0)));
   rig.setHead(0.0, 0.35);
   rig.frame();
   const auto& c = lines(rig).circle;
@@ -46,7 +53,7 @@ TEST(LinePerceptor, CentreCircleFound) {
 
 // The corner of the field: an L at the true corner, opening into the field.
 TEST(LinePerceptor, FieldCornerIsAnL) {
-  VisionRig rig(field2024(fovea::Pose2(3.3, 1.8, 0.7854)));
+  VisionRig rig(field2024Setup(fovea::Pose2(3.3, 1.8, 0.7854)));
   rig.setHead(0.0, 0.35);
   rig.frame();
   const Eigen::Vector2d corner = rig.toRobot({4.5, 3.0});
@@ -63,7 +70,7 @@ TEST(LinePerceptor, FieldCornerIsAnL) {
 
 // In front of the penalty mark: one mark at its true place.
 TEST(LinePerceptor, PenaltyMarkFound) {
-  VisionRig rig(field2024(fovea::Pose2(1.8, 0.3, 0.0)));
+  VisionRig rig(field2024Setup(fovea::Pose2(1.8, 0.3, 0.0)));
   rig.setHead(0.0, 0.5);
   rig.frame();
   const Eigen::Vector2d mark = rig.toRobot({3.0, 0.0});
@@ -76,7 +83,7 @@ TEST(LinePerceptor, PenaltyMarkFound) {
 // scanlines stop on the floor, so the boundary stays at the carpet's edge, and the row scans for
 // lines, which would find the stripes, stay below it.
 TEST(LinePerceptor, NothingAboveTheBoundary) {
-  VisionRig rig(field2024(fovea::Pose2(0.0, 1.5, 1.5708)));
+  VisionRig rig(field2024Setup(fovea::Pose2(0.0, 1.5, 1.5708)));
   rig.setHead(0.0, 0.2);
   rig.frame();
   const std::size_t before = lines(rig).segments.size();

@@ -43,11 +43,8 @@ struct RenderedFrame {
 };
 
 RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::string& name) {
-  VisionRig::Setup setup;
-  setup.robot = fovea::Pose2(2.2, 0.4, 0.1);
+  VisionRig::Setup setup = field2024Setup(fovea::Pose2(2.2, 0.4, 0.1));
   setup.ball = {3.2, 0.2};
-  setup.robotFile = "robots/modern-kidsize.yaml";
-  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
   RenderedFrame f;
   f.rig = std::make_unique<VisionRig>(setup);
   f.rig->setHead(0.0, 0.3);

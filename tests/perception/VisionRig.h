@@ -125,6 +125,16 @@ class VisionRig {
   std::unique_ptr<fovea::Pipeline> pipeline_;
 };
 
+/// The current rules' 9 x 6 m field (white goals, lines, no poles) with the modern KidSize robot
+/// (80 deg lens, 640 x 480) at `robot`, field frame.
+inline VisionRig::Setup field2024Setup(const fovea::Pose2& robot) {
+  VisionRig::Setup setup;
+  setup.robot = robot;
+  setup.robotFile = "robots/modern-kidsize.yaml";
+  setup.fieldFile = "configs/fields/kidsize-2024.yaml";
+  return setup;
+}
+
 /// The carpet's far edge in robot 0's image from the true camera pose, ignoring what stands in
 /// front of it: per column, the highest row whose pixel centre's ray meets the carpet, or -1 if
 /// none does (0 when the carpet reaches above the image).

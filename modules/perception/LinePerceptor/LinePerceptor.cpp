@@ -44,8 +44,10 @@
 #include "representations/platform/FieldDimensions.h"
 
 struct LinePerceptorParameters {
-  int rowSpacing = 8;               ///< px between the rows scanned for lines running up the image
-  double maxSpanWidth = 4.0;        ///< longest span on the ground, in line widths (plus two pixels' footprint)
+  int rowSpacing = 8;  ///< px between the rows scanned for lines running up the image
+  /// longest span on the ground, in line widths (plus two pixels' footprint): a white goal post is
+  /// two wide at its foot and wider above it, where its pixels project behind it (fitted: docs/experiments.md)
+  double maxSpanWidth = 2.0;
   int minSpots = 3;                 ///< spots a segment is fitted to at least
   double maxResidual = 0.03;        ///< m, largest distance of a spot from its segment at the robot
   double residualPerMetre = 0.03;   ///< m per m of distance added to maxResidual
