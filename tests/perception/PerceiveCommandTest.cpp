@@ -131,6 +131,32 @@ TEST(PerceiveCommand, DebugImagesShowTheBoundaryOnTheField) {
   EXPECT_TRUE(yellow);
 }
 
+// --config takes a pipeline's perception providers and parameters: the default pipeline's are the
+// built-in chain's, so the percepts agree; a parameter overlay changes them.
+TEST(PerceiveCommand, ConfigSuppliesTheChainsParameters) {
+  const fovea::testing::TemporaryDirectory dir("fovea-perceive");
+  const RenderedFrame f = render(dir, "goal.png");
+  const std::string image = (dir / "goal.png").string();
+  const ProgramResult builtIn = runFovea("perceive " + image + " " + f.arguments + " --json");
+  const ProgramResult withDefault =
+      runFovea("perceive " + image + " " + f.arguments + " --json --config configs/default.yaml");
+  ASSERT_EQ(builtIn.status, 0) << builtIn.err;
+  ASSERT_EQ(withDefault.status, 0) << withDefault.err;
+  EXPECT_EQ(withDefault.out, builtIn.out);
+  {
+    std::FILE* overlay = std::fopen((dir / "strict.yaml").string().c_str(), "w");
+    std::fputs("extends: " FOVEA_SOURCE_DIR
+               "/configs/default.yaml\nparameters:\n  LinePerceptor: { minSegmentLength: 5.0 }\n",
+               overlay);
+    std::fclose(overlay);
+  }
+  const ProgramResult strict =
+      runFovea("perceive " + image + " " + f.arguments + " --json --config " + (dir / "strict.yaml").string());
+  ASSERT_EQ(strict.status, 0) << strict.err;
+  EXPECT_TRUE(jsonLines(strict.out).at(0).at("lines").empty());
+  EXPECT_FALSE(jsonLines(builtIn.out).at(0).at("lines").empty());
+}
+
 TEST(PerceiveCommand, MissingHeadAnglesAreAUsageError) {
   const ProgramResult r =
       runFovea("perceive x.png --robot robots/modern-kidsize.yaml --field configs/fields/kidsize-2024.yaml");
