@@ -193,6 +193,29 @@ struct ObstacleErrorTable {
   }
 };
 
+/// How the robot walked to the ball (docs/evaluation.md "navigation"), from the first cycle on
+/// (not after the warm-up), except pathObserved.
+struct NavigationMetrics {
+  std::uint64_t collisions = 0;   ///< contact events: a true robot's or obstacle's circle beginning to overlap the robot's
+  double collisionSeconds = 0.0;  ///< s with at least one contact
+  bool ballReached = false;       ///< the robot came within reach of the ball (Evaluator ballReach)
+  double timeToBall = 0.0;        ///< s from the first cycle to the first ball contact (when ballReached)
+  double pathLength = 0.0;        ///< m walked by the true robot until the ball contact (or until now)
+  /// m, the shortest collision-free way from the start to ball contact on the true map of the
+  /// first cycle (moving obstacles where they stood then); negative: no way.
+  double shortestPath = 0.0;
+  double pathLengthRatio = 0.0;  ///< pathLength / shortestPath at the ball contact (0 before)
+  double pathObserved = 0.0;     ///< %, mean share of the planned path's corridor seen within the last 2 s
+  std::uint64_t pathCycles = 0;  ///< scored cycles with a valid Path (pathObserved's)
+
+  template <class Archive>
+  void serialize(Archive& ar) {
+    ar(CEREAL_NVP(collisions), CEREAL_NVP(collisionSeconds), CEREAL_NVP(ballReached), CEREAL_NVP(timeToBall),
+       CEREAL_NVP(pathLength), CEREAL_NVP(shortestPath), CEREAL_NVP(pathLengthRatio), CEREAL_NVP(pathObserved),
+       CEREAL_NVP(pathCycles));
+  }
+};
+
 /// What the Evaluator measured against GroundTruth, over the cycles after the warm-up
 /// (definitions in docs/evaluation.md and REFERENCE.md "Evaluation metrics"). Its JSON is the
 /// `metrics` object of summary.json: a metric appears only if the model it scores had a provider
@@ -211,10 +234,12 @@ struct EvaluationMetrics {
   UnseenMetrics unseen;               ///< with `map`: recall outside the own view
   ObstacleErrorTable obstacleErrors;  ///< Table I samples per model
   GhostMetrics ghosts;                ///< with the Evaluator's ghostTarget set
+  NavigationMetrics navigation;       ///< with a Path provider
   bool hasBall = false;               ///< BallModel had a provider: ballValidity* are meaningful
   bool hasLocalization = false;       ///< RobotPose had a provider
   bool hasMap = false;                ///< ObstacleList had a provider
   bool hasGhosts = false;             ///< the ghost metric ran (ghostTarget set, VisionObstacleLayer provided)
+  bool hasNavigation = false;         ///< Path and RobotDescription had providers
 
   template <class Archive>
   void save(Archive& ar) const {
@@ -226,9 +251,11 @@ struct EvaluationMetrics {
       if (hasMap) ar(CEREAL_NVP(map), CEREAL_NVP(unseen));
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
       if (hasGhosts) ar(CEREAL_NVP(ghosts));
+      if (hasNavigation) ar(CEREAL_NVP(navigation));
     } else {
       ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
          unseen, obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
+      ar(navigation, hasNavigation);
     }
   }
   /// Binary only: the JSON form leaves out what was not computed and cannot be read back.
@@ -238,6 +265,7 @@ struct EvaluationMetrics {
                   "EvaluationMetrics loads from binary archives only");
     ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, unseen,
        obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
+    ar(navigation, hasNavigation);
   }
 };
-FOVEA_REPRESENTATION(EvaluationMetrics, 4);
+FOVEA_REPRESENTATION(EvaluationMetrics, 5);

@@ -6,7 +6,8 @@ fovea_add_test(evaluation_tests SOURCES EvaluatorTest.cpp SectorObstacleModelTes
 add_dependencies(evaluation_tests Evaluator SectorObstacleModel fovea CameraMatrixProvider ColorTableProvider ColorScanlineProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor VisionDebugImageProvider SelfLocator
                  VisionObstacleMapper StaticObstacleMapper ObstacleMapFusion BallLocator EntropyMapProvider
                  ActiveGazeControl HeadMotionController LookAtBall ScanPattern RoleProvider TrajectoryWalker
-                 TeamCommunication TeammateObstacleMapper FixedHead WalkInPlace GroundTruthPose)
+                 TeamCommunication TeammateObstacleMapper FixedHead WalkInPlace GroundTruthPose
+                 PathPlanner PathFollower Striker GroundTruthObstacleMapper SectorObstacleMapper)
 target_compile_definitions(evaluation_tests PRIVATE FOVEA_EXECUTABLE="$<TARGET_FILE:fovea>")
 
 # An installed fovea finds its experiment files in share/fovea/configs beside it, from any working

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -174,6 +175,38 @@ TEST(GazeCoverageExperiment, ActiveGazeKeepsTheBallAndCoversTheFieldAndTheFront)
         << policy << ": observed above its ceiling";
   }
   EXPECT_TRUE(std::filesystem::exists(run.dir() / "figures")) << "no Fig. 5 panels";
+}
+
+TEST(NavigationExperiment, WritesOneCellPerPolicyAndMapWithTheIssuesFields) {
+  const ExperimentRun run("navigation",
+                          "navigation --seeds 1 --duration 20 --variants "
+                          "ActiveGazeControl.grid.goal,LookAtBall.grid.goal,ActiveGazeControl.truth.goal");
+  const nlohmann::json r = run.results();
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r.at("seeds").get<int>(), 1);
+  const nlohmann::json& cells = r.at("cells");
+  ASSERT_EQ(cells.size(), 3u);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"ActiveGazeControl", "grid"}, {"LookAtBall", "grid"}, {"ActiveGazeControl", "truth"}};
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const nlohmann::json& c = cells[k];
+    EXPECT_EQ(c.size(), 8u) << c.dump();
+    EXPECT_EQ(c.at("policy"), expected[k].first);
+    EXPECT_EQ(c.at("map"), expected[k].second);
+    EXPECT_GE(c.at("collisions").get<double>(), 0.0);
+    EXPECT_GE(c.at("collisionSeconds").get<double>(), 0.0);
+    EXPECT_LE(c.at("collisionSeconds").get<double>(), 20.0);
+    EXPECT_GE(c.at("ballValidity").get<double>(), 0.0);
+    EXPECT_LE(c.at("ballValidity").get<double>(), 100.0);
+    EXPECT_GE(c.at("pathObserved").get<double>(), 0.0);
+    EXPECT_LE(c.at("pathObserved").get<double>(), 100.0);
+    // The ball 2.4 m away on the goal scene: every variant walks to it within the 20 s, on a way
+    // no shorter than the shortest one on the true map.
+    ASSERT_TRUE(c.at("timeToBall").is_number()) << c.dump();
+    EXPECT_GT(c.at("timeToBall").get<double>(), 0.0);
+    EXPECT_LT(c.at("timeToBall").get<double>(), 20.0);
+    EXPECT_GE(c.at("pathLengthRatio").get<double>(), 0.98);
+  }
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ std::string text(const YAML::Node& map, const std::string& key, const std::strin
   return n.Scalar();
 }
 
-const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "map-quality"};
+const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "map-quality", "navigation"};
 
 void checkKeys(const YAML::Node& map, const std::string& file, const std::vector<std::string>& known,
                const std::string& what) {
@@ -141,7 +141,12 @@ const std::vector<std::string>& knownMetrics() {
                                                  "obstacleErrors.sector.std",
                                                  "obstacleErrors.sector.mean",
                                                  "ghosts",
-                                                 "moduleTimes"};
+                                                 "moduleTimes",
+                                                 "navigation.collisions",
+                                                 "navigation.collisionSeconds",
+                                                 "navigation.timeToBall",
+                                                 "navigation.pathLengthRatio",
+                                                 "navigation.pathObserved"};
   return names;
 }
 

@@ -238,7 +238,7 @@ void addExperimentCommand(CLI::App& app) {
   run->callback([r, r_name] { runExperiment(*r_name, *r); });
 
   // The paper's experiments by name, as before: `fovea experiment gaze-coverage ...`.
-  for (const char* name : {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing"}) {
+  for (const char* name : {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "navigation"}) {
     auto o = std::make_shared<ExperimentOptions>();
     auto* cmd = experiment->add_subcommand(name, std::string("Shorthand for `fovea experiment run ") + name + "`");
     addOptions(cmd, *o);

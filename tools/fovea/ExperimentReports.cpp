@@ -11,6 +11,7 @@
 
 #include "Cli.h"
 #include "MapQualityReport.h"
+#include "NavigationReport.h"
 
 namespace fovea::cli {
 
@@ -339,6 +340,7 @@ void writeReport(const ExperimentOutcome& outcome, const ExperimentOptions& opti
   if (report == "gaze-coverage") gazeCoverage(outcome, options);
   if (report == "timing") timing(outcome, options);
   if (report == "map-quality") mapQualityReport(outcome, options);
+  if (report == "navigation") navigationReport(outcome, options);
 }
 
 void listExperiments(std::ostream& out) {

@@ -1,5 +1,10 @@
 // Plans the robot's way to its NavigationTarget on the fused ObstacleMap, every cycle.
 //
+// The map is a choice of the pipeline: `maps` names the ObstacleMap representations to plan on
+// (the fused grid by default; SectorObstacleMapper's "SectorObstacleMap" or, in an experiment,
+// GroundTruthObstacleMapper's "TrueObstacleMap"); several are combined cell by cell, the most
+// occupied known value winning, as ObstacleMapFusion combines layers.
+//
 // The map becomes a cost grid: a cell whose occupancy exceeds occupiedThreshold is an obstacle,
 // and every cell closer than the robot's radius plus `clearance` to an obstacle is blocked (the
 // robot's centre may not enter it: that is the inflation by the robot's radius). Beyond that, a
@@ -18,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +39,7 @@
 
 struct PathPlannerParameters {
   std::string algorithm = "aStar";
+  std::vector<std::string> maps = {"ObstacleMap"};
   double occupiedThreshold = 0.7;  ///< assumption: well above the 0.5 of an unknown cell
   double clearance = 0.05;         ///< m, assumption: walking sway and pose error
   double proximityWidth = 0.2;     ///< m, assumption
@@ -51,12 +58,13 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
 
  public:
   static void declare(fovea::Declaration& d) {
-    d.require(&PathPlanner::map_)
-        .require(&PathPlanner::pose_)
+    d.requireEach(&PathPlanner::maps_, "maps");
+    d.require(&PathPlanner::pose_)
         .require(&PathPlanner::target_)
         .require(&PathPlanner::frame_)
         .require(&PathPlanner::robot_);
     d.provide(&PathPlanner::path_);
+    d.parameter("maps", &Params::maps, "the ObstacleMap representations planned on (combined: most occupied wins)");
     d.parameter("algorithm", &Params::algorithm, "'aStar' (8-connected, then line-of-sight shortcuts) or 'thetaStar'");
     d.parameter("occupiedThreshold", &Params::occupiedThreshold, "occupancy above which a cell is an obstacle")
         .range(0.5, 1.0);
@@ -75,6 +83,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   }
 
   void initialize() override {
+    if (params.maps.empty()) throw std::invalid_argument("'maps' names no ObstacleMap to plan on");
     if (params.algorithm == "aStar") {
       search_ = fovea::GridSearch::aStar;
     } else if (params.algorithm == "thetaStar") {
@@ -86,11 +95,12 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
 
   void update() override {
     Path& path = *path_;
-    if (!target_->active || map_->geometry.cellCount() == 0) {
+    const ObstacleMap& map = combinedMap();
+    if (!target_->active || map.geometry.cellCount() == 0) {
       path = Path{};
       return;
     }
-    buildCostGrid();
+    buildCostGrid(map);
     const fovea::GridGeometry& geometry = grid_.geometry;
     const Eigen::Vector2d position(pose_->x, pose_->y);
     const Eigen::Vector2d goalPosition = target_->pose.translation();
@@ -137,8 +147,34 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   }
 
  private:
-  void buildCostGrid() {
-    const ObstacleMap& map = *map_;
+  // The one map planned on, or the combination of several (the most occupied of the known values).
+  const ObstacleMap& combinedMap() {
+    if (maps_.size() == 1) return maps_[0];
+    const fovea::GridGeometry& geometry = maps_[0].geometry;
+    combined_.geometry = geometry;
+    combined_.probability.assign(geometry.cellCount(), 0.5f);
+    combined_.known.assign(geometry.cellCount(), 0);
+    for (std::size_t k = 0; k < maps_.size(); ++k) {
+      const ObstacleMap& m = maps_[k];
+      if (!(m.geometry == geometry) || m.probability.size() != geometry.cellCount() ||
+          m.known.size() != geometry.cellCount()) {
+        std::ostringstream s;
+        s << "map '" << params.maps[k] << "' has " << m.geometry.columns() << " x " << m.geometry.rows() << " cells of "
+          << m.geometry.cellSize() << " m, but '" << params.maps.front() << "' has " << geometry.columns() << " x "
+          << geometry.rows() << " cells of " << geometry.cellSize() << " m; combined maps need the same grid";
+        throw std::runtime_error(s.str());
+      }
+      for (std::size_t i = 0; i < geometry.cellCount(); ++i) {
+        if (!m.known[i]) continue;
+        float& p = combined_.probability[i];
+        p = combined_.known[i] ? std::max(p, m.probability[i]) : m.probability[i];
+        combined_.known[i] = 1;
+      }
+    }
+    return combined_;
+  }
+
+  void buildCostGrid(const ObstacleMap& map) {
     const fovea::GridGeometry& geometry = map.geometry;
     inflation_ = robot_->body.radius + params.clearance;
     const double reach = inflation_ + params.proximityWidth;
@@ -225,13 +261,14 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     return true;
   }
 
-  fovea::In<ObstacleMap> map_;
+  fovea::InList<ObstacleMap> maps_;
   fovea::In<RobotPose> pose_;
   fovea::In<NavigationTarget> target_;
   fovea::In<FrameInfo> frame_;
   fovea::In<RobotDescription> robot_;
   fovea::Out<Path> path_;
   fovea::GridSearch search_ = fovea::GridSearch::aStar;
+  ObstacleMap combined_;
   fovea::CostGrid grid_;
   std::vector<float> nearest_;
   std::vector<KernelCell> kernel_;

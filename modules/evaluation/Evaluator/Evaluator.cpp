@@ -39,6 +39,9 @@
 //    unseenWindow seconds (UnseenRecall.h).
 //  - ghosts: with ghostTarget naming a GroundTruth obstacle, how VisionObstacleLayer forgets it
 //    (GhostMetric.h); from the first cycle, not after the warm-up.
+//  - navigation: with a Path provider, collisions, time to the ball, path length against the
+//    shortest way on the true map (from the first cycle) and pathObserved (after the warm-up)
+//    (Navigation.h).
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -50,6 +53,7 @@
 
 #include "GhostMetric.h"
 #include "MapQuality.h"
+#include "Navigation.h"
 #include "Scoring.h"
 #include "UnseenRecall.h"
 #include "fovea/Module.h"
@@ -58,6 +62,7 @@
 #include "fovea/math/Grid.h"
 #include "fovea/math/PolygonFill.h"
 #include "fovea/math/Pose2.h"
+#include "representations/behavior/Path.h"
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleList.h"
@@ -69,6 +74,7 @@
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/GroundTruth.h"
+#include "representations/platform/RobotDescription.h"
 
 struct EvaluatorParameters {
   double warmup = 10.0;                          ///< s
@@ -90,6 +96,14 @@ struct EvaluatorParameters {
   double ghostAwayAt = 22.0;                     ///< s
   double unseenWindow = 3.0;                     ///< s
   bool errorSamples = false;                     ///< list the map's errors at the sample times
+
+  // The navigation metrics' own definitions (Navigation.h).
+  double ballReach = NavigationSettings{}.ballReach;             ///< m
+  double navigationCellSize = NavigationSettings{}.mapCellSize;  ///< m
+  double pathCorridor = NavigationSettings{}.corridorWidth;      ///< m
+  double pathAhead = NavigationSettings{}.corridorAhead;         ///< m
+  double pathNear = NavigationSettings{}.corridorNear;           ///< m
+  double pathWindow = NavigationSettings{}.window;               ///< s
 };
 
 class Evaluator : public fovea::Module<EvaluatorParameters> {
@@ -99,6 +113,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.use(&Evaluator::pose_).use(&Evaluator::ball_).use(&Evaluator::obstacles_).use(&Evaluator::sectors_);
     d.use(&Evaluator::visionLayer_, "VisionObstacleLayer");
     d.use(&Evaluator::map_);
+    d.use(&Evaluator::path_).use(&Evaluator::robot_);
     d.provide(&Evaluator::metrics_);
     d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
         .withUnit("s")
@@ -153,6 +168,25 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
         .range(0.0, 3600.0);
     d.parameter("errorSamples", &Params::errorSamples,
                 "list every false positive and miss of ObstacleList with its cause at the sample times (map.errors)");
+    d.parameter("ballReach", &Params::ballReach,
+                "distance beyond the robot's cylinder at which the ball counts as reached")
+        .withUnit("m")
+        .range(0.0, 2.0);
+    d.parameter("navigationCellSize", &Params::navigationCellSize, "cell size of the true map's shortest path")
+        .withUnit("m")
+        .range(0.01, 0.5);
+    d.parameter("pathCorridor", &Params::pathCorridor, "half-width of the planned path's corridor")
+        .withUnit("m")
+        .range(0.0, 5.0);
+    d.parameter("pathAhead", &Params::pathAhead, "length of the corridor along the planned path")
+        .withUnit("m")
+        .range(0.0, 20.0);
+    d.parameter("pathNear", &Params::pathNear, "corridor cells nearer the robot than this are under it and left out")
+        .withUnit("m")
+        .range(0.0, 5.0);
+    d.parameter("pathWindow", &Params::pathWindow, "a corridor cell counts as observed this long")
+        .withUnit("s")
+        .range(0.0, 3600.0);
   }
 
   void initialize() override {
@@ -176,12 +210,25 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
                      {params.ghostMargin, params.ghostThreshold, params.ghostAwayAt}, metrics_->ghosts);
       metrics_->hasGhosts = true;
     }
+    // From the start, not after the warm-up: the walk to the ball begins with the run.
+    const bool navigation = path_.provided() && robot_.provided();
+    const NavigationSettings settings{params.ballReach, params.navigationCellSize, params.pathCorridor,
+                                      params.pathAhead, params.pathNear,           params.pathWindow};
+    if (navigation) {
+      if (carpet_.cellCount() == 0) {
+        const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
+        carpet_ = fovea::GridGeometry::covering(-half, half, params.navigationCellSize);
+      }
+      navigation_.observe(objects, truth, robot_->body.radius, now, carpet_, settings, metrics_->navigation);
+      metrics_->hasNavigation = true;
+    }
     if (now < params.warmup) return;
 
     EvaluationMetrics& m = *metrics_;
     ++cycles_;
     m.cycles = cycles_;
     scoreCoverage(now, m);
+    if (navigation) navigation_.scorePath(*path_, truth, grid_, lastSeen_, now, settings, m.navigation);
     if ((m.hasBall = ball_.provided())) scoreBall(truth, m);
     if ((m.hasLocalization = pose_.provided())) scoreLocalization(truth, m);
     const bool sample = now >= nextSample_;
@@ -377,6 +424,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   fovea::In<SectorObstacleModel> sectors_;
   fovea::In<OccupancyLayer> visionLayer_;
   fovea::In<ObstacleMap> map_;
+  fovea::In<Path> path_;
+  fovea::In<RobotDescription> robot_;
   fovea::Out<EvaluationMetrics> metrics_;
 
   fovea::GridGeometry grid_;
@@ -410,6 +459,8 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   Accumulator sectorErrors_;
   GhostMetric ghosts_;
   UnseenRecall unseen_;
+  Navigation navigation_;
+  fovea::GridGeometry carpet_;  ///< the true map's grid (navigation)
 };
 
 FOVEA_MODULE(Evaluator, "Scores ball, coverage, localization and obstacle models against the simulator's ground truth")

@@ -1,0 +1,1 @@
+fovea_add_module(SectorObstacleMapper SOURCES SectorObstacleMapper.cpp)
