@@ -12,8 +12,8 @@ robots:
     controller: cognition
     pose: [-2.3, -0.8, 0.37]
     parameters: {SelfLocator: {startPose: [-2.3, -0.8, 0.37]}}
-  - {name: opponent1, team: opponent, controller: static, pose: [-1.2, -0.35, 3.1416]}
-  - {name: opponent2, team: opponent, controller: static, pose: [0.35, -0.1, 3.1416]}
+  - {name: opponent1, team: opponent, controller: static, pose: [-1.33, -0.255, 3.1416]}
+  - {name: opponent2, team: opponent, controller: static, pose: [0.35, -0.05, 3.1416]}
   - name: walker1
     team: opponent
     controller: scripted
@@ -25,4 +25,4 @@ robots:
 ball:
   position: [1.0, 0.4]
 obstacles:
-  - {position: [-0.7, 0.6], radius: 0.1, height: 0.9}
+  - {position: [-0.62, 0.13], radius: 0.1, height: 0.9}

@@ -12,7 +12,7 @@ robots:
     controller: cognition
     pose: [-0.5, 0.0, 0.2]
     parameters: {SelfLocator: {startPose: [-0.5, 0.0, 0.2]}}
-  - {name: opponent1, team: opponent, controller: static, pose: [0.6, 0.3, 3.1416]}
+  - {name: opponent1, team: opponent, controller: static, pose: [0.545, 0.38, 3.1416]}
   - {name: opponent2, team: opponent, controller: static, pose: [1.6, 1.1, 3.1416]}
   - {name: goalkeeper, team: opponent, controller: static, pose: [2.6, 0.0, 3.1416]}
   - name: walker1

@@ -12,15 +12,15 @@ robots:
     controller: cognition
     pose: [-2.4, 1.4, -0.67]
     parameters: {SelfLocator: {startPose: [-2.4, 1.4, -0.67]}}
-  - {name: opponent1, team: opponent, controller: static, pose: [-1.3, 0.45, 3.1416]}
+  - {name: opponent1, team: opponent, controller: static, pose: [-1.27, 0.73, 3.1416]}
   - name: walker1
     team: opponent
     controller: scripted
-    pose: [-1.8, -0.2, 0.0]
+    pose: [-1.8, -0.45, 0.0]
     loop: true
     waypoints:
-      - {position: [0.4, -0.2], speed: 0.2}
-      - {position: [-1.8, -0.2], speed: 0.2}
+      - {position: [0.4, -0.45], speed: 0.2}
+      - {position: [-1.8, -0.45], speed: 0.2}
   - name: walker2
     team: opponent
     controller: scripted
@@ -32,4 +32,4 @@ robots:
 ball:
   position: [0.6, -1.0]
 obstacles:
-  - {position: [-0.9, 0.2], radius: 0.1, height: 0.9}
+  - {position: [-0.96, -0.01], radius: 0.1, height: 0.9}
