@@ -38,7 +38,8 @@ void addObstacle(ObstacleMap& m, const Eigen::Vector2d& centre, double radius) {
 
 struct Planner {
   ModuleHarness h;
-  explicit Planner(const Values& parameters = {}) : h("PathPlanner", parameters, Platform().clock(&FrameInfo::time)) {
+  explicit Planner(const Values& parameters = {})
+      : h("PathPlanner", parameters, Platform().clock(&FrameInfo::time).provide<ObstacleMap>()) {
     h.get<RobotDescription>().body.radius = kRadius;
   }
   const Path& plan(const ObstacleMap& map, const Eigen::Vector2d& from, const fovea::Pose2& to, double time = 1.0) {
@@ -173,9 +174,52 @@ TEST(PathPlanner, NoTargetNoPathAndAnUnknownAlgorithmIsAConfigurationError) {
   EXPECT_FALSE(planner.h.get<Path>().valid);
   EXPECT_TRUE(planner.h.get<Path>().waypoints.empty());
   EXPECT_EQ(fovea::testing::configError([] {
-              ModuleHarness("PathPlanner", {{"algorithm", YAML::Node("dijkstra")}});
+              ModuleHarness("PathPlanner", {{"algorithm", YAML::Node("dijkstra")}}, Platform().provide<ObstacleMap>());
             }),
             "test: module 'PathPlanner': algorithm 'dijkstra' is unknown (expected 'aStar' or 'thetaStar')");
+}
+
+TEST(PathPlanner, PlansOnTheMapsItsParameterNamesCombinedMostOccupiedFirst) {
+  // Two map sources: free everywhere, and one that knows only an obstacle on the straight way.
+  YAML::Node maps;
+  maps.push_back("FreeMap");
+  maps.push_back("PoleMap");
+  ModuleHarness h("PathPlanner", {{"maps", maps}},
+                  Platform().clock(&FrameInfo::time).provide<ObstacleMap>("FreeMap").provide<ObstacleMap>("PoleMap"));
+  h.get<RobotDescription>().body.radius = kRadius;
+  h.get<ObstacleMap>("FreeMap") = freeMap();
+  ObstacleMap pole = freeMap();
+  std::fill(pole.known.begin(), pole.known.end(), 0);
+  std::fill(pole.probability.begin(), pole.probability.end(), 0.5f);
+  for (std::size_t i = 0; i < pole.probability.size(); ++i) {
+    if ((pole.geometry.centreOf(pole.geometry.cellAt(i)) - Eigen::Vector2d(0.0, 0.0)).norm() <= 0.1) {
+      pole.probability[i] = 0.95f;
+      pole.known[i] = 1;
+    }
+  }
+  h.get<ObstacleMap>("PoleMap") = pole;
+  h.get<RobotPose>().x = -2.0;
+  h.get<NavigationTarget>() = {true, {2.0, 0.0, 0.0}};
+  h.cycle(1.0);
+  const Path& path = h.get<Path>();
+  ASSERT_TRUE(path.valid);
+  EXPECT_GT(path.length, 4.01) << "the pole of the second map is walked round";
+  EXPECT_GE(clearanceOf(path, pole), kRadius + 0.05 - 1e-6);
+  // Maps of different grids cannot be combined.
+  ObstacleMap coarse;
+  coarse.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.1, 110, 80);
+  coarse.probability.assign(coarse.geometry.cellCount(), 0.5f);
+  coarse.known.assign(coarse.geometry.cellCount(), 0);
+  h.get<ObstacleMap>("PoleMap") = coarse;
+  try {
+    h.cycle(2.0);
+    ADD_FAILURE() << "no error for maps of different grids";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("map 'PoleMap' has 110 x 80 cells of 0.1 m, but 'FreeMap' has 220 x 160 "
+                                         "cells of 0.05 m; combined maps need the same grid"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {
