@@ -222,6 +222,24 @@ TEST(PathPlanner, PlansOnTheMapsItsParameterNamesCombinedMostOccupiedFirst) {
   }
 }
 
+TEST(PathPlanner, KeepsFurtherFromCellsThatTurnedOccupiedFromFreeLately) {
+  // Without the proximity band the path hugs the blocked zone (radius + clearance = 0.2 m).
+  const Values flat = {{"proximityCost", YAML::Node(0.0)}};
+  ObstacleMap pole = freeMap();
+  addObstacle(pole, {0.0, 0.0}, 0.1);
+  // A pole on the map from the first cycle on: an obstacle standing still.
+  Planner standing(flat);
+  const double still = clearanceOf(standing.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.0), pole);
+  EXPECT_GE(still, kRadius + 0.05 - 0.03);  // shortcuts run between cell centres
+  EXPECT_LT(still, kRadius + 0.05 + 0.1);
+  // The same pole where the map knew free cells a cycle before: something walked there, and the
+  // path keeps movingMargin (0.25 m) more for movingWindow (1 s).
+  Planner moved(flat);
+  moved.plan(freeMap(), {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.0);
+  EXPECT_GE(clearanceOf(moved.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.1), pole), kRadius + 0.05 + 0.25 - 0.03);
+  EXPECT_LT(clearanceOf(moved.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 2.2), pole), kRadius + 0.05 + 0.1);
+}
+
 TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {
   // 200 expansions: enough for the straight line over free field (A* walks it cell by cell),
   // far too few once a costly unknown patch lies across it.

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "Cli.h"
 #include "Experiment.h"
@@ -171,7 +172,9 @@ void runExperiment(const std::string& nameOrFile, const ExperimentOptions& o) {
             "--variants", "no variant '" + name + "' in " + experiment.file.string() + didYouMean(name, names));
       chosen.push_back(*it);
     }
-    experiment.variants = chosen;
+    // Moved, not copied: copy-assigning a YAML::Node (the labels) rebinds the node it shares with
+    // the file's variant, so every label would become another variant's.
+    experiment.variants = std::move(chosen);
   }
   if ((experiment.report == "ghosts" || experiment.report == "timing") && experiment.seeds != 1)
     throw InputError("the " + experiment.report + " experiment runs one seed (--seed picks it)");

@@ -16,12 +16,19 @@
 // budget keeps the last path if every segment of it is still passable, else it takes the partial
 // path towards the expanded cell nearest the target; the next cycles go on from nearer.
 //
+// The map has no velocities, but a cell that turned occupied while it was known free a moment
+// ago is where something moved to: the front of a walking robot. Such a cell counts as
+// `movingMargin` nearer to everything for `movingWindow` seconds, so the robot keeps that much
+// further from where a walker is heading (and steps out of its lane earlier) than from one
+// standing still.
+//
 // A start inside the inflated zone (the robot already too close to an obstacle) starts from the
 // nearest passable cell; a target inside it, or one no path reaches, is replaced by the reachable
 // cell nearest to it, and the Path says so (targetReachable = false).
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -49,6 +56,8 @@ struct PathPlannerParameters {
   /// machine the figures in docs/navigation.md were taken on; a search across a 9 x 6 m field
   /// with unknown cells takes about 15000.
   int maxExpansions = 16000;
+  double movingMargin = 0.25;  ///< m, assumption: what a walker at 0.2 m/s covers in a little over a second
+  double movingWindow = 1.0;   ///< s, assumption: a few map updates of the walker's front
 };
 
 class PathPlanner : public fovea::Module<PathPlannerParameters> {
@@ -80,6 +89,13 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         .range(0.0, 100.0);
     d.parameter("maxExpansions", &Params::maxExpansions, "search budget per cycle, in expanded cells")
         .range(1, 100000000);
+    d.parameter("movingMargin", &Params::movingMargin,
+                "extra clearance round cells that turned occupied from known free lately (0: off)")
+        .withUnit("m")
+        .range(0.0, 2.0);
+    d.parameter("movingWindow", &Params::movingWindow, "how long a cell that turned occupied counts as moved into")
+        .withUnit("s")
+        .range(0.0, 60.0);
   }
 
   void initialize() override {
@@ -178,7 +194,15 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     const fovea::GridGeometry& geometry = map.geometry;
     inflation_ = robot_->body.radius + params.clearance;
     const double reach = inflation_ + params.proximityWidth;
-    if (!(geometry == kernelGeometry_) || reach != kernelReach_) buildKernel(geometry, reach);
+    if (!(geometry == kernelGeometry_) || reach != kernelReach_ || params.movingMargin != kernelMargin_)
+      buildKernels(geometry, reach);
+    if (!(geometry == historyGeometry_)) {
+      historyGeometry_ = geometry;
+      turnedOccupied_.assign(geometry.cellCount(), -std::numeric_limits<double>::infinity());
+      wasFree_.assign(geometry.cellCount(), 0);
+    }
+    const double now = frame_->time;
+    const auto margin = static_cast<float>(params.movingMargin);
     grid_.geometry = geometry;
     grid_.cost.assign(geometry.cellCount(), 1.0f);
     nearest_.assign(geometry.cellCount(), std::numeric_limits<float>::infinity());
@@ -196,19 +220,19 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     for (int row = 0; row < rows; ++row) {
       for (int column = 0; column < columns; ++column) {
         const std::size_t i = geometry.index(column, row);
-        if (map.probability[i] <= threshold) continue;
+        if (map.probability[i] <= threshold) {
+          wasFree_[i] = map.known[i];
+          continue;
+        }
+        if (wasFree_[i]) turnedOccupied_[i] = now;
+        wasFree_[i] = 0;
+        if (margin > 0.0f && now - turnedOccupied_[i] <= params.movingWindow) stamp(movingKernel_, column, row, margin);
         if (occupied(column - 1, row) && occupied(column + 1, row) && occupied(column, row - 1) &&
             occupied(column, row + 1)) {
           nearest_[i] = 0.0f;
           continue;
         }
-        for (const KernelCell& k : kernel_) {
-          const int c = column + k.dx;
-          const int r = row + k.dy;
-          if (c < 0 || r < 0 || c >= columns || r >= rows) continue;
-          float& nearest = nearest_[geometry.index(c, r)];
-          nearest = std::min(nearest, k.distance);
-        }
+        stamp(kernel_, column, row, 0.0f);
       }
     }
     const auto inflation = static_cast<float>(inflation_);
@@ -233,19 +257,37 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     float distance;  // m
   };
 
-  // The cell offsets within `reach` of a cell, with their distances, computed once per geometry.
-  void buildKernel(const fovea::GridGeometry& geometry, double reach) {
-    kernel_.clear();
-    const double cellSize = geometry.cellSize();
-    const int radius = static_cast<int>(std::ceil(reach / cellSize));
-    for (int dy = -radius; dy <= radius; ++dy) {
-      for (int dx = -radius; dx <= radius; ++dx) {
-        const double d = std::hypot(dx, dy) * cellSize;
-        if (d < reach) kernel_.push_back({dx, dy, static_cast<float>(d)});
-      }
+  // Stamps the distance to the cell (column, row), less `closer`, into the kernel's disc round it.
+  void stamp(const std::vector<KernelCell>& kernel, int column, int row, float closer) {
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    for (const KernelCell& k : kernel) {
+      const int c = column + k.dx;
+      const int r = row + k.dy;
+      if (c < 0 || r < 0 || c >= geometry.columns() || r >= geometry.rows()) continue;
+      float& nearest = nearest_[geometry.index(c, r)];
+      nearest = std::min(nearest, k.distance - closer);
     }
+  }
+
+  // The cell offsets within `reach` of a cell (and within reach + movingMargin, for the cells
+  // moved into), with their distances, computed once per geometry.
+  void buildKernels(const fovea::GridGeometry& geometry, double reach) {
+    const double cellSize = geometry.cellSize();
+    auto build = [&](std::vector<KernelCell>& kernel, double r) {
+      kernel.clear();
+      const int radius = static_cast<int>(std::ceil(r / cellSize));
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const double d = std::hypot(dx, dy) * cellSize;
+          if (d < r) kernel.push_back({dx, dy, static_cast<float>(d)});
+        }
+      }
+    };
+    build(kernel_, reach);
+    build(movingKernel_, reach + params.movingMargin);
     kernelGeometry_ = geometry;
     kernelReach_ = reach;
+    kernelMargin_ = params.movingMargin;
   }
 
   // True if the last path is valid and every segment of it still passable on this cycle's grid.
@@ -272,8 +314,13 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   fovea::CostGrid grid_;
   std::vector<float> nearest_;
   std::vector<KernelCell> kernel_;
+  std::vector<KernelCell> movingKernel_;
   fovea::GridGeometry kernelGeometry_;
   double kernelReach_ = -1.0;
+  double kernelMargin_ = -1.0;
+  fovea::GridGeometry historyGeometry_;
+  std::vector<double> turnedOccupied_;  ///< s, per cell: when it last turned occupied from known free
+  std::vector<std::uint8_t> wasFree_;   ///< per cell: known and not occupied in the last map
   double inflation_ = 0.0;
 };
 
