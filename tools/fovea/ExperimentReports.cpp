@@ -25,6 +25,12 @@ Spread spread(const std::vector<double>& values) {
   return s;
 }
 
+void save(const std::string& out, const std::string& file, const nlohmann::json& results) {
+  if (out.empty()) return;
+  std::filesystem::create_directories(out);
+  std::ofstream(std::filesystem::path(out) / file) << results.dump(2) << "\n";
+}
+
 namespace {
 
 /// A metric of a run by its path ("localization.positionRmse"); NaN when the run lacks it.
@@ -55,12 +61,6 @@ nlohmann::json labelJson(const YAML::Node& label) {
   if (label && label.IsMap())
     for (const auto& kv : label) j[kv.first.as<std::string>()] = scalarJson(kv.second);
   return j;
-}
-
-void save(const std::string& out, const std::string& file, const nlohmann::json& results) {
-  if (out.empty()) return;
-  std::filesystem::create_directories(out);
-  std::ofstream(std::filesystem::path(out) / file) << results.dump(2) << "\n";
 }
 
 /// Pooled population statistics of several runs' ErrorStatistics (exact, see EvaluationMetrics.h).

@@ -74,6 +74,8 @@ struct ExperimentOutcome {
 /// "ground truth (GroundTruthPose)", "localized (SelfLocator)", else the provider's name.
 std::string poseLabel(const std::string& provider);
 void writeReport(const ExperimentOutcome& outcome, const ExperimentOptions& options);
+/// Writes `results` to `out`/`file` (creating `out`); nothing when `out` is empty.
+void save(const std::string& out, const std::string& file, const nlohmann::json& results);
 void listExperiments(std::ostream& out);
 
 }  // namespace fovea::cli

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -145,10 +144,7 @@ void navigationReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
                     {"pathObserved", spread(c.values([](const Run& x) { return x.pathObserved; })).mean}});
   }
   const nlohmann::json results = {{"seeds", e.seeds}, {"cells", list}};
-  if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
-    std::ofstream(std::filesystem::path(o.out) / "results.json") << results.dump(2) << "\n";
-  }
+  save(o.out, "results.json", results);
   if (o.json) {
     std::cout << results.dump(2) << "\n";
     return;
