@@ -224,7 +224,7 @@ TEST(PathPlanner, PlansOnTheMapsItsParameterNamesCombinedMostOccupiedFirst) {
 
 TEST(PathPlanner, KeepsFurtherFromCellsThatTurnedOccupiedFromFreeLately) {
   // Without the proximity band the path hugs the blocked zone (radius + clearance = 0.2 m).
-  const Values flat = {{"proximityCost", YAML::Node(0.0)}};
+  const Values flat = {{"proximityCost", YAML::Node(0.0)}, {"movingMargin", YAML::Node(0.25)}};
   ObstacleMap pole = freeMap();
   addObstacle(pole, {0.0, 0.0}, 0.1);
   // A pole on the map from the first cycle on: an obstacle standing still.

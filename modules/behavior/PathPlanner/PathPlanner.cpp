@@ -20,7 +20,7 @@
 // ago is where something moved to: the front of a walking robot. Such a cell counts as
 // `movingMargin` nearer to everything for `movingWindow` seconds, so the robot keeps that much
 // further from where a walker is heading (and steps out of its lane earlier) than from one
-// standing still.
+// standing still. Off by default (movingMargin 0): docs/navigation.md "The moving margin".
 //
 // A start inside the inflated zone (the robot already too close to an obstacle) starts from the
 // nearest passable cell; a target inside it, or one no path reaches, is replaced by the reachable
@@ -56,8 +56,11 @@ struct PathPlannerParameters {
   /// machine the figures in docs/navigation.md were taken on; a search across a 9 x 6 m field
   /// with unknown cells takes about 15000.
   int maxExpansions = 16000;
-  double movingMargin = 0.25;  ///< m, assumption: what a walker at 0.2 m/s covers in a little over a second
-  double movingWindow = 1.0;   ///< s, assumption: a few map updates of the walker's front
+  /// m, off by default: 0.25 m (what a walker at 0.2 m/s covers in a little over a second, an
+  /// assumption) cut the navigation experiment's collisions but slowed the way to the ball beyond
+  /// the target (docs/navigation.md "The moving margin").
+  double movingMargin = 0.0;
+  double movingWindow = 1.0;  ///< s, assumption: a few map updates of the walker's front
 };
 
 class PathPlanner : public fovea::Module<PathPlannerParameters> {
