@@ -196,7 +196,7 @@ struct ObstacleErrorTable {
 /// How the robot walked to the ball (docs/evaluation.md "navigation"), from the first cycle on
 /// (not after the warm-up), except pathObserved.
 struct NavigationMetrics {
-  std::uint64_t collisions = 0;   ///< contact events: a true robot's or obstacle's circle beginning to overlap the robot's
+  std::uint64_t collisions = 0;   ///< contact events: an object's circle beginning to overlap the robot's
   double collisionSeconds = 0.0;  ///< s with at least one contact
   bool ballReached = false;       ///< the robot came within reach of the ball (Evaluator ballReach)
   double timeToBall = 0.0;        ///< s from the first cycle to the first ball contact (when ballReached)

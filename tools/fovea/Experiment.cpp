@@ -31,7 +31,8 @@ std::string text(const YAML::Node& map, const std::string& key, const std::strin
   return n.Scalar();
 }
 
-const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "map-quality", "navigation"};
+const std::vector<std::string> kReports = {"obstacle-accuracy", "ghosts",    "gaze-coverage", "timing",
+                                           "map-quality",       "navigation"};
 
 void checkKeys(const YAML::Node& map, const std::string& file, const std::vector<std::string>& known,
                const std::string& what) {
