@@ -136,7 +136,7 @@ void navigationReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
     for (const Run& run : c.runs) collisions += run.collisions;
     list.push_back({{"policy", c.policy},
                     {"map", c.map},
-                    {"collisions", collisions},
+                    {"collisions", static_cast<std::uint64_t>(collisions)},
                     {"collisionSeconds", spread(c.values([](const Run& x) { return x.collisionSeconds; })).mean},
                     {"timeToBall", meanOrNull(c.values([](const Run& x) { return x.timeToBall; }, true))},
                     {"pathLengthRatio", meanOrNull(c.values([](const Run& x) { return x.ratio; }, true))},
