@@ -10,6 +10,7 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "Cli.h"
 #include "Experiment.h"
@@ -171,7 +172,9 @@ void runExperiment(const std::string& nameOrFile, const ExperimentOptions& o) {
             "--variants", "no variant '" + name + "' in " + experiment.file.string() + didYouMean(name, names));
       chosen.push_back(*it);
     }
-    experiment.variants = chosen;
+    // Moved, not copied: copy-assigning a YAML::Node (the labels) rebinds the node it shares with
+    // the file's variant, so every label would become another variant's.
+    experiment.variants = std::move(chosen);
   }
   if ((experiment.report == "ghosts" || experiment.report == "timing") && experiment.seeds != 1)
     throw InputError("the " + experiment.report + " experiment runs one seed (--seed picks it)");
@@ -238,7 +241,7 @@ void addExperimentCommand(CLI::App& app) {
   run->callback([r, r_name] { runExperiment(*r_name, *r); });
 
   // The paper's experiments by name, as before: `fovea experiment gaze-coverage ...`.
-  for (const char* name : {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing"}) {
+  for (const char* name : {"obstacle-accuracy", "ghosts", "gaze-coverage", "timing", "navigation"}) {
     auto o = std::make_shared<ExperimentOptions>();
     auto* cmd = experiment->add_subcommand(name, std::string("Shorthand for `fovea experiment run ") + name + "`");
     addOptions(cmd, *o);

@@ -11,6 +11,7 @@
 
 #include "Cli.h"
 #include "MapQualityReport.h"
+#include "NavigationReport.h"
 
 namespace fovea::cli {
 
@@ -22,6 +23,12 @@ Spread spread(const std::vector<double>& values) {
   for (const double v : values) s.std += (v - s.mean) * (v - s.mean);
   s.std = std::sqrt(s.std / static_cast<double>(values.size()));
   return s;
+}
+
+void save(const std::string& out, const std::string& file, const nlohmann::json& results) {
+  if (out.empty()) return;
+  std::filesystem::create_directories(out);
+  std::ofstream(std::filesystem::path(out) / file) << results.dump(2) << "\n";
 }
 
 namespace {
@@ -54,12 +61,6 @@ nlohmann::json labelJson(const YAML::Node& label) {
   if (label && label.IsMap())
     for (const auto& kv : label) j[kv.first.as<std::string>()] = scalarJson(kv.second);
   return j;
-}
-
-void save(const std::string& out, const std::string& file, const nlohmann::json& results) {
-  if (out.empty()) return;
-  std::filesystem::create_directories(out);
-  std::ofstream(std::filesystem::path(out) / file) << results.dump(2) << "\n";
 }
 
 /// Pooled population statistics of several runs' ErrorStatistics (exact, see EvaluationMetrics.h).
@@ -339,6 +340,7 @@ void writeReport(const ExperimentOutcome& outcome, const ExperimentOptions& opti
   if (report == "gaze-coverage") gazeCoverage(outcome, options);
   if (report == "timing") timing(outcome, options);
   if (report == "map-quality") mapQualityReport(outcome, options);
+  if (report == "navigation") navigationReport(outcome, options);
 }
 
 void listExperiments(std::ostream& out) {
