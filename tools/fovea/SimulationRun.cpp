@@ -66,8 +66,12 @@ SimulationRun::SimulationRun(const PipelineConfig& config, const Registry& regis
     : cycleTime_(config.cycleTime) {
   const FieldDimensions field = loadField(config.has("field") ? config.path("field") : scenario.fieldFile);
   std::vector<RobotDescription> robots;
-  for (const ScenarioRobot& r : scenario.robots) robots.push_back(loadRobot(r.robotFile));
-  world_ = std::make_unique<SimulatedWorld>(scenario, field, robots, seed);
+  std::vector<RobotErrors> errors;
+  for (const ScenarioRobot& r : scenario.robots) {
+    robots.push_back(loadRobot(r.robotFile));
+    errors.push_back(loadRobotErrors(r.robotFile));
+  }
+  world_ = std::make_unique<SimulatedWorld>(scenario, field, robots, seed, errors);
   build(config, registry);
 }
 

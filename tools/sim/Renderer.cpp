@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace fovea {
 
@@ -285,9 +286,23 @@ std::uint8_t Renderer::groundClass(const Eigen::Vector2d& point) const {
 FieldColour Renderer::groundColour(const Eigen::Vector2d& point) const { return groundPalette_[groundClass(point)]; }
 
 void Renderer::renderClean(const Pose3& cameraInWorld, const RenderScene& dynamicScene, cv::Mat& image) const {
+  image.create(camera_.height(), camera_.width(), CV_8UC3);
+  renderRows(cameraInWorld, dynamicScene, image, 0, camera_.height());
+}
+
+void Renderer::renderRolling(const std::vector<Pose3>& rowPoses, const RenderScene& dynamicScene,
+                             const Eigen::Vector2d& headAngularVelocity, cv::Mat& image, std::mt19937_64& rng) const {
+  if (rowPoses.size() != static_cast<std::size_t>(camera_.height()))
+    throw std::invalid_argument("Renderer::renderRolling needs one camera pose per image row");
+  image.create(camera_.height(), camera_.width(), CV_8UC3);
+  for (int v = 0; v < camera_.height(); ++v)
+    renderRows(rowPoses[static_cast<std::size_t>(v)], dynamicScene, image, v, v + 1);
+  finish(headAngularVelocity, image, rng);
+}
+
+void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamicScene, cv::Mat& image, int firstRow,
+                          int endRow) const {
   const int width = camera_.width();
-  const int height = camera_.height();
-  image.create(height, width, CV_8UC3);
 
   std::vector<Primitive> primitives;
   primitives.reserve(static_.cylinders.size() + static_.boxes.size() + dynamicScene.cylinders.size() +
@@ -314,7 +329,7 @@ void Renderer::renderClean(const Pose3& cameraInWorld, const RenderScene& dynami
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> depth(static_cast<std::size_t>(width));
 
-  for (int v = 0; v < height; ++v) {
+  for (int v = firstRow; v < endRow; ++v) {
     Bgr* out = image.ptr<Bgr>(v);
     const Eigen::Vector3d rowRay = firstRay + stepV * v;
     for (int u = 0; u < width; ++u) {
@@ -356,6 +371,10 @@ void Renderer::renderClean(const Pose3& cameraInWorld, const RenderScene& dynami
 void Renderer::render(const Pose3& cameraInWorld, const RenderScene& dynamicScene,
                       const Eigen::Vector2d& headAngularVelocity, cv::Mat& image, std::mt19937_64& rng) const {
   renderClean(cameraInWorld, dynamicScene, image);
+  finish(headAngularVelocity, image, rng);
+}
+
+void Renderer::finish(const Eigen::Vector2d& headAngularVelocity, cv::Mat& image, std::mt19937_64& rng) const {
   if (settings_.exposureTime > 0.0) {
     // The head turning by omega * exposure during the exposure sweeps the image by f times that;
     // a box filter along each axis approximates the linear smear.

@@ -4,9 +4,23 @@
 
 namespace fovea {
 
+namespace {
+const std::vector<std::string> kSections = {"name",  "body", "head", "walk", "camera", "noise", "angularUncertainty",
+                                            "errors"};
+
+/// A [min, max] pair within range, min <= max.
+Eigen::Vector2d interval(const YamlMap& m, const std::string& key, const Range& range,
+                         const Eigen::Vector2d& fallback) {
+  if (!m.has(key)) return fallback;
+  const Eigen::Vector2d v = m.vector2(key, range);
+  if (v.x() > v.y()) throw ConfigError(m.where(key), "'" + m.keyPath(key) + "' must be [min, max] with min <= max");
+  return v;
+}
+}  // namespace
+
 RobotDescription loadRobot(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlMap r = YamlMap::file(file, {"name", "body", "head", "walk", "camera", "noise", "angularUncertainty"});
+  const YamlMap r = YamlMap::file(file, kSections);
   RobotDescription d;
   d.name = r.text("name");
 
@@ -18,8 +32,10 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
                                       "tiltMax", "maxSpeed", "maxAcceleration"});
   d.head.neckOffset = head.vector3("neckOffset", {-1.0, 2.0, false, "m"});
   if (d.head.neckOffset.z() <= 0.0 || d.head.neckOffset.z() >= d.body.height) {
-    throw ConfigError(head.where("neckOffset"), "'head.neckOffset' must put the neck above the ground and below "
-                                                "'body.height' (" + std::to_string(d.body.height) + " m)");
+    throw ConfigError(head.where("neckOffset"),
+                      "'head.neckOffset' must put the neck above the ground and below "
+                      "'body.height' (" +
+                          std::to_string(d.body.height) + " m)");
   }
   d.head.cameraOffset = head.vector3("cameraOffset", {-0.5, 0.5, false, "m"});
   d.head.cameraPitch = head.number("cameraPitch", {-1.6, 1.6, false, "rad"}, 0.0);
@@ -66,6 +82,42 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
   d.angularUncertainty.walkingTilt = u.number("walkingTilt", Range::nonNegative("rad", 0.5));
   d.angularUncertainty.walkingPan = u.number("walkingPan", Range::nonNegative("rad", 0.5));
   return d;
+}
+
+RobotErrors loadRobotErrors(const std::filesystem::path& path) {
+  const YamlMap r = YamlMap::file(path, kSections);
+  RobotErrors e;
+  if (!r.has("errors")) return e;
+  const YamlMap m =
+      r.map("errors", {"imageLatency", "imageJitter", "headBacklash", "calibration", "calibrationSigma", "imuLatency",
+                       "imuDrift", "shock", "shockDecay", "droppedFrames", "blobRate", "blobRadius", "blobRange",
+                       "blobLifetime", "borderRobotRate", "borderRobotRange", "borderRobotLifetime", "rollingShutter"});
+  auto pair = [&](const std::string& key, const Range& range) {
+    return m.has(key) ? m.vector2(key, range) : Eigen::Vector2d::Zero().eval();
+  };
+  auto triple = [&](const std::string& key, const Range& range) {
+    return m.has(key) ? m.vector3(key, range) : Eigen::Vector3d::Zero().eval();
+  };
+  e.imageLatency = m.number("imageLatency", {0.0, 0.2, false, "s"}, 0.0);
+  e.imageJitter = m.number("imageJitter", {0.0, 0.05, false, "s"}, 0.0);
+  e.headBacklash = pair("headBacklash", {0.0, 0.2, false, "rad"});
+  e.calibration = triple("calibration", {-0.2, 0.2, false, "rad"});
+  e.calibrationSigma = triple("calibrationSigma", {0.0, 0.1, false, "rad"});
+  e.imuLatency = m.number("imuLatency", {0.0, 0.2, false, "s"}, 0.0);
+  e.imuDrift = m.number("imuDrift", {0.0, 0.1, false, "rad/sqrt(s)"}, 0.0);
+  e.shock = pair("shock", {0.0, 0.2, false, "rad"});
+  e.shockDecay = m.number("shockDecay", Range::positive("s", 1.0), e.shockDecay);
+  e.droppedFrames = m.number("droppedFrames", {0.0, 1.0, false, "(share of frames)"}, 0.0);
+  if (e.droppedFrames >= 1.0) throw ConfigError(m.where("droppedFrames"), "'errors.droppedFrames' must be below 1");
+  e.blobRate = m.number("blobRate", {0.0, 50.0, false, "(blobs per frame)"}, 0.0);
+  e.blobRadius = interval(m, "blobRadius", {0.001, 0.5, false, "m"}, e.blobRadius);
+  e.blobRange = interval(m, "blobRange", {0.0, 20.0, false, "m"}, e.blobRange);
+  e.blobLifetime = m.number("blobLifetime", {0.0, 10.0, false, "s"}, 0.0);
+  e.borderRobotRate = m.number("borderRobotRate", {0.0, 1.0, false, "(share of frames)"}, 0.0);
+  e.borderRobotRange = interval(m, "borderRobotRange", {0.0, 20.0, false, "m"}, e.borderRobotRange);
+  e.borderRobotLifetime = m.number("borderRobotLifetime", {0.0, 10.0, false, "s"}, 0.0);
+  e.rollingShutter = m.number("rollingShutter", {0.0, 0.1, false, "s"}, 0.0);
+  return e;
 }
 
 }  // namespace fovea
