@@ -1,10 +1,11 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
-#include <opencv2/core.hpp>
 #include <random>
 #include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "fovea/math/CameraModel.h"
 #include "fovea/math/Pose3.h"
@@ -15,15 +16,15 @@ namespace fovea {
 /// A vertical cylinder standing between zMin and zMax (robots, posts, pole bands, obstacles).
 struct RenderCylinder {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m, field frame
-  double radius = 0.1;                               ///< m
-  double zMin = 0.0;                                 ///< m
-  double zMax = 0.6;                                 ///< m
+  double radius = 0.1;  ///< m
+  double zMin = 0.0;    ///< m
+  double zMax = 0.6;    ///< m
   FieldColour colour;
 };
 
 struct RenderSphere {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m, field frame
-  double radius = 0.05;                              ///< m
+  double radius = 0.05;  ///< m
   FieldColour colour;
 };
 
@@ -41,8 +42,8 @@ struct RenderScene {
 };
 
 struct RenderSettings {
-  double pixelNoise = 0.0;          ///< standard deviation per channel, intensity levels (0-255)
-  double exposureTime = 0.0;        ///< s; the head's angular velocity times this smears the image
+  double pixelNoise = 0.0;      ///< standard deviation per channel, intensity levels (0-255)
+  double exposureTime = 0.0;    ///< s; the head's angular velocity times this smears the image
   double textureResolution = 0.01;  ///< m per texel of the precomputed carpet (lines, circle, marks)
 };
 
@@ -54,8 +55,7 @@ struct RenderSettings {
 class Renderer {
  public:
   /// Draws the pixel noise pattern from rng, so a seeded world renders the same images.
-  Renderer(const FieldDimensions& field, const CameraModel& camera, const RenderSettings& settings,
-           std::mt19937_64& rng);
+  Renderer(const FieldDimensions& field, const CameraModel& camera, const RenderSettings& settings, std::mt19937_64& rng);
 
   const CameraModel& camera() const { return camera_; }
   const RenderSettings& settings() const { return settings_; }
@@ -95,8 +95,8 @@ class Renderer {
   std::vector<std::uint8_t> texture_;
   int textureCols_ = 0;
   int textureRows_ = 0;
-  double textureOriginX_ = 0.0;     ///< m, field x of the texture's first column edge
-  double textureOriginY_ = 0.0;     ///< m
+  double textureOriginX_ = 0.0;  ///< m, field x of the texture's first column edge
+  double textureOriginY_ = 0.0;  ///< m
   std::vector<std::int8_t> noise_;  ///< per channel, several rows long, indexed from a random offset per row
 };
 
