@@ -51,11 +51,14 @@ angularUncertainty:               # REFERENCE "Camera projection and uncertainty
   walkingTilt: 0.04
   walkingPan: 0.04
 errors:
-  # Image against joints: a 2010 USB webcam delivers a frame about one frame period after its
-  # exposure (capture, USB transfer, driver queue); the joint angles and IMU of the cycle are read
-  # when it arrives. Assumption: 33 ms, jitter 5 ms (USB scheduling; latency + jitter as e.g. the
-  # Rock robotics framework's timestamping documentation separates them).
-  imageLatency: 0.033
+  # Image against joints: the time from the end of a frame's readout (its last row; the rows
+  # before it are older by the rolling shutter below) to the cycle that reads the joint angles and
+  # IMU with it: USB transfer of a VGA frame and the driver's queue. Assumption: 10 ms, jitter
+  # 5 ms (USB scheduling; latency + jitter as e.g. the Rock robotics framework's timestamping
+  # documentation separates them), so the image's middle row is 25 ms old, about one frame
+  # period. FITTED in part: first 33 ms from the end of readout (the middle row 48 ms old), which
+  # lost the SelfLocator under active gaze in Table II (docs/experiments.md, fitted values).
+  imageLatency: 0.010
   imageJitter: 0.005
   # Gear play of the RX-28 head servos: Robotis gives 20 arcmin (0.33 deg) for the MX-28, which
   # shares the RX-28's 193:1 gear train; the RX-28's page gives none. Assumption: 0.5 deg for

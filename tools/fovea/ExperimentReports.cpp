@@ -144,6 +144,8 @@ void obstacleAccuracy(const ExperimentOutcome& r, const ExperimentOptions& o) {
         std::ostringstream d;
         if (experiments[k].contains("distance")) {
           d << experiments[k]["distance"].get<double>() << " m";
+          // Scene variants (obstacle-accuracy-calibrated-scenes) repeat the distances.
+          if (experiments[k].contains("scene")) d << " " << experiments[k]["scene"].get<std::string>();
         } else {
           d << variants[k]->name;
         }
