@@ -9,9 +9,7 @@
 #include <functional>
 #include <string_view>
 
-#include "FieldLoader.h"
-#include "RobotLoader.h"
-#include "SimulatedWorld.h"
+#include "SimTestScene.h"
 #include "fovea/Blackboard.h"
 #include "fovea/Config.h"
 #include "fovea/math/Angle.h"
@@ -37,18 +35,12 @@ std::size_t imageHash(const cv::Mat& image) {
 /// obstacle pole `poleAt` m ahead if positive, noise-free camera and sensors unless `noisy`.
 std::unique_ptr<SimulatedWorld> errorWorld(const RobotErrors& errors, std::uint64_t seed = 1, double poleAt = 0.0,
                                            bool noisy = false) {
-  fovea::Scenario s;
-  fovea::ScenarioRobot self;
-  self.name = "self";
-  self.controller = fovea::Controller::cognition;
-  self.start = fovea::Pose2(-1.0, 0.0, 0.0);
-  s.robots.push_back(self);
+  std::vector<fovea::ScenarioObstacle> obstacles;
   if (poleAt > 0.0) {
-    fovea::ScenarioObstacle pole;
-    pole.position = {-1.0 + poleAt, 0.0};
-    s.obstacles.push_back(pole);
+    obstacles.emplace_back();
+    obstacles.back().position = {-1.0 + poleAt, 0.0};
   }
-  s.ball.position = {2.0, -1.5};
+  const fovea::Scenario s = makeTestScenario({}, obstacles);
   auto robot = fovea::loadRobot("robots/dd2010.yaml");
   if (!noisy) {
     robot.camera.pixelNoise = 0.0;
