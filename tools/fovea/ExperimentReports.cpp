@@ -133,8 +133,13 @@ void obstacleAccuracy(const ExperimentOutcome& r, const ExperimentOptions& o) {
   } else {
     std::cout << "Table I: obstacle position error, single pole ahead, sampled every 500 ms; mode image, pose "
               << r.pose << ", " << e.seeds << " seed(s) x " << e.duration << " s per distance\n";
-    std::cout << std::left << std::setw(10) << "distance" << std::setw(8) << "model" << std::right << std::setw(12)
-              << "std [mm]" << std::setw(12) << "mean [mm]" << std::setw(8) << "count" << std::setw(16)
+    // Scene variants (obstacle-accuracy-calibrated-scenes) label their rows "1 m scene".
+    int labelWidth = 10;
+    for (const auto& x : experiments)
+      if (x.contains("scene"))
+        labelWidth = std::max(labelWidth, static_cast<int>(x["scene"].get<std::string>().size()) + 7);
+    std::cout << std::left << std::setw(labelWidth) << "distance" << std::setw(8) << "model" << std::right
+              << std::setw(12) << "std [mm]" << std::setw(12) << "mean [mm]" << std::setw(8) << "count" << std::setw(16)
               << "paper std [mm]" << std::setw(16) << "pose RMSE [mm]"
               << "\n";
     for (std::size_t k = 0; k < experiments.size(); ++k) {
@@ -144,13 +149,12 @@ void obstacleAccuracy(const ExperimentOutcome& r, const ExperimentOptions& o) {
         std::ostringstream d;
         if (experiments[k].contains("distance")) {
           d << experiments[k]["distance"].get<double>() << " m";
-          // Scene variants (obstacle-accuracy-calibrated-scenes) repeat the distances.
           if (experiments[k].contains("scene")) d << " " << experiments[k]["scene"].get<std::string>();
         } else {
           d << variants[k]->name;
         }
-        std::cout << std::left << std::setw(10) << d.str() << std::setw(8) << model << std::right << std::setw(12)
-                  << millimetres(s["std"]) << std::setw(12) << millimetres(s["mean"]) << std::setw(8)
+        std::cout << std::left << std::setw(labelWidth) << d.str() << std::setw(8) << model << std::right
+                  << std::setw(12) << millimetres(s["std"]) << std::setw(12) << millimetres(s["mean"]) << std::setw(8)
                   << s["count"].get<std::uint64_t>() << std::setw(16)
                   << (paper != variants[k]->reference.end() ? millimetres(paper->second) : std::string("-"))
                   << std::setw(16) << millimetres(poseRmse[k]) << "\n";
