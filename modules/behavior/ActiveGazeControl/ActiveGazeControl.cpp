@@ -20,7 +20,7 @@
 //
 // Hysteresis: the current target (kept in the field frame, so it stays put while the robot walks)
 // is re-scored every cycle; another candidate replaces it only after minHoldTime and only if its
-// FOVE beats the target's by switchMargin (relative). After maxHoldTime the target is given up for
+// FOVE beats the target's by switchMargin (relative). After maxHoldTime (0: never) the target is given up for
 // the best candidate farther than the list's suppression distance, so a region that never becomes
 // known (a ball estimate where no ball is, a hidden area) cannot hold the gaze forever.
 
@@ -69,7 +69,8 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
     d.parameter("samplesPerEdge", &Params::samplesPerEdge, "points per image edge of the footprint polygon")
         .range(1, 64);
     d.parameter("minHoldTime", &Params::minHoldTime, "least time a gaze target is kept").withUnit("s").range(0.0, 10.0);
-    d.parameter("maxHoldTime", &Params::maxHoldTime, "time after which a target is given up for another region")
+    d.parameter("maxHoldTime", &Params::maxHoldTime,
+                "time after which a target is given up for another region (0: never)")
         .withUnit("s")
         .range(0.0, 100.0);
     d.parameter("switchMargin", &Params::switchMargin, "relative FOVE gain a candidate needs to replace the target")
@@ -89,7 +90,7 @@ class ActiveGazeControl : public fovea::Module<ActiveGazeControlParameters> {
 
     std::optional<Eigen::Vector2d> best;
     double bestFove = -1.0;
-    const bool release = hasTarget_ && now - chosenAt_ >= params.maxHoldTime;
+    const bool release = params.maxHoldTime > 0.0 && hasTarget_ && now - chosenAt_ >= params.maxHoldTime;
     for (const GazeCandidate& c : candidates) {
       if (release && (c.position - target_).norm() < params.releaseDistance) continue;
       const double f = fove(camera, robot, c.position);

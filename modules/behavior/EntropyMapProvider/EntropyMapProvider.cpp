@@ -115,9 +115,10 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     d.parameter("ballSigmaFull", &Params::ballSigmaFull, "ball position sigma at which the ball weighs fully")
         .withUnit("m")
         .range(1e-3, 100.0);
-    d.parameter("ballAgeFull", &Params::ballAgeFull, "time since the ball was seen at which it weighs fully")
+    d.parameter("ballAgeFull", &Params::ballAgeFull,
+                "time since the ball was seen at which it weighs fully (0: no age term)")
         .withUnit("s")
-        .range(1e-3, 1000.0);
+        .range(0.0, 1000.0);
     d.parameter("ballMinWeight", &Params::ballMinWeight, "share of the ball weight kept right after seeing it")
         .range(0.0, 1.0);
     d.parameter("pathGain", &Params::pathGain,
@@ -260,9 +261,10 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     const double largest =
         0.5 * (cov.trace() + std::sqrt(std::pow(cov(0, 0) - cov(1, 1), 2) + 4.0 * cov(0, 1) * cov(0, 1)));
     const double sigma = std::sqrt(std::max(0.0, largest));
+    // ballAgeFull 0 switches the age term off (the paper weighs the ball by its estimate only).
     const double age = std::isfinite(ball.timeSinceLastSeen) ? ball.timeSinceLastSeen : params.ballAgeFull;
-    const double uncertainty = std::max(
-        {params.ballMinWeight, std::min(1.0, age / params.ballAgeFull), std::min(1.0, sigma / params.ballSigmaFull)});
+    const double ageWeight = params.ballAgeFull > 0.0 ? std::min(1.0, age / params.ballAgeFull) : 0.0;
+    const double uncertainty = std::max({params.ballMinWeight, ageWeight, std::min(1.0, sigma / params.ballSigmaFull)});
     Eigen::Matrix2d blob = cov + Eigen::Matrix2d::Identity() * (params.ballMinSigma * params.ballMinSigma);
     const double blobLargest = sigma * sigma + params.ballMinSigma * params.ballMinSigma;
     const double cap = params.ballMaxSigma * params.ballMaxSigma;
