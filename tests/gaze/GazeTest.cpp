@@ -326,6 +326,50 @@ TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.5, 1e-9);
 }
 
+TEST(EntropyMapProvider, BallAgeFullZeroSwitchesTheAgeTermOff) {
+  // The paper's method weighs the ball by its estimate only (docs/experiments.md, PaperActiveGaze).
+  ModuleHarness h("EntropyMapProvider", {{"ballAgeFull", YAML::Node(0.0)}, {"ballMinWeight", YAML::Node(0.0)}},
+                  entropyInputs().provide<BallModel>());
+  h.get<ObstacleMap>() = uniformMap(0.0f);
+  h.get<RobotPose>() = certainPose();
+  BallModel ball;
+  ball.everSeen = true;
+  ball.valid = true;
+  ball.position = {1.0, 0.5};
+  ball.covariance = Eigen::Vector4d(0.01, 0.01, 0.1, 0.1).asDiagonal();
+  ball.timeSinceLastSeen = 0.0;
+  h.get<BallModel>() = ball;
+  h.cycle(0.0);
+  const double fresh = h.get<EntropyMap>().sources.at(0).weight;
+  EXPECT_GT(fresh, 0.0);  // sigma 0.1 m of 0.5 m: a fifth of the gain
+  ball.timeSinceLastSeen = 10.0;
+  h.get<BallModel>() = ball;
+  h.cycle(0.033);
+  EXPECT_DOUBLE_EQ(h.get<EntropyMap>().sources.at(0).weight, fresh);
+}
+
+TEST(ActiveGazeControl, MaxHoldTimeGivesTheTargetUpUnlessZero) {
+  for (const double hold : {1.0, 0.0}) {
+    ModuleHarness h("ActiveGazeControl", {{"maxHoldTime", YAML::Node(hold)}}, clocked());
+    h.get<RobotPose>() = certainPose();
+    for (const double y : {1.2, -1.2}) {
+      GazeCandidate c;
+      c.position = {1.5, y};
+      c.relative = c.position;
+      c.entropy = 1.0;
+      c.weight = 0.5;
+      c.score = 0.5;
+      h.get<GazeCandidates>().candidates.push_back(c);
+    }
+    h.get<EntropyMap>() = halfKnownMap(false);  // the right (y < 0) is unknown: its FOVE wins
+    h.cycle(0.0);
+    EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9);
+    h.cycle(1.2);
+    // After maxHoldTime the target is given up for the other region; with 0 it is kept.
+    EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), hold > 0.0 ? 1.2 : -1.2, 1e-9) << hold;
+  }
+}
+
 TEST(ActiveGazeControl, WithoutCandidatesLooksAhead) {
   ModuleHarness h("ActiveGazeControl", {}, clocked());
   h.cycle(0.0);
