@@ -129,16 +129,22 @@ TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
   EXPECT_LT(h.get<EntropyMap>().sources[0].weight, h.get<EntropyMap>().sources[1].weight);
 }
 
-TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
-  ModuleHarness h("EntropyMapProvider", {}, entropyInputs().provide<BallModel>().provide<RobotRole>());
-  h.get<ObstacleMap>() = uniformMap(0.0f);
-  h.get<RobotPose>() = certainPose();
+/// A ball just seen at (1, 0.5) with a 0.1 m position sigma.
+BallModel seenBall() {
   BallModel ball;
   ball.everSeen = true;
   ball.valid = true;
   ball.position = {1.0, 0.5};
   ball.covariance = Eigen::Vector4d(0.01, 0.01, 0.1, 0.1).asDiagonal();
   ball.timeSinceLastSeen = 0.0;
+  return ball;
+}
+
+TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
+  ModuleHarness h("EntropyMapProvider", {}, entropyInputs().provide<BallModel>().provide<RobotRole>());
+  h.get<ObstacleMap>() = uniformMap(0.0f);
+  h.get<RobotPose>() = certainPose();
+  BallModel ball = seenBall();
   h.get<BallModel>() = ball;
   h.cycle(0.0);
   const double fresh = h.get<EntropyMap>().sources.at(0).weight;
@@ -293,11 +299,10 @@ EntropyMap halfKnownMap(bool leftUnknown) {
   return e;
 }
 
-TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
-  ModuleHarness h("ActiveGazeControl", {}, clocked());
-  h.get<RobotPose>() = certainPose();
-  // Two candidates of equal score, mirror images of each other; only the FOVE can tell them apart.
-  GazeCandidates& candidates = h.get<GazeCandidates>();
+/// Two candidates of equal score at (1.5, +-1.2), mirror images of each other: only the FOVE can
+/// tell them apart.
+GazeCandidates mirroredCandidates() {
+  GazeCandidates candidates;
   for (const double y : {1.2, -1.2}) {
     GazeCandidate c;
     c.position = {1.5, y};
@@ -307,6 +312,13 @@ TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
     c.score = 0.5;
     candidates.candidates.push_back(c);
   }
+  return candidates;
+}
+
+TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
+  ModuleHarness h("ActiveGazeControl", {}, clocked());
+  h.get<RobotPose>() = certainPose();
+  h.get<GazeCandidates>() = mirroredCandidates();
   h.get<EntropyMap>() = halfKnownMap(false);  // the right (y < 0) is unknown
   h.cycle(0.0);
   ASSERT_EQ(h.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
@@ -332,12 +344,7 @@ TEST(EntropyMapProvider, BallAgeFullZeroSwitchesTheAgeTermOff) {
                   entropyInputs().provide<BallModel>());
   h.get<ObstacleMap>() = uniformMap(0.0f);
   h.get<RobotPose>() = certainPose();
-  BallModel ball;
-  ball.everSeen = true;
-  ball.valid = true;
-  ball.position = {1.0, 0.5};
-  ball.covariance = Eigen::Vector4d(0.01, 0.01, 0.1, 0.1).asDiagonal();
-  ball.timeSinceLastSeen = 0.0;
+  BallModel ball = seenBall();
   h.get<BallModel>() = ball;
   h.cycle(0.0);
   const double fresh = h.get<EntropyMap>().sources.at(0).weight;
@@ -352,15 +359,7 @@ TEST(ActiveGazeControl, MaxHoldTimeGivesTheTargetUpUnlessZero) {
   for (const double hold : {1.0, 0.0}) {
     ModuleHarness h("ActiveGazeControl", {{"maxHoldTime", YAML::Node(hold)}}, clocked());
     h.get<RobotPose>() = certainPose();
-    for (const double y : {1.2, -1.2}) {
-      GazeCandidate c;
-      c.position = {1.5, y};
-      c.relative = c.position;
-      c.entropy = 1.0;
-      c.weight = 0.5;
-      c.score = 0.5;
-      h.get<GazeCandidates>().candidates.push_back(c);
-    }
+    h.get<GazeCandidates>() = mirroredCandidates();
     h.get<EntropyMap>() = halfKnownMap(false);  // the right (y < 0) is unknown: its FOVE wins
     h.cycle(0.0);
     EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.2, 1e-9);
