@@ -69,11 +69,20 @@ class Renderer {
   void render(const Pose3& cameraInWorld, const RenderScene& dynamicScene, const Eigen::Vector2d& headAngularVelocity,
               cv::Mat& image, std::mt19937_64& rng) const;
 
+  /// As render, with a rolling shutter: row v is exposed from rowPoses[v] (one pose per row).
+  void renderRolling(const std::vector<Pose3>& rowPoses, const RenderScene& dynamicScene,
+                     const Eigen::Vector2d& headAngularVelocity, cv::Mat& image, std::mt19937_64& rng) const;
+
   /// The carpet's colour at a field point, as the texture holds it (for tests and tools).
   FieldColour groundColour(const Eigen::Vector2d& point) const;
 
  private:
   enum Ground : std::uint8_t { kCarpet = 0, kLine = 1, kFloor = 2 };
+  /// Ray casts rows [firstRow, endRow) of `image` (already allocated) from one camera pose.
+  void renderRows(const Pose3& cameraInWorld, const RenderScene& dynamicScene, cv::Mat& image, int firstRow,
+                  int endRow) const;
+  /// Motion blur and pixel noise on a clean image.
+  void finish(const Eigen::Vector2d& headAngularVelocity, cv::Mat& image, std::mt19937_64& rng) const;
   void buildTexture(const FieldDimensions& field);
   void addStaticScene(const FieldDimensions& field);
   std::uint8_t groundClass(const Eigen::Vector2d& point) const;
