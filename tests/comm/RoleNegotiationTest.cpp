@@ -240,7 +240,9 @@ TEST(TeamRoles, OnTheFig2SceneOneFieldPlayerStrikesWithoutFlicker) {
     ++cycles;
     oneStriker += strikers == 1;
     for (std::size_t r = 0; r < 3; ++r)
-      if (run.robotName(r) == "keeper") EXPECT_EQ(last[r], Role::goalie);
+      if (run.robotName(r) == "keeper") {
+        EXPECT_EQ(last[r], Role::goalie);
+      }
   }
   std::cout << "one striker in " << oneStriker << " of " << cycles << " cycles; role changes " << changes[0] << " "
             << changes[1] << " " << changes[2] << "\n";

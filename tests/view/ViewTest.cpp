@@ -108,7 +108,7 @@ TEST(View, ApiStateDescribesTheRun) {
   for (const json& r : api["robots"]) names.push_back(r["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"self", "keeper", "defender"}));
   const json& self = api["robots"][0];
-  EXPECT_EQ(self["timing"]["modules"].size(), 19u);
+  EXPECT_EQ(self["timing"]["modules"].size(), 21u);  // the modules of configs/default.yaml
   EXPECT_EQ(self["timing"]["cycles"], api["cycle"].get<std::uint64_t>() + 1);
   EXPECT_DOUBLE_EQ(self["timing"]["budget"], 0.033);
   const double dx = self["pose"]["x"].get<double>() - self["truePose"]["x"].get<double>();

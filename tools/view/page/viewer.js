@@ -12,7 +12,7 @@ const captions = {
   TeammateObstacleLayer: 'teammate layer',
   EntropyMap: 'entropy map and gaze candidates',
   camera: 'camera image',
-  vision: 'camera image with the scan grid and percepts',
+  vision: 'camera image with the scan grid, percepts, field boundary (yellow) and lines (blue)',
 };
 const $ = (id) => document.getElementById(id);
 const canvases = new Map();
