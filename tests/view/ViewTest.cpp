@@ -252,7 +252,9 @@ TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
     // so answering pings keeps a reading client on however slowly the frames come.
     EXPECT_GE(frames, 3);
   }
-  ASSERT_EQ(run.wait(std::chrono::seconds(30)), 0) << run.err();
+  // 330 cycles take 11 s in Release (--realtime) and up to a minute under the sanitizers with the
+  // suite running beside them (CI: more than 38 s).
+  ASSERT_EQ(run.wait(std::chrono::seconds(180)), 0) << run.err();
   // One client, not two: the reader was not cut off.
   EXPECT_NE(run.out().find("viewer: 1 client cut off for not reading"), std::string::npos) << run.out();
 }
