@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "fovea/Pipeline.h"
 #include "fovea/Registry.h"
@@ -119,10 +118,12 @@ TEST(Evaluator, JsonIsTheSummaryMetricsObject) {
   for (const char* key : {"cycles", "ballValidity", "ballValidityRaw", "fieldObserved", "frontObserved"}) {
     EXPECT_TRUE(j.at(key).is_number()) << key;
   }
-  for (const char* key : {"positionRmse", "headingRmse", "lostShare"}) EXPECT_TRUE(j.at("localization").at(key).is_number()) << key;
+  for (const char* key : {"positionRmse", "headingRmse", "lostShare"})
+    EXPECT_TRUE(j.at("localization").at(key).is_number()) << key;
   for (const char* key : {"precision", "recall", "positionError"}) EXPECT_TRUE(j.at("map").at(key).is_number()) << key;
   for (const char* model : {"grid", "sector"}) {
-    for (const char* key : {"std", "mean", "count"}) EXPECT_TRUE(j.at("obstacleErrors").at(model).at(key).is_number()) << model << key;
+    for (const char* key : {"std", "mean", "count"})
+      EXPECT_TRUE(j.at("obstacleErrors").at(model).at(key).is_number()) << model << key;
   }
   EXPECT_EQ(j.at("cycles").get<int>(), 1);
   EXPECT_FALSE(j.contains("hasBall"));
@@ -243,7 +244,8 @@ TEST(Evaluator, FrontIsTheQuarterCircleAheadOfTheTrueRobot) {
     for (int j = 0; j < 54; ++j) {
       const Eigen::Vector2d c(-3.7 + (i + 0.5) * kCell, -2.7 + (j + 0.5) * kCell);
       const Eigen::Vector2d local(c.y() + 0.3, -(c.x() - 0.5));  // into the robot frame
-      if (local.norm() < 0.2 || local.norm() > 1.5 || std::abs(std::atan2(local.y(), local.x())) > std::numbers::pi / 4) continue;
+      if (local.norm() < 0.2 || local.norm() > 1.5 || std::abs(std::atan2(local.y(), local.x())) > std::numbers::pi / 4)
+        continue;
       ++front;
       seen += inRectangle(c, spot, footprintHalf(1.0)) ? 1 : 0;
     }
@@ -300,7 +302,8 @@ TEST(Evaluator, LocalizationErrorsAgainstTheTruePose) {
 
 TEST(Evaluator, MapPrecisionRecallAndPositionError) {
   Harness h({"ObstacleList"}, {{"warmup", YAML::Node(0.0)}});
-  h.truth().robots = {{"opponent1", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true}, {"opponent2", {-1.0, 1.0}, 0.0, 0.12, 0.6, false, true}};
+  h.truth().robots = {{"opponent1", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true},
+                      {"opponent2", {-1.0, 1.0}, 0.0, 0.12, 0.6, false, true}};
   Obstacle matched;
   matched.centroid = {1.1, 0.0};
   Obstacle ghost;
@@ -323,7 +326,8 @@ TEST(Evaluator, MapScoresPerDistanceBandAndKind) {
   // The true robot at the centre mark: a robot 0.5 m away (band 0-1), a pole 1.5 m away (1-2), a
   // robot 2.5 m away (2-3).
   h.truth().robotPose = {0.0, 0.0, 0.0};
-  h.truth().robots = {{"near", {0.5, 0.0}, 0.0, 0.12, 0.6, false, true}, {"far", {0.0, 2.5}, 0.0, 0.12, 0.6, false, true}};
+  h.truth().robots = {{"near", {0.5, 0.0}, 0.0, 0.12, 0.6, false, true},
+                      {"far", {0.0, 2.5}, 0.0, 0.12, 0.6, false, true}};
   h.truth().obstacles = {{"obstacle0", {-1.5, 0.0}, 0.0, 0.1, 0.9, false, true}};
   // Found: the near robot; the pole is missed; the far robot is found; a ghost 0.8 m beside the
   // far robot (2.62 m from the robot: band 2-3, attributed to the far robot's kind).
@@ -357,7 +361,8 @@ TEST(Evaluator, MapErrorsAreClassifiedByCause) {
   h.truth().robotPose = {0.0, 0.0, 0.0};
   // Two robots 0.4 m apart, the map has one obstacle between them, nearer the first: the second
   // is merged into it. The camera looks up, so nothing else is in view.
-  h.truth().robots = {{"a", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true}, {"b", {1.0, 0.4}, 0.0, 0.12, 0.6, false, true},
+  h.truth().robots = {{"a", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true},
+                      {"b", {1.0, 0.4}, 0.0, 0.12, 0.6, false, true},
                       {"c", {-1.0, -1.0}, 0.0, 0.12, 0.6, false, true}};
   // Beyond the side line (the default field is 6 x 4 m): the field boundary; 0.45 m from the
   // matched first robot, on its other side: a split.
@@ -398,6 +403,28 @@ TEST(Evaluator, TrailIsHowFarBehindAMovingRobotTheMapStaysOccupied) {
   const TrailMetrics& trail = h.metrics().map.trail;
   EXPECT_GT(trail.samples, 0u);
   EXPECT_NEAR(trail.max, 0.375, 0.021);
+  // Where a robot turns back, a cell counts from its last pass. Only the cells with centres
+  // 0.975-1.075 m are occupied; the robot walks on to x = 1.2 and back to x = 0.8, 3 cm beside its
+  // way out. The cell at 1.075 m was left on the way back when the centre passed x = 1.0 (within
+  // its radius of the cell centre, 5.5 cm to the side), so it lies 0.2 m behind; the path point
+  // nearest to it is on the way out, 0.52 m of path back, which is not how far it trails.
+  ObstacleMap turnMap = map;
+  std::fill(turnMap.probability.begin(), turnMap.probability.end(), 0.5f);
+  std::fill(turnMap.known.begin(), turnMap.known.end(), 0);
+  for (const double x : {0.975, 1.025, 1.075}) {
+    const std::size_t i = turnMap.geometry.index(turnMap.geometry.cellOf({x, 0.01}));
+    turnMap.probability[i] = 0.9f;
+    turnMap.known[i] = 1;
+  }
+  Harness turn({"ObstacleList", "ObstacleMap"}, {{"warmup", YAML::Node(0.0)}});
+  turn.truth().robotPose = {-2.0, 0.0, 0.0};
+  turn.get<ObstacleMap>() = turnMap;
+  for (int k = 0; k <= 80; ++k) {
+    const Eigen::Vector2d at = k <= 60 ? Eigen::Vector2d(0.02 * k, 0.0) : Eigen::Vector2d(1.2 - 0.02 * (k - 60), -0.03);
+    turn.truth().robots = {{"walker", at, 0.0, 0.1, 0.6, false, false}};
+    turn.step(0.1 * k);
+  }
+  EXPECT_NEAR(turn.metrics().map.trail.max, 0.2, 0.021);
   // A robot that stands still has no trail.
   Harness still({"ObstacleList", "ObstacleMap"}, {{"warmup", YAML::Node(0.0)}});
   still.get<ObstacleMap>() = map;
@@ -409,7 +436,8 @@ TEST(Evaluator, TrailIsHowFarBehindAMovingRobotTheMapStaysOccupied) {
 }
 
 TEST(Evaluator, ObstacleErrorsAreSampledEveryHalfSecondAgainstTheTarget) {
-  Harness h({"ObstacleList", "SectorObstacleModel"}, {{"warmup", YAML::Node(0.0)}, {"errorTarget", YAML::Node("obstacle0")}});
+  Harness h({"ObstacleList", "SectorObstacleModel"},
+            {{"warmup", YAML::Node(0.0)}, {"errorTarget", YAML::Node("obstacle0")}});
   h.truth().robotPose = {-1.0, 0.0, 0.0};
   h.truth().obstacles = {{"obstacle0", {0.0, 0.0}, 0.0, 0.1, 0.9, false, true}};
   h.truth().robots = {{"opponent", {0.0, 1.5}, 0.0, 0.12, 0.6, false, true}};

@@ -164,18 +164,16 @@ double MapQuality::trail(std::size_t t, const std::vector<TrueObject>& objects, 
       for (std::size_t u = 0; u < objects.size() && !other; ++u)
         other = (centre - objects[u].position).norm() <= (u == t ? body : objects[u].radius + grid.cellSize());
       if (other) continue;
-      // The cell lies on the path if the body covered it; it is as far behind as the body has
-      // moved on since the nearest such position, less the body's own half.
-      double best = std::numeric_limits<double>::infinity();
-      std::size_t nearest = path.size();
-      for (std::size_t k = 0; k < path.size(); ++k) {
-        const double d = (centre - path[k].position).norm();
-        if (d <= o.radius && d < best) {
-          best = d;
-          nearest = k;
+      // The cell lies on the path if the body covered it; it is as far behind the body's back as
+      // the body has moved on since it last covered it. The last time, not the path point nearest
+      // to the cell: where the obstacle turned back, a cell it covered on the way out and again
+      // on the way back was left only when it passed the second time.
+      for (std::size_t k = path.size(); k-- > 0;) {
+        if ((centre - path[k].position).norm() <= o.radius) {
+          longest = std::max(longest, behind[k]);
+          break;
         }
       }
-      if (nearest < path.size()) longest = std::max(longest, behind[nearest] - o.radius);
     }
   }
   return longest;
