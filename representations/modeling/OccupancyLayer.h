@@ -16,13 +16,10 @@ struct OccupancyCell {
   float occupied = 0.0f;      ///< c_o: observations of the cell as occupied (weighted count, dimensionless)
   float logOdds = 0.0f;       ///< log(p / (1 - p)) for the log-odds model, clamped; 0 is p = 0.5
   float lastObserved = 0.0f;  ///< s, FrameInfo time of the last observation (meaningless while unobserved)
-  /// s, FrameInfo time at which the cell, seen free before, last turned occupied (c_o > c_f):
-  /// something moved in. Negative: it never did since the cell was last reset.
-  float movedIn = -1.0f;
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(free), CEREAL_NVP(occupied), CEREAL_NVP(logOdds), CEREAL_NVP(lastObserved), CEREAL_NVP(movedIn));
+    ar(CEREAL_NVP(free), CEREAL_NVP(occupied), CEREAL_NVP(logOdds), CEREAL_NVP(lastObserved));
   }
 };
 
@@ -37,11 +34,7 @@ struct OccupancyCell {
 /// Reliability decays linearly with the time since the cell was last observed,
 ///   r = max(0, 1 - (now - lastObserved) / reliabilityTimeout),
 /// so a cell fades to 0.5 over reliabilityTimeout seconds; when r reaches zero the cell counts as
-/// reset to the initial state (unknown). A cell that something moved into (seen free, then
-/// occupied) fades over the shorter movedTimeout instead while that occupancy is younger than
-/// reliabilityTimeout when last seen: what walked in may walk on unseen, while an obstacle seen
-/// where it stands from the first look, or seen standing for a whole reliabilityTimeout, keeps the
-/// long memory. The decay is lazy: nothing is aged per cycle, r is computed
+/// reset to the initial state (unknown). The decay is lazy: nothing is aged per cycle, r is computed
 /// from the timestamp on every read, and an expired cell's evidence is physically cleared the next
 /// time it is observed. A cycle therefore costs the cells it touches, not the map's area.
 struct OccupancyLayer {
@@ -55,9 +48,6 @@ struct OccupancyLayer {
   Model model = Model::counting;
   /// s without observation until r reaches 0 and the cell is unknown again; 0: never decays.
   double reliabilityTimeout = 4.0;
-  /// s: the timeout of a cell that turned from free to occupied less than reliabilityTimeout
-  /// before it was last observed (a moving obstacle's cells); 0: the same as every cell's.
-  double movedTimeout = 0.0;
   /// Counting model: largest c_f + c_o; beyond it both are scaled down, keeping their ratio, so
   /// that old evidence is forgotten geometrically and a moved obstacle clears in bounded time.
   /// 0: unlimited (the paper's model).
@@ -77,21 +67,12 @@ struct OccupancyLayer {
 
   bool observed(std::size_t i) const { return cells[i].free + cells[i].occupied > 0.0f; }
 
-  /// The timeout that applies to cell c (s; 0: never decays).
-  static double timeoutOf(const OccupancyCell& c, double reliabilityTimeout, double movedTimeout) {
-    if (movedTimeout > 0.0 && c.movedIn >= 0.0f && c.occupied > c.free &&
-        static_cast<double>(c.lastObserved - c.movedIn) < reliabilityTimeout)
-      return reliabilityTimeout > 0.0 ? std::min(reliabilityTimeout, movedTimeout) : movedTimeout;
-    return reliabilityTimeout;
-  }
-
   /// r in [0, 1] at time `now` (s); 0 for a cell never observed.
   double reliability(std::size_t i, double now) const {
     if (!observed(i)) return 0.0;
-    const double timeout = timeoutOf(cells[i], reliabilityTimeout, movedTimeout);
-    if (timeout <= 0.0) return 1.0;
+    if (reliabilityTimeout <= 0.0) return 1.0;
     const double age = std::max(0.0, now - static_cast<double>(cells[i].lastObserved));
-    return std::max(0.0, 1.0 - age / timeout);
+    return std::max(0.0, 1.0 - age / reliabilityTimeout);
   }
 
   /// True if the cell holds evidence that has not expired at time `now` (s).
@@ -123,21 +104,16 @@ struct OccupancyLayer {
         : cells_(layer.cells.data()),
           now_(now),
           timeout_(layer.reliabilityTimeout),
-          movedTimeout_(layer.movedTimeout),
           limit_(layer.evidenceLimit),
           logOddsMin_(static_cast<float>(layer.logOddsMin)),
           logOddsMax_(static_cast<float>(layer.logOddsMax)),
-          decays_(layer.reliabilityTimeout > 0.0 || layer.movedTimeout > 0.0),
+          decays_(layer.reliabilityTimeout > 0.0),
           limited_(layer.evidenceLimit > 0.0) {}
 
     void operator()(std::size_t i, float occupiedEvidence, float freeEvidence, float logOddsIncrement) const {
       OccupancyCell& c = cells_[i];
       // Expired (r = 0) without computing r: a comparison instead of a division on the hot path.
-      if (decays_ && c.free + c.occupied > 0.0f) {
-        const double timeout = timeoutOf(c, timeout_, movedTimeout_);
-        if (timeout > 0.0 && now_ - static_cast<double>(c.lastObserved) >= timeout) c = OccupancyCell{};
-      }
-      const bool wasFree = c.free > 0.0f && c.occupied <= c.free;
+      if (decays_ && now_ - static_cast<double>(c.lastObserved) >= timeout_) c = OccupancyCell{};
       c.occupied += occupiedEvidence;
       c.free += freeEvidence;
       const float total = c.free + c.occupied;
@@ -148,14 +124,12 @@ struct OccupancyLayer {
       }
       c.logOdds = std::clamp(c.logOdds + logOddsIncrement, logOddsMin_, logOddsMax_);
       c.lastObserved = static_cast<float>(now_);
-      if (wasFree && c.occupied > c.free) c.movedIn = c.lastObserved;
     }
 
    private:
     OccupancyCell* cells_;
     double now_;
     double timeout_;
-    double movedTimeout_;
     double limit_;
     float logOddsMin_;
     float logOddsMax_;
@@ -201,9 +175,9 @@ struct OccupancyLayer {
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(geometry), CEREAL_NVP(model), CEREAL_NVP(reliabilityTimeout), CEREAL_NVP(movedTimeout),
-       CEREAL_NVP(evidenceLimit), CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time),
+    ar(CEREAL_NVP(geometry), CEREAL_NVP(model), CEREAL_NVP(reliabilityTimeout), CEREAL_NVP(evidenceLimit),
+       CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time),
        CEREAL_NVP(rejectedObservations));
   }
 };
-FOVEA_REPRESENTATION(OccupancyLayer, 2);
+FOVEA_REPRESENTATION(OccupancyLayer, 1);

@@ -77,44 +77,6 @@ TEST(OccupancyLayer, EvidenceLimitKeepsTheRatioAndForgets) {
   EXPECT_LT(layer.probability(0, 0.0), 0.5);
 }
 
-TEST(OccupancyLayer, WhatMovedInFadesOverTheMovedTimeout) {
-  OccupancyLayer layer = makeLayer(4.0);
-  layer.movedTimeout = 2.0;
-  // Cell 1: seen free for a second, then a robot walks onto it (occupied from t = 1 s).
-  for (int k = 0; k < 10; ++k) layer.observe(1, 0.1 * k, 0.0f, 1.0f, 0.0f);
-  for (int k = 0; k < 30; ++k) layer.observe(1, 1.0 + 0.01 * k, 1.0f, 0.0f, 0.0f);
-  // Cell 2: an obstacle seen where it stands from the first look.
-  for (int k = 0; k < 30; ++k) layer.observe(2, 1.0 + 0.01 * k, 1.0f, 0.0f, 0.0f);
-  const double last = 1.29;
-  EXPECT_FLOAT_EQ(layer.cells[1].movedIn, 1.1f);  // when c_o first exceeded c_f
-  EXPECT_LT(layer.cells[2].movedIn, 0.0f);
-  // 1 s unobserved: half of 2 s for the moved-in cell, a quarter of 4 s for the standing one.
-  EXPECT_NEAR(layer.reliability(1, last + 1.0), 0.5, 1e-5);
-  EXPECT_NEAR(layer.reliability(2, last + 1.0), 0.75, 1e-5);
-  // After 2 s the moved-in cell is unknown again, and its evidence is gone when next observed.
-  EXPECT_FALSE(layer.known(1, last + 2.05));
-  EXPECT_TRUE(layer.known(2, last + 2.05));
-  layer.observe(1, last + 2.5, 0.0f, 1.0f, 0.0f);
-  EXPECT_FLOAT_EQ(layer.cells[1].occupied, 0.0f);
-  EXPECT_LT(layer.cells[1].movedIn, 0.0f);
-}
-
-TEST(OccupancyLayer, WhatMovedInAndStayedKeepsTheLongMemory) {
-  OccupancyLayer layer = makeLayer(4.0);
-  layer.movedTimeout = 2.0;
-  layer.observe(0, 0.0, 0.0f, 1.0f, 0.0f);
-  // Occupied from t = 1.1 s (c_o > c_f) and seen so for over 4 s (a robot that walked in and
-  // stopped): settled.
-  for (int k = 0; k <= 42; ++k) layer.observe(0, 1.0 + 0.1 * k, 1.0f, 0.0f, 0.0f);
-  EXPECT_FLOAT_EQ(layer.cells[0].movedIn, 1.1f);
-  EXPECT_NEAR(layer.reliability(0, 5.2 + 2.0), 0.5, 1e-5);
-  // Free again and then occupied again: moved in anew, the short memory applies again.
-  for (int k = 0; k < 60; ++k) layer.observe(0, 6.0, 0.0f, 1.0f, 0.0f);
-  for (int k = 0; k < 80; ++k) layer.observe(0, 7.0, 1.0f, 0.0f, 0.0f);
-  EXPECT_FLOAT_EQ(layer.cells[0].movedIn, 7.0f);
-  EXPECT_NEAR(layer.reliability(0, 8.0), 0.5, 1e-5);
-}
-
 TEST(OccupancyLayer, LogOddsModelClampsLikeOctoMap) {
   OccupancyLayer layer = makeLayer(0.0);
   layer.model = OccupancyLayer::Model::logOdds;

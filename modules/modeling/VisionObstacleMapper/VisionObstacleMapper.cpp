@@ -56,7 +56,6 @@ float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 struct VisionObstacleMapperParameters {
   double cellSize = 0.05;            ///< m
   double reliabilityTimeout = 4.0;   ///< s
-  double movedTimeout = 0.0;         ///< s, 0: as reliabilityTimeout
   std::string updateRule = "counting";
   double stampSigmas = 3.0;          ///< Mahalanobis radius of the endpoint Gaussian
   double evidenceLimit = 0.0;        ///< largest c_f + c_o per cell, 0: unlimited
@@ -77,11 +76,6 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     d.parameter("cellSize", &Params::cellSize, "grid resolution").withUnit("m").range(0.005, 0.5);
     d.parameter("reliabilityTimeout", &Params::reliabilityTimeout,
                 "time without observation after which a cell is unknown again (linear decay of the reliability); 0: never")
-        .withUnit("s")
-        .range(0.0, 3600.0);
-    d.parameter("movedTimeout", &Params::movedTimeout,
-                "the same for a cell seen free and then occupied (something moved in), while that occupancy is "
-                "younger than reliabilityTimeout; 0: reliabilityTimeout")
         .withUnit("s")
         .range(0.0, 3600.0);
     d.parameter("updateRule", &Params::updateRule, "'counting' (the paper's model) or 'octomap' (clamped log-odds)");
@@ -227,7 +221,6 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     const fovea::GridGeometry grid = fovea::GridGeometry::covering(-half, half, params.cellSize);
     layer.model = model_;
     layer.reliabilityTimeout = params.reliabilityTimeout;
-    layer.movedTimeout = params.movedTimeout;
     layer.evidenceLimit = params.evidenceLimit;
     layer.logOddsMin = logit(params.clampMin);
     layer.logOddsMax = logit(params.clampMax);
