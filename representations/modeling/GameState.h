@@ -37,6 +37,7 @@ struct GameState {
   double secsRemaining = 0.0;   ///< s left in the half
   double secondaryTime = 0.0;   ///< s of the secondary clock (ready/set countdown, set play time)
   int teamNumber = 0;           ///< own team number (from the configuration)
+  int playerNumber = 0;         ///< own player number (from the configuration), 0 = unknown
   int ownScore = 0;             ///< goals of the own team
   int opponentScore = 0;        ///< goals of the opponent
   int opponentTeamNumber = 0;   ///< team number of the opponent, 0 until a packet arrived
@@ -55,10 +56,10 @@ struct GameState {
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(state), CEREAL_NVP(setPlay), CEREAL_NVP(gamePhase), CEREAL_NVP(stopped), CEREAL_NVP(firstHalf),
        CEREAL_NVP(kickingTeam), CEREAL_NVP(ownTeamKicking), CEREAL_NVP(secsRemaining), CEREAL_NVP(secondaryTime),
-       CEREAL_NVP(teamNumber), CEREAL_NVP(ownScore), CEREAL_NVP(opponentScore), CEREAL_NVP(opponentTeamNumber),
+       CEREAL_NVP(teamNumber), CEREAL_NVP(playerNumber), CEREAL_NVP(ownScore), CEREAL_NVP(opponentScore), CEREAL_NVP(opponentTeamNumber),
        CEREAL_NVP(messageBudget), CEREAL_NVP(players), CEREAL_NVP(ownPenalty), CEREAL_NVP(ownSecsTillUnpenalised),
        CEREAL_NVP(penalised), CEREAL_NVP(connected), CEREAL_NVP(timeOfLastPacket), CEREAL_NVP(packetsReceived),
        CEREAL_NVP(packetsRejected), CEREAL_NVP(lastRejectReason));
   }
 };
-FOVEA_REPRESENTATION(GameState, 1);
+FOVEA_REPRESENTATION(GameState, 2);

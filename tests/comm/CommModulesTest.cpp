@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "GameControllerPacket.h"
@@ -505,4 +506,89 @@ TEST(GameControllerReceiver, SpeaksTheOlderVersion12AndAnswersInKind) {
   EXPECT_EQ(robot.get<GameState>().gamePhase, GameState::GamePhase::extraTime);
   EXPECT_EQ(robot.get<GameState>().setPlay, GameState::SetPlay::none);
   EXPECT_EQ(robot.get<GameState>().kickingTeam, 7);
+}
+
+namespace {
+
+/// GameState without the reject counters, which a rejected datagram is meant to move.
+GameState withoutRejects(GameState s) {
+  s.packetsRejected = 0;
+  s.lastRejectReason.clear();
+  return s;
+}
+
+std::string serialized(const GameState& s) {
+  std::ostringstream out;
+  {
+    cereal::JSONOutputArchive ar(out);
+    ar(cereal::make_nvp("state", const_cast<GameState&>(s)));
+  }
+  return out.str();
+}
+
+}  // namespace
+
+// Short, wrong-version and other-team datagrams of both versions, after a valid packet of either
+// version: the robot's state (game state, penalty, score, connection, packet time) stays as the
+// valid packet left it; only the reject counter moves.
+TEST(GameControllerReceiver, BadInputNeverChangesTheStateInEitherVersion) {
+  for (const int version : {19, 12}) {
+    SCOPED_TRACE("after a valid version-" + std::to_string(version) + " packet");
+    const int port = basePort() + (version == 19 ? 6 : 8);  // the ports of the tests above, free again
+    TestSocket gameController(port + 1);
+    Robot robot("GameControllerReceiver", gameControllerParameters(port, port + 1));
+    robot.cycle(0.0);
+    std::vector<std::uint8_t> valid;
+    std::vector<std::uint8_t> otherTeam;
+    if (version == 19) {
+      valid = buildGameControllerPacket(playingPacket());
+      auto other = playingPacket();
+      other.teams[1].teamNumber = 9;
+      otherTeam = buildGameControllerPacket(other);
+    } else {
+      GameControllerPacketV12 p;
+      p.state = 2;
+      p.teams[0].teamNumber = 7;
+      p.teams[1].teamNumber = 12;
+      p.teams[0].players[1].penalty = 31;
+      valid = buildGameControllerPacketV12(p);
+      p.teams[0].teamNumber = 9;
+      otherTeam = buildGameControllerPacketV12(p);
+    }
+    gameController.send("127.0.0.1", port, valid);
+    ASSERT_TRUE(stepUntil(robot, 0.1, [&] { return robot.get<GameState>().packetsReceived == 1; }));
+    const GameState heard = robot.get<GameState>();
+    ASSERT_TRUE(heard.connected);
+    ASSERT_TRUE(heard.penalised);
+
+    std::vector<std::vector<std::uint8_t>> bad;
+    for (const auto& packet : {buildGameControllerPacket(playingPacket()), valid}) {
+      for (std::size_t size : {0UL, 4UL, 5UL, 6UL, 100UL, packet.size() - 1}) bad.emplace_back(packet.begin(), packet.begin() + size);
+    }
+    auto v18 = buildGameControllerPacket(playingPacket());
+    v18[4] = 18;
+    bad.push_back(v18);
+    GameControllerPacketV12 v12;
+    v12.teams[0].teamNumber = 7;
+    auto v13 = buildGameControllerPacketV12(v12);
+    v13[4] = 13;
+    bad.push_back(v13);
+    auto v12AsV19 = buildGameControllerPacketV12(v12);
+    v12AsV19[5] = 0;
+    v12AsV19[4] = 19;  // version 19 claimed, 688 bytes
+    bad.push_back(v12AsV19);
+    bad.push_back(otherTeam);
+    std::uint64_t rejected = heard.packetsRejected;
+    for (std::size_t i = 0; i < bad.size(); ++i) {
+      gameController.send("127.0.0.1", port, bad[i]);
+      const double now = 0.2 + 0.1 * static_cast<double>(i);
+      ASSERT_TRUE(stepUntil(robot, now, [&] { return robot.get<GameState>().packetsRejected == rejected + 1; }))
+          << "datagram " << i << " of " << bad[i].size() << " bytes";
+      rejected = robot.get<GameState>().packetsRejected;
+      GameState now_ = robot.get<GameState>();
+      // The connection ages with the clock; everything the packet said stays.
+      now_.connected = heard.connected;
+      EXPECT_EQ(serialized(withoutRejects(now_)), serialized(withoutRejects(heard))) << "datagram " << i;
+    }
+  }
 }

@@ -13,6 +13,11 @@ set(team_dir ${PROJECT_SOURCE_DIR}/modules/modeling/TeamCommunication)
 get_target_property(team_proto_sources fovea_teamcomm_codec FOVEA_PROTO_SOURCES)
 get_filename_component(team_generated_dir "${team_proto_sources}" DIRECTORY)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+# The GameController fuzzer decodes into GameState, a header-only representation (cereal, Eigen).
+get_target_property(cereal_include cereal::cereal INTERFACE_INCLUDE_DIRECTORIES)
+set(representations_root ${PROJECT_BINARY_DIR}/representations/include)
+set(framework_include ${PROJECT_SOURCE_DIR}/framework/include)
+set(math_include ${PROJECT_SOURCE_DIR}/framework/math/include)
 set(fuzz_flags -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 
 # fovea_add_fuzzer(<name> SOURCES <src>... INCLUDES <dir>... [LIBS <flag>...] [DEPENDS <target>...])
@@ -36,7 +41,9 @@ endfunction()
 fovea_add_fuzzer(GameControllerPacketFuzzer
                  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/GameControllerPacketFuzzer.cpp ${gc_dir}/GameControllerPacket.cpp
                          ${gc_dir}/GameControllerPacketV12.cpp ${gc_dir}/GameControllerReturnPacket.cpp
-                 INCLUDES ${gc_dir})
+                         ${gc_dir}/GameControllerStateUpdate.cpp
+                 INCLUDES ${gc_dir} ${representations_root} ${framework_include} ${math_include} ${eigen_include}
+                          ${cereal_include})
 fovea_add_fuzzer(TeamMessageFuzzer
                  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TeamMessageFuzzer.cpp ${team_dir}/TeamMessage.cpp ${team_proto_sources}
                  INCLUDES ${team_dir} ${team_generated_dir} ${eigen_include}

@@ -7,6 +7,7 @@
 #include "FieldLoader.h"
 #include "RobotLoader.h"
 #include "SimulatorPlatform.h"
+#include "representations/behavior/KickRequest.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
@@ -41,6 +42,28 @@ void separateTeamTraffic(PipelineConfig& config) {
   const auto parameters = config.parameters.find("TeamCommunication");
   if (!used || (parameters != config.parameters.end() && parameters->second.count("port"))) return;
   if (const int port = freeUdpPort()) config.parameters["TeamCommunication"]["port"] = {YAML::Node(port), {}};
+}
+
+bool uses(const PipelineConfig& config, const std::string& module) {
+  for (const auto& provider : config.providers)
+    if (provider.second.node.IsScalar() && provider.second.node.as<std::string>() == module) return true;
+  return false;
+}
+
+/// The same for the GameController: unless the configuration sets GameControllerReceiver's ports,
+/// this run's GameController and robots get free ones, the broadcast address being loopback's.
+std::pair<int, int> gameControllerPorts(PipelineConfig& config) {
+  auto& parameters = config.parameters["GameControllerReceiver"];
+  auto port = [&](const char* name) {
+    if (const auto it = parameters.find(name); it != parameters.end()) return it->second.node.as<int>();
+    const int free = freeUdpPort();
+    if (uses(config, "GameControllerReceiver")) parameters[name] = {YAML::Node(free), {}};
+    return free;
+  };
+  const int data = port("port");
+  const int answer = port("returnPort");
+  if (parameters.empty()) config.parameters.erase("GameControllerReceiver");
+  return {data, answer};
 }
 
 }  // namespace
@@ -81,6 +104,11 @@ void SimulationRun::build(const PipelineConfig& config, const Registry& registry
   const PlatformSpec platform = simulatorPlatformSpec();
   PipelineConfig shared = config;
   separateTeamTraffic(shared);
+  if (world_->scenario().gameController.enabled) {
+    const auto [port, returnPort] = gameControllerPorts(shared);
+    gameController_ = std::make_unique<GameControllerBroadcaster>(world_->scenario().gameController,
+                                                                  "127.255.255.255", port, returnPort);
+  }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     // The robot's own parameters from the scenario win over the configuration's; the pipeline
     // checks them like any other (unknown module or parameter, type, range).
@@ -100,13 +128,24 @@ void SimulationRun::build(const PipelineConfig& config, const Registry& registry
 }
 
 void SimulationRun::runCycle() {
+  if (gameController_) {
+    gameController_->update(world_->time());
+    // The referee puts the ball on the centre mark for the kick-off after a goal.
+    if (gameController_->takeBallPlacement()) world_->setBall(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Pipeline& p = *pipelines_[i];
     world_->fillInputs(robots_[i], p.blackboard());
     p.runCycle();
     world_->applyRequests(robots_[i], p.blackboard().get<HeadJointRequest>(), p.blackboard().get<WalkRequest>());
+    if (p.blackboard().find(RepresentationTraits<KickRequest>::name))
+      world_->applyKick(robots_[i], p.blackboard().get<KickRequest>());
   }
   world_->step(cycleTime_);
+  const auto& goals = world_->goals();
+  for (; goalsSeen_ < goals.size(); ++goalsSeen_) {
+    if (gameController_) gameController_->goal(goals[goalsSeen_].opponentGoal, goals[goalsSeen_].time);
+  }
 }
 
 }  // namespace fovea::cli

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "GameControllerBroadcaster.h"
 #include "Scenario.h"
 #include "SimulatedWorld.h"
 #include "fovea/Config.h"
@@ -15,9 +16,10 @@
 namespace fovea::cli {
 
 /// The platform loop on the embedded simulator: one pipeline per robot of the scenario whose
-/// controller is cognition, all from the same configuration. Per cycle: the world writes each
-/// robot's inputs, its pipeline runs, its head and walk requests go back to the world, and the
-/// world advances by the configured cycle time.
+/// controller is cognition, all from the same configuration. Per cycle: the scenario's
+/// GameController (if any) broadcasts, the world writes each robot's inputs, its pipeline runs,
+/// its head, walk and kick requests go back to the world, the world advances by the configured
+/// cycle time, and the GameController hears of the goals of that step.
 class SimulationRun {
  public:
   /// `scenario` and `field`, if not empty, override the configuration's.
@@ -30,6 +32,8 @@ class SimulationRun {
   void runCycle();
 
   SimulatedWorld& world() { return *world_; }
+  /// The scenario's GameController, or null when the scenario has no `gameController:`.
+  const GameControllerBroadcaster* gameController() const { return gameController_.get(); }
   std::size_t robotCount() const { return pipelines_.size(); }
   Pipeline& pipeline(std::size_t i) { return *pipelines_.at(i); }
   std::size_t worldIndex(std::size_t i) const { return robots_.at(i); }
@@ -41,6 +45,8 @@ class SimulationRun {
   std::unique_ptr<SimulatedWorld> world_;
   std::vector<std::size_t> robots_;  ///< world indices of the cognition robots
   std::vector<std::unique_ptr<Pipeline>> pipelines_;
+  std::unique_ptr<GameControllerBroadcaster> gameController_;
+  std::size_t goalsSeen_ = 0;  ///< of the world's goals, those told to the GameController
   double cycleTime_;
 };
 

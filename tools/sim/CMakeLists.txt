@@ -7,3 +7,5 @@ target_link_libraries(fovea_sim PUBLIC fovea::fovea fovea::representations fovea
 target_include_directories(fovea_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fovea_sim PRIVATE ${FOVEA_WARNINGS})
 fovea_optimise_when_sanitized(${CMAKE_CURRENT_SOURCE_DIR}/Renderer.cpp)
+# The simulated GameController speaks the receiver's own packet codecs over the robot's sockets.
+target_link_libraries(fovea_sim PUBLIC fovea_gamecontroller_codec fovea::net)

@@ -1,5 +1,6 @@
 #include "Scenario.h"
 
+#include <algorithm>
 #include <set>
 
 #include "fovea/YamlMap.h"
@@ -33,11 +34,56 @@ std::vector<Waypoint> readWaypoints(const YamlMap& r) {
   return points;
 }
 
+ScenarioGameController readGameController(const YamlMap& r) {
+  ScenarioGameController gc;
+  if (!r.has("gameController")) return gc;
+  const YamlMap m = r.map("gameController", {"version", "teams", "playersPerTeam", "readyAfterGoal", "setDuration", "events"});
+  gc.enabled = true;
+  gc.version = m.integer("version", 12, 19);
+  if (gc.version != 12 && gc.version != 19) {
+    throw ConfigError(m.where("version"), "'gameController.version' must be 19 or 12, not " + std::to_string(gc.version));
+  }
+  if (m.has("teams")) {
+    const Eigen::Vector2d teams = m.vector2("teams", {0.0, 254.0, false, "(team numbers: own, opponent)"});
+    gc.ownTeam = static_cast<int>(teams.x());
+    gc.opponentTeam = static_cast<int>(teams.y());
+    if (teams.x() != gc.ownTeam || teams.y() != gc.opponentTeam)
+      throw ConfigError(m.where("teams"), "'gameController.teams' must be whole team numbers");
+    if (gc.ownTeam == gc.opponentTeam) throw ConfigError(m.where("teams"), "'gameController.teams' must be two different team numbers");
+  }
+  gc.playersPerTeam = m.has("playersPerTeam") ? m.integer("playersPerTeam", 1, gc.version == 12 ? 11 : 20) : gc.playersPerTeam;
+  gc.readyAfterGoal = m.number("readyAfterGoal", Range::positive("s", 120.0), gc.readyAfterGoal);
+  gc.setDuration = m.number("setDuration", Range::positive("s", 120.0), gc.setDuration);
+  const int maxPlayer = gc.version == 12 ? 11 : 20;
+  for (const auto& e : m.list("events", {"time", "state", "kickOff", "penalties"})) {
+    GameControllerEvent event;
+    event.time = e.number("time", Range::nonNegative("s"));
+    if (!gc.events.empty() && event.time < gc.events.back().time) {
+      throw ConfigError(e.where("time"), "gameController events must be in time order");
+    }
+    const std::string state = e.choice("state", {"initial", "ready", "set", "playing", "finished"});
+    static const std::vector<std::string> kStates = {"initial", "ready", "set", "playing", "finished"};
+    event.state = static_cast<int>(std::find(kStates.begin(), kStates.end(), state) - kStates.begin());
+    if (e.has("kickOff")) {
+      event.kickOff = e.choice("kickOff", {"own", "opponent", "none"});
+      if (event.kickOff == "none") event.kickOff.clear();
+    } else if (!gc.events.empty()) {
+      event.kickOff = gc.events.back().kickOff;
+    }
+    for (const auto& p : e.list("penalties", {"player", "penalty"})) {
+      event.penalties.emplace_back(p.integer("player", 1, maxPlayer), p.integer("penalty", 1, 255));
+    }
+    gc.events.push_back(event);
+  }
+  if (gc.events.empty()) throw ConfigError(m.where(), "'gameController.events' must list at least one event");
+  return gc;
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles"});
+  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController"});
   Scenario s;
   s.file = path;
   s.description = r.text("description", "");
@@ -97,6 +143,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
     obstacle.loop = o.flag("loop", false);
     s.obstacles.push_back(obstacle);
   }
+  s.gameController = readGameController(r);
   return s;
 }
 

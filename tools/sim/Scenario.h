@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +55,31 @@ struct ScenarioObstacle {
   bool loop = false;
 };
 
+/// One change of the scripted GameController's state (docs/scenarios.md "GameController").
+struct GameControllerEvent {
+  double time = 0.0;  ///< s since the start
+  int state = 0;      ///< 0 initial, 1 ready, 2 set, 3 playing, 4 finished (the packets' codes)
+  /// Who kicks off from this event on: "own", "opponent", or empty for no kick-off (drop ball).
+  std::string kickOff;
+  /// Own players (by player number) penalised from this event on, with their penalty code;
+  /// every own player not listed is unpenalised.
+  std::vector<std::pair<int, int>> penalties;
+};
+
+/// The scenario's GameController: what the simulator broadcasts over UDP on loopback.
+struct ScenarioGameController {
+  bool enabled = false;  ///< the scenario has a `gameController:` block
+  int version = 19;      ///< 19 (RoboCup GameController) or 12 (the Humanoid League's older one)
+  int ownTeam = 1;       ///< team numbers in the packets
+  int opponentTeam = 2;
+  int playersPerTeam = 4;
+  /// s from a goal to the GameController's own set (the referee's ready time) and from set to
+  /// playing; the simulator's referee places the ball on the centre mark at set.
+  double readyAfterGoal = 15.0;
+  double setDuration = 5.0;
+  std::vector<GameControllerEvent> events;  ///< by time
+};
+
 /// A scenario file (configs/scenarios/*.yaml, schema in docs/scenarios.md) with its file paths
 /// resolved relative to the scenario file.
 struct Scenario {
@@ -64,6 +90,7 @@ struct Scenario {
   std::vector<ScenarioRobot> robots;
   ScenarioBall ball;
   std::vector<ScenarioObstacle> obstacles;
+  ScenarioGameController gameController;
 };
 
 Scenario loadScenario(const std::filesystem::path& file);

@@ -338,6 +338,7 @@ void SimulatedWorld::stepRobot(Robot& r, double dt) {
 }
 
 void SimulatedWorld::stepBall(double dt) {
+  const Eigen::Vector2d before = ball_.position;
   const double speed = ball_.velocity.norm();
   if (speed > 0.0) {
     const double slower = std::max(0.0, speed - field_.ballRollingDeceleration * dt);
@@ -372,6 +373,33 @@ void SimulatedWorld::stepBall(double dt) {
   }
   for (const auto& o : obstacles_) collide(o.position, o.setup.radius, Eigen::Vector2d::Zero());
   for (const auto& o : field_.obstacles) collide(o.position, o.radius, Eigen::Vector2d::Zero());
+  // A goal: the whole ball over the goal line between the posts (line positions are line centres).
+  for (const FieldGoal& g : field_.goals) {
+    const double line = 0.5 * (g.leftPost.x() + g.rightPost.x());
+    const double side = line > 0.0 ? 1.0 : -1.0;
+    const double over = side * line + r + 0.5 * field_.lineWidth;
+    const double low = std::min(g.leftPost.y(), g.rightPost.y()) + 0.5 * g.postDiameter + r;
+    const double high = std::max(g.leftPost.y(), g.rightPost.y()) - 0.5 * g.postDiameter - r;
+    if (side * before.x() < over && side * ball_.position.x() >= over && ball_.position.y() > low &&
+        ball_.position.y() < high)
+      goals_.push_back({time_ + dt, g.opponent});
+  }
+}
+
+bool SimulatedWorld::applyKick(std::size_t robot, const KickRequest& kick) {
+  Robot& r = robots_.at(robot);
+  if (!kick.active || !finite(kick.direction) || !finite(kick.speed) || !(kick.speed > 0.0)) return false;
+  if (time_ - r.lastKick < kickDuration) return false;
+  const Eigen::Vector2d relative = r.pose.rotation().transpose() * (ball_.position - r.pose.translation());
+  const double reach = r.description.body.radius + 0.5 * field_.ballDiameter + kickReach;
+  // In front of the body, within a foot's reach: either foot, a quarter turn wide.
+  if (relative.norm() > reach || relative.x() <= 0.0 || std::abs(relative.y()) > relative.x()) return false;
+  const double direction = r.pose.theta + kick.direction + errorGauss(r.errors.kickDirection);
+  const double speed = std::max(0.0, kick.speed * (1.0 + errorGauss(r.errors.kickSpeed)));
+  ball_.velocity = speed * Eigen::Vector2d(std::cos(direction), std::sin(direction));
+  r.lastKick = time_;
+  ++kicks_;
+  return true;
 }
 
 void SimulatedWorld::step(double dt) {

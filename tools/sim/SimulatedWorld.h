@@ -22,6 +22,7 @@
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
+#include "representations/behavior/KickRequest.h"
 
 namespace fovea {
 
@@ -54,6 +55,21 @@ class SimulatedWorld {
   void fillInputs(std::size_t robot, Blackboard& blackboard);
   /// The head and walk commands that robot i's pipeline produced; they act from the next step.
   void applyRequests(std::size_t robot, const HeadJointRequest& head, const WalkRequest& walk);
+
+  /// Robot i's kick request: while it is active, the ball at one of its feet (within kickReach of
+  /// the body, in front) leaves at the requested speed and direction with the robot file's kick
+  /// noise, at most once per kickDuration (the kick's motion). Returns whether it kicked.
+  bool applyKick(std::size_t robot, const KickRequest& kick);
+  static constexpr double kickReach = 0.1;     ///< m beyond the body's radius and the ball's (a foot's length)
+  static constexpr double kickDuration = 1.0;  ///< s of one kick motion
+  /// The ball crossing a goal line between the posts, wholly, in the order it happened.
+  struct Goal {
+    double time = 0.0;          ///< s
+    bool opponentGoal = false;  ///< the goal at +x, which the own team attacks
+  };
+  const std::vector<Goal>& goals() const { return goals_; }
+  /// Kicks so far, all robots.
+  std::uint64_t kicks() const { return kicks_; }
 
   double time() const { return time_; }           ///< s since the start
   std::uint64_t cycle() const { return cycle_; }  ///< steps so far
@@ -163,6 +179,7 @@ class SimulatedWorld {
     cv::Mat lastImage;  ///< the last delivered frame, for dropped frames
     double lastImageTime = 0.0;
     std::uint64_t framesDropped = 0;
+    double lastKick = -1e9;  ///< s
   };
   struct Obstacle {
     ScenarioObstacle setup;
@@ -194,6 +211,8 @@ class SimulatedWorld {
   Ball ball_;
   std::mt19937_64 rng_;
   std::mt19937_64 errorRng_;  ///< the error sources' own stream
+  std::vector<Goal> goals_;
+  std::uint64_t kicks_ = 0;
   double time_ = 0.0;
   double lastDt_ = 0.033;
   std::uint64_t cycle_ = 0;

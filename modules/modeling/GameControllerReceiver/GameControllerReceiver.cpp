@@ -5,6 +5,7 @@
 #include "GameControllerPacket.h"
 #include "GameControllerPacketV12.h"
 #include "GameControllerReturnPacket.h"
+#include "GameControllerStateUpdate.h"
 #include "fovea/Module.h"
 #include "fovea/net/UdpSocket.h"
 #include "representations/modeling/BallModel.h"
@@ -50,6 +51,7 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
     socket_ = std::make_unique<fovea::UdpSocket>(
         fovea::UdpEndpoint::parse("bindAddress", params.bindAddress, params.port), false);
     state_.teamNumber = params.teamNumber;
+    state_.playerNumber = params.playerNumber;
   }
 
   void update() override {
@@ -87,112 +89,22 @@ class GameControllerReceiver : public fovea::Module<GameControllerReceiverParame
                " bytes, expected 198 (version 19) or 688 (version 12)");
         continue;
       }
-      // Both versions come on the same port with the same header; the version field tells them apart.
-      const int version = gameControllerVersionOf(bytes);
-      GameControllerPacket packet;
-      if (version == GameControllerPacketV12::kVersion) {
-        auto result = parseGameControllerPacketV12(bytes);
-        if (const auto* error = std::get_if<std::string>(&result)) {
-          reject(*error);
-          continue;
-        }
-        packet = fromVersion12(std::get<GameControllerPacketV12>(result));
-      } else {
-        auto result = parseGameControllerPacket(bytes);
-        if (const auto* error = std::get_if<std::string>(&result)) {
-          reject(*error);
-          continue;
-        }
-        packet = std::get<GameControllerPacket>(result);
+      const auto result = applyGameControllerDatagram(bytes, params.teamNumber, params.playerNumber, state_);
+      if (const auto* error = std::get_if<std::string>(&result)) {
+        reject(*error);
+        continue;
       }
-      if (apply(packet)) {
-        version_ = version;
-        ++state_.packetsReceived;
-        state_.timeOfLastPacket = now;
-        gameController_ = from;
-        gameController_.address.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
-      }
+      version_ = std::get<int>(result);
+      ++state_.packetsReceived;
+      state_.timeOfLastPacket = now;
+      gameController_ = from;
+      gameController_.address.sin_port = htons(static_cast<std::uint16_t>(params.returnPort));
     }
-  }
-
-  // The version-12 packet in version 19's terms, which GameState speaks: its secondary state is
-  // either a game phase or a set play, whose team is in secondaryStateInfo[0]. Version 12 has no
-  // clock-stopped flag and no message budget; they stay false and 0.
-  static GameControllerPacket fromVersion12(const GameControllerPacketV12& v12) {
-    GameControllerPacket p;
-    p.packetNumber = v12.packetNumber;
-    p.playersPerTeam = v12.playersPerTeam;
-    p.state = v12.state;
-    p.firstHalf = v12.firstHalf;
-    p.kickingTeam = v12.kickOffTeam;
-    p.secsRemaining = v12.secsRemaining;
-    p.secondaryTime = v12.secondaryTime;
-    if (v12.secondaryState <= 3) {
-      p.gamePhase = v12.secondaryState;  // normal, penalty shoot-out, overtime (extra time), timeout
-    } else {
-      // 4 direct free kick, 5 indirect free kick, 6 penalty kick, 7 corner kick, 8 goal kick, 9 throw-in
-      static constexpr std::uint8_t kSetPlay[] = {1, 2, 3, 6, 5, 4};
-      p.setPlay = kSetPlay[v12.secondaryState - 4];
-      p.kickingTeam = v12.secondaryStateInfo[0];
-    }
-    for (std::size_t t = 0; t < 2; ++t) {
-      const auto& from = v12.teams[t];
-      auto& to = p.teams[t];
-      to.teamNumber = from.teamNumber;
-      to.fieldPlayerColour = from.fieldPlayerColour;
-      to.score = from.score;
-      to.penaltyShot = from.penaltyShot;
-      to.singleShots = from.singleShots;
-      for (std::size_t r = 0; r < GameControllerPacketV12::kMaxPlayers; ++r) {
-        const auto& robot = from.players[r];
-        to.players[r] = {robot.penalty, robot.secsTillUnpenalised, robot.warnings, robot.yellowCards};
-        if (robot.goalKeeper) to.goalkeeper = static_cast<std::uint8_t>(r + 1);
-      }
-    }
-    return p;
   }
 
   void reject(const std::string& reason) {
     ++state_.packetsRejected;
     state_.lastRejectReason = reason;
-  }
-
-  // Copies a packet that concerns the own team into the state; other games are rejected.
-  bool apply(const GameControllerPacket& p) {
-    int own = -1;
-    for (int t = 0; t < 2; ++t)
-      if (p.teams[t].teamNumber == params.teamNumber) own = t;
-    if (own < 0) {
-      reject("GameController packet is for teams " + std::to_string(p.teams[0].teamNumber) + " and " +
-             std::to_string(p.teams[1].teamNumber) + ", not team " + std::to_string(params.teamNumber));
-      return false;
-    }
-    const auto& team = p.teams[own];
-    const auto& opponent = p.teams[1 - own];
-    state_.state = static_cast<GameState::State>(p.state);
-    state_.setPlay = static_cast<GameState::SetPlay>(p.setPlay);
-    state_.gamePhase = static_cast<GameState::GamePhase>(p.gamePhase);
-    state_.stopped = p.stopped != 0;
-    state_.firstHalf = p.firstHalf != 0;
-    state_.kickingTeam = p.kickingTeam;
-    state_.ownTeamKicking = p.kickingTeam == params.teamNumber;
-    state_.secsRemaining = p.secsRemaining;
-    state_.secondaryTime = p.secondaryTime;
-    state_.ownScore = team.score;
-    state_.opponentScore = opponent.score;
-    state_.opponentTeamNumber = opponent.teamNumber;
-    state_.messageBudget = team.messageBudget;
-    state_.players.resize(GameControllerPacket::kMaxPlayers);
-    for (std::size_t r = 0; r < GameControllerPacket::kMaxPlayers; ++r) {
-      const auto& robot = team.players[r];
-      state_.players[r] = {robot.penalty, static_cast<double>(robot.secsTillUnpenalised), robot.warnings,
-                           robot.cautions};
-    }
-    const auto& self = state_.players[static_cast<std::size_t>(params.playerNumber - 1)];
-    state_.ownPenalty = self.penalty;
-    state_.ownSecsTillUnpenalised = self.secsTillUnpenalised;
-    state_.penalised = self.penalty != 0;
-    return true;
   }
 
   void sendReturn() {
