@@ -77,10 +77,11 @@ std::vector<std::uint8_t> GameControllerBroadcaster::packet(double time) const {
 }
 
 void GameControllerBroadcaster::update(double time) {
-  const int before = state_;
+  bool changed = false;
   auto enter = [&](int state) {
     if (state != state_) stateSince_ = time;
     state_ = state;
+    changed = true;
   };
   while (nextEvent_ < setup_.events.size() && setup_.events[nextEvent_].time <= time) {
     const GameControllerEvent& e = setup_.events[nextEvent_++];
@@ -103,7 +104,8 @@ void GameControllerBroadcaster::update(double time) {
   }
   if (state_ == 3 && !playingSince_) playingSince_ = time;
   drain(time);
-  if (state_ != before || state_ != sentState_ || time - lastSend_ >= kSendInterval - 1e-9) broadcast(time);
+  // A change goes out at once (a new state, a penalty), as the GameController sends on every change.
+  if (changed || state_ != sentState_ || time - lastSend_ >= kSendInterval - 1e-9) broadcast(time);
 }
 
 bool GameControllerBroadcaster::goal(bool ownTeamScored, double time) {
