@@ -41,6 +41,8 @@ noise:
   odometryTranslation: 0.1        # assumption: 10 % of the distance walked (1 sigma)
   odometryRotation: 0.1           # assumption: 10 % of the angle turned
   odometryRotationPerMetre: 0.05  # assumption: rad of heading error per m walked
+  kickSpeed: 0.15                 # assumption: share of the requested ball speed (1 sigma); simulator only
+  kickDirection: 0.1              # assumption: rad (1 sigma), a foot meeting the ball off-centre; simulator only
 angularUncertainty:               # REFERENCE "Camera projection and uncertainty"
   standingTilt: 0.02
   standingPan: 0.04

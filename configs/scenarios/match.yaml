@@ -9,6 +9,16 @@ field: ../fields/kidsize-2011.yaml
 robot: ../../robots/dd2010.yaml
 robots:
   # Player 1 keeps goal; players 2 and 3 negotiate striker and supporter (RoleProvider team mode).
+  # The first robot is the one `fovea run` scores.
+  - name: self
+    role: striker
+    team: own
+    controller: cognition
+    pose: [-0.8, -2.0, 1.5708]
+    parameters:
+      TeamCommunication: {playerNumber: 2}
+      GameControllerReceiver: {playerNumber: 2}
+      SelfLocator: {startPose: [-0.8, -2.0, 1.5708]}
   - name: keeper
     role: goalie
     team: own
@@ -19,15 +29,6 @@ robots:
       GameControllerReceiver: {playerNumber: 1}
       RoleProvider: {initialRole: goalie}
       SelfLocator: {startPose: [-2.2, -2.0, 1.5708]}
-  - name: self
-    role: striker
-    team: own
-    controller: cognition
-    pose: [-0.8, -2.0, 1.5708]
-    parameters:
-      TeamCommunication: {playerNumber: 2}
-      GameControllerReceiver: {playerNumber: 2}
-      SelfLocator: {startPose: [-0.8, -2.0, 1.5708]}
   - name: supporter
     role: defender
     team: own

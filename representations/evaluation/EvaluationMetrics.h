@@ -216,6 +216,37 @@ struct NavigationMetrics {
   }
 };
 
+/// A match's figures for the scored robot (docs/match.md): with a GameController (GameState
+/// provided) and the navigation metrics. collisions, collisionSeconds and pathObserved are the
+/// navigation metrics' own, over the whole run.
+struct PlayMetrics {
+  std::uint64_t collisions = 0;   ///< contact events with true robots and obstacles
+  double collisionSeconds = 0.0;  ///< s with at least one contact
+  /// s from the first playing cycle to the first cycle the true ball touched the robot's foot
+  /// (within the Evaluator's playContact beyond its cylinder); negative: not yet (JSON null).
+  double firstBallContact = -1.0;
+  int goals = 0;                 ///< the own team's score as the GameController announced it at the end
+  int goalsAgainst = 0;          ///< the opponent's
+  double pathObserved = 0.0;     ///< %, as navigation.pathObserved
+  double playingSeconds = 0.0;   ///< s the GameController's state was playing
+
+  template <class Archive>
+  void save(Archive& ar) const {
+    ar(CEREAL_NVP(collisions), CEREAL_NVP(collisionSeconds));
+    if constexpr (cereal::traits::is_text_archive<Archive>::value) {
+      if (firstBallContact >= 0.0) ar(CEREAL_NVP(firstBallContact));
+      else ar(cereal::make_nvp("firstBallContact", nullptr));
+    } else {
+      ar(firstBallContact);
+    }
+    ar(CEREAL_NVP(goals), CEREAL_NVP(goalsAgainst), CEREAL_NVP(pathObserved), CEREAL_NVP(playingSeconds));
+  }
+  template <class Archive>
+  void load(Archive& ar) {
+    ar(collisions, collisionSeconds, firstBallContact, goals, goalsAgainst, pathObserved, playingSeconds);
+  }
+};
+
 /// What the Evaluator measured against GroundTruth, over the cycles after the warm-up
 /// (definitions in docs/evaluation.md and REFERENCE.md "Evaluation metrics"). Its JSON is the
 /// `metrics` object of summary.json: a metric appears only if the model it scores had a provider
@@ -235,11 +266,13 @@ struct EvaluationMetrics {
   ObstacleErrorTable obstacleErrors;  ///< Table I samples per model
   GhostMetrics ghosts;                ///< with the Evaluator's ghostTarget set
   NavigationMetrics navigation;       ///< with a Path provider
+  PlayMetrics play;                   ///< with navigation and a GameState provider
   bool hasBall = false;               ///< BallModel had a provider: ballValidity* are meaningful
   bool hasLocalization = false;       ///< RobotPose had a provider
   bool hasMap = false;                ///< ObstacleList had a provider
   bool hasGhosts = false;             ///< the ghost metric ran (ghostTarget set, VisionObstacleLayer provided)
   bool hasNavigation = false;         ///< Path and RobotDescription had providers
+  bool hasPlay = false;               ///< and GameState had a provider
 
   template <class Archive>
   void save(Archive& ar) const {
@@ -252,10 +285,12 @@ struct EvaluationMetrics {
       if (!obstacleErrors.models.empty()) ar(CEREAL_NVP(obstacleErrors));
       if (hasGhosts) ar(CEREAL_NVP(ghosts));
       if (hasNavigation) ar(CEREAL_NVP(navigation));
+      if (hasPlay) ar(CEREAL_NVP(play));
     } else {
       ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map,
          unseen, obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
       ar(navigation, hasNavigation);
+      ar(play, hasPlay);
     }
   }
   /// Binary only: the JSON form leaves out what was not computed and cannot be read back.
@@ -266,6 +301,7 @@ struct EvaluationMetrics {
     ar(cycles, ballValidity, ballValidityRaw, fieldObserved, frontObserved, frontObservable, localization, map, unseen,
        obstacleErrors, ghosts, hasBall, hasLocalization, hasMap, hasGhosts);
     ar(navigation, hasNavigation);
+    ar(play, hasPlay);
   }
 };
-FOVEA_REPRESENTATION(EvaluationMetrics, 5);
+FOVEA_REPRESENTATION(EvaluationMetrics, 6);

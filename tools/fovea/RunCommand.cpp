@@ -167,6 +167,13 @@ void addRunCommand(CLI::App& app) {
       const auto file = std::filesystem::path(o->out) / "summary.json";
       std::ofstream(file) << summary.dump(2) << "\n";
       std::cout << "summary: " << file.string() << "\n";
+      if (simulation && simulation->gameController()) {
+        const auto record = std::filesystem::path(o->out) / "gamecontroller";
+        simulation->gameController()->writeRecords(record);
+        std::cout << "GameController packets heard on loopback: " << record.string() << "/index.csv\n";
+        std::ofstream timeline(std::filesystem::path(o->out) / "match.csv");
+        for (const std::string& line : simulation->matchTimeline()) timeline << line << "\n";
+      }
     }
     if (figures) std::cout << figures->finish() << "\n";
   });

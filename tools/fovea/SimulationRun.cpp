@@ -7,7 +7,11 @@
 #include "FieldLoader.h"
 #include "RobotLoader.h"
 #include "SimulatorPlatform.h"
+#include <cmath>
+#include <sstream>
+
 #include "representations/behavior/KickRequest.h"
+#include "representations/behavior/RobotRole.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
@@ -145,6 +149,22 @@ void SimulationRun::runCycle() {
   const auto& goals = world_->goals();
   for (; goalsSeen_ < goals.size(); ++goalsSeen_) {
     if (gameController_) gameController_->goal(goals[goalsSeen_].opponentGoal, goals[goalsSeen_].time);
+  }
+  if (gameController_ && world_->cycle() % static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / cycleTime_))) == 1) {
+    static const char* kStates[] = {"initial", "ready", "set", "playing", "finished"};
+    if (timeline_.empty()) {
+      std::string header = "time,state,goals,goalsAgainst";
+      for (std::size_t i = 0; i < robots_.size(); ++i) header += "," + robotName(i);
+      timeline_.push_back(header);
+    }
+    std::ostringstream line;
+    line << world_->time() << ',' << kStates[gameController_->state()] << ',' << gameController_->ownScore() << ','
+         << gameController_->opponentScore();
+    for (auto& p : pipelines_) {
+      const bool has = p->blackboard().find(RepresentationTraits<RobotRole>::name) != nullptr;
+      line << ',' << (has ? roleName(p->blackboard().get<RobotRole>().role) : "-");
+    }
+    timeline_.push_back(line.str());
   }
 }
 

@@ -34,6 +34,9 @@ class SimulationRun {
   SimulatedWorld& world() { return *world_; }
   /// The scenario's GameController, or null when the scenario has no `gameController:`.
   const GameControllerBroadcaster* gameController() const { return gameController_.get(); }
+  /// With a GameController: once per simulated second, the time, the GameController's state, the
+  /// score and every cognition robot's RobotRole ("-" without one), as CSV lines with a header.
+  const std::vector<std::string>& matchTimeline() const { return timeline_; }
   std::size_t robotCount() const { return pipelines_.size(); }
   Pipeline& pipeline(std::size_t i) { return *pipelines_.at(i); }
   std::size_t worldIndex(std::size_t i) const { return robots_.at(i); }
@@ -46,6 +49,7 @@ class SimulationRun {
   std::vector<std::size_t> robots_;  ///< world indices of the cognition robots
   std::vector<std::unique_ptr<Pipeline>> pipelines_;
   std::unique_ptr<GameControllerBroadcaster> gameController_;
+  std::vector<std::string> timeline_;
   std::size_t goalsSeen_ = 0;  ///< of the world's goals, those told to the GameController
   double cycleTime_;
 };

@@ -67,7 +67,7 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
   d.camera.exposureTime = camera.number("exposureTime", Range::nonNegative("s", 0.1), 0.0);
 
   const YamlMap noise = r.map("noise", {"jointAngle", "imuAngle", "gyro", "acc", "odometryTranslation",
-                                        "odometryRotation", "odometryRotationPerMetre"});
+                                        "odometryRotation", "odometryRotationPerMetre", "kickSpeed", "kickDirection"});
   d.noise.jointAngle = noise.number("jointAngle", Range::nonNegative("rad", 0.5));
   d.noise.imuAngle = noise.number("imuAngle", Range::nonNegative("rad", 0.5));
   d.noise.gyro = noise.number("gyro", Range::nonNegative("rad/s", 5.0));
@@ -87,12 +87,17 @@ RobotDescription loadRobot(const std::filesystem::path& path) {
 RobotErrors loadRobotErrors(const std::filesystem::path& path) {
   const YamlMap r = YamlMap::file(path, kSections);
   RobotErrors e;
+  // The kick's spread is the robot's noise (`noise:`), but only the simulator applies it.
+  if (r.has("noise")) {
+    const YamlMap noise = r.openMap("noise");
+    e.kickSpeed = noise.number("kickSpeed", {0.0, 1.0, false, "(share of the speed)"}, 0.0);
+    e.kickDirection = noise.number("kickDirection", {0.0, 1.0, false, "rad"}, 0.0);
+  }
   if (!r.has("errors")) return e;
   const YamlMap m =
       r.map("errors", {"imageLatency", "imageJitter", "headBacklash", "calibration", "calibrationSigma", "imuLatency",
                        "imuDrift", "shock", "shockDecay", "droppedFrames", "blobRate", "blobRadius", "blobRange",
-                       "blobLifetime", "borderRobotRate", "borderRobotRange", "borderRobotLifetime", "rollingShutter", "kickSpeed",
-                       "kickDirection"});
+                       "blobLifetime", "borderRobotRate", "borderRobotRange", "borderRobotLifetime", "rollingShutter"});
   auto pair = [&](const std::string& key, const Range& range) {
     return m.has(key) ? m.vector2(key, range) : Eigen::Vector2d::Zero().eval();
   };
@@ -118,8 +123,6 @@ RobotErrors loadRobotErrors(const std::filesystem::path& path) {
   e.borderRobotRange = interval(m, "borderRobotRange", {0.0, 20.0, false, "m"}, e.borderRobotRange);
   e.borderRobotLifetime = m.number("borderRobotLifetime", {0.0, 10.0, false, "s"}, 0.0);
   e.rollingShutter = m.number("rollingShutter", {0.0, 0.1, false, "s"}, 0.0);
-  e.kickSpeed = m.number("kickSpeed", {0.0, 1.0, false, "(share of the speed)"}, 0.0);
-  e.kickDirection = m.number("kickDirection", {0.0, 1.0, false, "rad"}, 0.0);
   return e;
 }
 

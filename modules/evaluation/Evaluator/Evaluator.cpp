@@ -65,6 +65,7 @@
 #include "representations/behavior/Path.h"
 #include "representations/evaluation/EvaluationMetrics.h"
 #include "representations/modeling/BallModel.h"
+#include "representations/modeling/GameState.h"
 #include "representations/modeling/ObstacleList.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/OccupancyLayer.h"
@@ -104,6 +105,9 @@ struct EvaluatorParameters {
   double pathAhead = NavigationSettings{}.corridorAhead;         ///< m
   double pathNear = NavigationSettings{}.corridorNear;           ///< m
   double pathWindow = NavigationSettings{}.window;               ///< s
+  /// m beyond the robot's cylinder and the ball's radius at which the ball touches a foot (play
+  /// metrics' firstBallContact; assumption: a foot's length, where a kick reaches it).
+  double playContact = 0.1;
 };
 
 class Evaluator : public fovea::Module<EvaluatorParameters> {
@@ -113,7 +117,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.use(&Evaluator::pose_).use(&Evaluator::ball_).use(&Evaluator::obstacles_).use(&Evaluator::sectors_);
     d.use(&Evaluator::visionLayer_, "VisionObstacleLayer");
     d.use(&Evaluator::map_);
-    d.use(&Evaluator::path_).use(&Evaluator::robot_);
+    d.use(&Evaluator::path_).use(&Evaluator::robot_).use(&Evaluator::game_);
     d.provide(&Evaluator::metrics_);
     d.parameter("warmup", &Params::warmup, "time at the start of a run that is not scored")
         .withUnit("s")
@@ -187,6 +191,10 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     d.parameter("pathWindow", &Params::pathWindow, "a corridor cell counts as observed this long")
         .withUnit("s")
         .range(0.0, 3600.0);
+    d.parameter("playContact", &Params::playContact,
+                "distance beyond the robot's cylinder and the ball's radius at which the ball touches a foot (play)")
+        .withUnit("m")
+        .range(0.0, 1.0);
   }
 
   void initialize() override {
@@ -222,6 +230,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
       navigation_.observe(objects, truth, robot_->body.radius, now, carpet_, settings, metrics_->navigation);
       metrics_->hasNavigation = true;
     }
+    if (navigation && game_.provided()) scorePlay(truth, now, metrics_->navigation, metrics_->play);
     if (now < params.warmup) return;
 
     EvaluationMetrics& m = *metrics_;
@@ -229,6 +238,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     m.cycles = cycles_;
     scoreCoverage(now, m);
     if (navigation) navigation_.scorePath(*path_, truth, grid_, lastSeen_, now, settings, m.navigation);
+    if (m.hasPlay) m.play.pathObserved = m.navigation.pathObserved;
     if ((m.hasBall = ball_.provided())) scoreBall(truth, m);
     if ((m.hasLocalization = pose_.provided())) scoreLocalization(truth, m);
     const bool sample = now >= nextSample_;
@@ -461,6 +471,29 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
   UnseenRecall unseen_;
   Navigation navigation_;
   fovea::GridGeometry carpet_;  ///< the true map's grid (navigation)
+  fovea::In<GameState> game_;
+  double playingSince_ = -1.0;  ///< s, the first playing cycle
+  double lastTime_ = -1.0;      ///< s, the previous cycle (playingSeconds)
+
+  // From the start, not after the warm-up: the kick-off's ball contact may come early.
+  void scorePlay(const GroundTruth& truth, double now, const NavigationMetrics& navigation, PlayMetrics& play) {
+    const GameState& game = *game_;
+    const bool playing = game.connected && game.state == GameState::State::playing;
+    if (playing && lastTime_ >= 0.0) play.playingSeconds += now - lastTime_;
+    lastTime_ = now;
+    if (playing && playingSince_ < 0.0) playingSince_ = now;
+    const double touch = robot_->body.radius + truth.ballRadius + params.playContact;
+    if (playing && play.firstBallContact < 0.0 &&
+        (truth.ballPosition - truth.robotPose.translation()).norm() <= touch)
+      play.firstBallContact = now - playingSince_;
+    play.collisions = navigation.collisions;
+    play.collisionSeconds = navigation.collisionSeconds;
+    if (game.connected) {
+      play.goals = game.ownScore;
+      play.goalsAgainst = game.opponentScore;
+    }
+    metrics_->hasPlay = true;
+  }
 };
 
 FOVEA_MODULE(Evaluator, "Scores ball, coverage, localization and obstacle models against the simulator's ground truth")
