@@ -6,12 +6,17 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "GameControllerPacket.h"
 #include "GameControllerPacketV12.h"
 #include "GameControllerReturnPacket.h"
+#include "FieldLoader.h"
+#include "RobotLoader.h"
 #include "SimulationRun.h"
+#include "SimulatedWorld.h"
 #include "fovea/Config.h"
 #include "fovea/testing/Harness.h"
 #include "fovea/testing/Program.h"
@@ -83,7 +88,9 @@ TEST(Match, RobotsFollowTheGameControllerOverLoopbackAndTheRecordDecodes) {
   // Player 2 (robot 0) is penalised from 17 s to 19 s and only then; the keeper never.
   for (std::size_t i = 0; i < t.time.size(); ++i) {
     const bool penalty = t.time[i] > 17.0 + 0.04 && t.time[i] < 19.0;
-    if (t.time[i] < 17.0 || t.time[i] > 19.0 + 0.04 || penalty) EXPECT_EQ(t.penalised[0][i], penalty) << t.time[i];
+    if (t.time[i] < 17.0 || t.time[i] > 19.0 + 0.04 || penalty) {
+      EXPECT_EQ(t.penalised[0][i], penalty) << t.time[i];
+    }
     EXPECT_FALSE(t.penalised[1][i]);
   }
   // Initial: both stand where they were put.
@@ -172,4 +179,99 @@ TEST(Match, RobotsFollowTheVersion12GameControllerAndAnswerInKind) {
              Eigen::Vector2d(-0.5 * run.world().field().length + run.world().field().goalAreaLength, 0.0))
                 .norm(),
             0.3);
+}
+
+namespace {
+
+/// The kick scene's world without the robot file's error sources and kick noise.
+std::unique_ptr<fovea::SimulatedWorld> quietKickWorld() {
+  const fovea::Scenario scenario = fovea::loadScenario(FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
+  return std::make_unique<fovea::SimulatedWorld>(scenario, fovea::loadField(scenario.fieldFile),
+                                                 std::vector<RobotDescription>{fovea::loadRobot(scenario.robotFile)}, 1);
+}
+
+KickRequest kickAt(double direction, double speed) {
+  KickRequest k;
+  k.active = true;
+  k.direction = direction;
+  k.speed = speed;
+  return k;
+}
+
+}  // namespace
+
+TEST(Kick, LeavesTheFootAsRequestedAndRollsByTheFieldsDeceleration) {
+  auto world = quietKickWorld();
+  // Out of reach (0.4 m ahead), behind the robot, or not active: no kick.
+  world->setBall({2.4, 0.1}, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(world->applyKick(0, kickAt(0.0, 1.0)));
+  world->setBall({1.8, 0.1}, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(world->applyKick(0, kickAt(0.0, 1.0)));
+  world->setBall({2.2, 0.1}, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(world->applyKick(0, KickRequest{}));
+  // At the foot: the requested speed, 0.3 rad to the left of the robot's heading.
+  ASSERT_TRUE(world->applyKick(0, kickAt(0.3, 0.8)));
+  EXPECT_TRUE(world->ballVelocity().isApprox(0.8 * Eigen::Vector2d(std::cos(0.3), std::sin(0.3)), 1e-12));
+  // One kick per kick motion.
+  EXPECT_FALSE(world->applyKick(0, kickAt(0.0, 1.0)));
+  // It rolls v^2 / (2 a) before it stops (0.8 m here, short of the goal line and the carpet's edge).
+  const double a = world->field().ballRollingDeceleration;
+  for (int i = 0; i < 200; ++i) world->step(0.033);
+  const double rolled = (world->ballPosition() - Eigen::Vector2d(2.2, 0.1)).norm();
+  EXPECT_NEAR(rolled, 0.8 * 0.8 / (2.0 * a), 0.02);
+  EXPECT_LT(world->ballVelocity().norm(), 1e-9);
+}
+
+TEST(Goal, CountedWhenTheWholeBallCrossesTheLineBetweenThePosts) {
+  auto world = quietKickWorld();
+  const double line = 0.5 * world->field().length;
+  // Beside the posts: no goal.
+  world->setBall({line - 0.1, 1.0}, {1.0, 0.0});
+  for (int i = 0; i < 30; ++i) world->step(0.033);
+  EXPECT_TRUE(world->goals().empty());
+  // Between the posts into the opponent goal, then into the own goal.
+  world->setBall({line - 0.1, 0.2}, {1.0, 0.0});
+  for (int i = 0; i < 30; ++i) world->step(0.033);
+  ASSERT_EQ(world->goals().size(), 1u);
+  EXPECT_TRUE(world->goals()[0].opponentGoal);
+  world->setBall({-line + 0.1, -0.3}, {-1.0, 0.0});
+  for (int i = 0; i < 30; ++i) world->step(0.033);
+  ASSERT_EQ(world->goals().size(), 2u);
+  EXPECT_FALSE(world->goals()[1].opponentGoal);
+}
+
+// The striker lined up before the goal kicks, the simulator counts the goal, the GameController
+// goes to ready with the opponent's kick-off and the new score, then to set with the ball on the
+// centre mark, then to playing, and the robot hears all of it.
+TEST(Match, AKickScoresAndTheRefereeRestartsTheGame) {
+  fovea::cli::SimulationRun run(matchConfig(), fovea::testing::plugins(), 1,
+                                FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
+  double goalAt = -1.0, setAt = -1.0, playingAgainAt = -1.0;
+  for (int c = 0; c < 400 && playingAgainAt < 0.0; ++c) {
+    run.runCycle();
+    const double now = run.world().time();
+    const int state = run.gameController()->state();
+    if (goalAt < 0.0 && !run.world().goals().empty()) {
+      goalAt = now;
+      EXPECT_EQ(state, 1);  // ready at once
+      EXPECT_EQ(run.gameController()->ownScore(), 1);
+    }
+    if (goalAt >= 0.0 && setAt < 0.0 && state == 2) {
+      setAt = now;
+      EXPECT_TRUE(run.world().ballPosition().isZero(1e-9));  // placed on the centre mark
+    }
+    if (setAt >= 0.0 && state == 3) playingAgainAt = now;
+  }
+  ASSERT_GT(goalAt, 0.0) << "no goal; kicks " << run.world().kicks();
+  EXPECT_LT(goalAt, 6.0);
+  EXPECT_GE(run.world().kicks(), 1u);
+  ASSERT_GT(setAt, 0.0);
+  // The referee acts at the first cycle after its time: within one cycle.
+  EXPECT_NEAR(setAt - goalAt, 4.0, 0.07);
+  ASSERT_GT(playingAgainAt, 0.0);
+  EXPECT_NEAR(playingAgainAt - setAt, 1.0, 0.07);
+  const GameState& heard = run.pipeline(0).blackboard().get<GameState>();
+  EXPECT_EQ(heard.ownScore, 1);
+  EXPECT_EQ(heard.state, GameState::State::playing);
+  EXPECT_FALSE(heard.ownTeamKicking);  // the team that conceded kicks off
 }
