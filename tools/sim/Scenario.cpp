@@ -39,7 +39,7 @@ ScenarioGameController readGameController(const YamlMap& r) {
   if (!r.has("gameController")) return gc;
   const YamlMap m = r.map("gameController", {"version", "teams", "playersPerTeam", "readyAfterGoal", "setDuration", "events"});
   gc.enabled = true;
-  gc.version = m.integer("version", 12, 19);
+  gc.version = m.has("version") ? m.integer("version", 0, 255) : gc.version;
   if (gc.version != 12 && gc.version != 19) {
     throw ConfigError(m.where("version"), "'gameController.version' must be 19 or 12, not " + std::to_string(gc.version));
   }
