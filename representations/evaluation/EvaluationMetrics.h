@@ -225,17 +225,19 @@ struct PlayMetrics {
   /// s from the first playing cycle to the first cycle the true ball touched the robot's foot
   /// (within the Evaluator's playContact beyond its cylinder); negative: not yet (JSON null).
   double firstBallContact = -1.0;
-  int goals = 0;                 ///< the own team's score as the GameController announced it at the end
-  int goalsAgainst = 0;          ///< the opponent's
-  double pathObserved = 0.0;     ///< %, as navigation.pathObserved
-  double playingSeconds = 0.0;   ///< s the GameController's state was playing
+  int goals = 0;                ///< the own team's score as the GameController announced it at the end
+  int goalsAgainst = 0;         ///< the opponent's
+  double pathObserved = 0.0;    ///< %, as navigation.pathObserved
+  double playingSeconds = 0.0;  ///< s the GameController's state was playing
 
   template <class Archive>
   void save(Archive& ar) const {
     ar(CEREAL_NVP(collisions), CEREAL_NVP(collisionSeconds));
     if constexpr (cereal::traits::is_text_archive<Archive>::value) {
-      if (firstBallContact >= 0.0) ar(CEREAL_NVP(firstBallContact));
-      else ar(cereal::make_nvp("firstBallContact", nullptr));
+      if (firstBallContact >= 0.0)
+        ar(CEREAL_NVP(firstBallContact));
+      else
+        ar(cereal::make_nvp("firstBallContact", nullptr));
     } else {
       ar(firstBallContact);
     }

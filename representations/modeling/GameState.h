@@ -56,10 +56,10 @@ struct GameState {
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(state), CEREAL_NVP(setPlay), CEREAL_NVP(gamePhase), CEREAL_NVP(stopped), CEREAL_NVP(firstHalf),
        CEREAL_NVP(kickingTeam), CEREAL_NVP(ownTeamKicking), CEREAL_NVP(secsRemaining), CEREAL_NVP(secondaryTime),
-       CEREAL_NVP(teamNumber), CEREAL_NVP(playerNumber), CEREAL_NVP(ownScore), CEREAL_NVP(opponentScore), CEREAL_NVP(opponentTeamNumber),
-       CEREAL_NVP(messageBudget), CEREAL_NVP(players), CEREAL_NVP(ownPenalty), CEREAL_NVP(ownSecsTillUnpenalised),
-       CEREAL_NVP(penalised), CEREAL_NVP(connected), CEREAL_NVP(timeOfLastPacket), CEREAL_NVP(packetsReceived),
-       CEREAL_NVP(packetsRejected), CEREAL_NVP(lastRejectReason));
+       CEREAL_NVP(teamNumber), CEREAL_NVP(playerNumber), CEREAL_NVP(ownScore), CEREAL_NVP(opponentScore),
+       CEREAL_NVP(opponentTeamNumber), CEREAL_NVP(messageBudget), CEREAL_NVP(players), CEREAL_NVP(ownPenalty),
+       CEREAL_NVP(ownSecsTillUnpenalised), CEREAL_NVP(penalised), CEREAL_NVP(connected), CEREAL_NVP(timeOfLastPacket),
+       CEREAL_NVP(packetsReceived), CEREAL_NVP(packetsRejected), CEREAL_NVP(lastRejectReason));
   }
 };
 FOVEA_REPRESENTATION(GameState, 2);

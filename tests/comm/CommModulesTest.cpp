@@ -563,7 +563,8 @@ TEST(GameControllerReceiver, BadInputNeverChangesTheStateInEitherVersion) {
 
     std::vector<std::vector<std::uint8_t>> bad;
     for (const auto& packet : {buildGameControllerPacket(playingPacket()), valid}) {
-      for (std::size_t size : {0UL, 4UL, 5UL, 6UL, 100UL, packet.size() - 1}) bad.emplace_back(packet.begin(), packet.begin() + size);
+      for (std::size_t size : {0UL, 4UL, 5UL, 6UL, 100UL, packet.size() - 1})
+        bad.emplace_back(packet.begin(), packet.begin() + size);
     }
     auto v18 = buildGameControllerPacket(playingPacket());
     v18[4] = 18;

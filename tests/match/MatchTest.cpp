@@ -7,16 +7,16 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
+#include "FieldLoader.h"
 #include "GameControllerPacket.h"
 #include "GameControllerPacketV12.h"
 #include "GameControllerReturnPacket.h"
-#include "FieldLoader.h"
 #include "RobotLoader.h"
-#include "SimulationRun.h"
 #include "SimulatedWorld.h"
+#include "SimulationRun.h"
 #include "fovea/Config.h"
 #include "fovea/testing/Harness.h"
 #include "fovea/testing/Program.h"
@@ -36,9 +36,9 @@ constexpr const char* kScript = FOVEA_SOURCE_DIR "/tests/match/gc-states.yaml";
 
 struct Trace {
   std::vector<double> time;
-  std::vector<int> gcState;                    ///< the simulator's GameController
-  std::vector<std::vector<int>> robotState;    ///< per robot, its GameState
-  std::vector<std::vector<bool>> penalised;    ///< per robot
+  std::vector<int> gcState;                     ///< the simulator's GameController
+  std::vector<std::vector<int>> robotState;     ///< per robot, its GameState
+  std::vector<std::vector<bool>> penalised;     ///< per robot
   std::vector<std::vector<fovea::Pose2>> pose;  ///< per robot, true
 };
 
@@ -83,7 +83,8 @@ TEST(Match, RobotsFollowTheGameControllerOverLoopbackAndTheRecordDecodes) {
 
   // Every robot's state is the GameController's in every cycle once the first packet is out.
   for (std::size_t r = 0; r < 2; ++r) {
-    for (std::size_t i = 0; i < t.time.size(); ++i) ASSERT_EQ(t.robotState[r][i], t.gcState[i]) << "robot " << r << " at " << t.time[i] << " s";
+    for (std::size_t i = 0; i < t.time.size(); ++i)
+      ASSERT_EQ(t.robotState[r][i], t.gcState[i]) << "robot " << r << " at " << t.time[i] << " s";
   }
   // Player 2 (robot 0) is penalised from 17 s to 19 s and only then; the keeper never.
   for (std::size_t i = 0; i < t.time.size(); ++i) {
@@ -187,7 +188,8 @@ namespace {
 std::unique_ptr<fovea::SimulatedWorld> quietKickWorld() {
   const fovea::Scenario scenario = fovea::loadScenario(FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
   return std::make_unique<fovea::SimulatedWorld>(scenario, fovea::loadField(scenario.fieldFile),
-                                                 std::vector<RobotDescription>{fovea::loadRobot(scenario.robotFile)}, 1);
+                                                 std::vector<RobotDescription>{fovea::loadRobot(scenario.robotFile)},
+                                                 1);
 }
 
 KickRequest kickAt(double direction, double speed) {
@@ -244,8 +246,7 @@ TEST(Goal, CountedWhenTheWholeBallCrossesTheLineBetweenThePosts) {
 // goes to ready with the opponent's kick-off and the new score, then to set with the ball on the
 // centre mark, then to playing, and the robot hears all of it.
 TEST(Match, AKickScoresAndTheRefereeRestartsTheGame) {
-  fovea::cli::SimulationRun run(matchConfig(), fovea::testing::plugins(), 1,
-                                FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
+  fovea::cli::SimulationRun run(matchConfig(), fovea::testing::plugins(), 1, FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
   double goalAt = -1.0, setAt = -1.0, playingAgainAt = -1.0;
   for (int c = 0; c < 400 && playingAgainAt < 0.0; ++c) {
     run.runCycle();

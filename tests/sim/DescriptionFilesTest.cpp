@@ -204,15 +204,20 @@ TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
                 " (paths are relative to the scenario file)");
   // The scripted GameController (docs/scenarios.md): version, order and states are checked.
   const std::string robot = "  - {name: a, team: own, controller: cognition, pose: [0, 0, 0]}\n";
-  EXPECT_EQ(errorOf(load, scenario("s7.yaml", robot + "gameController: {version: 15, events: [{time: 0, state: ready}]}\n")),
-            "F:6:27: 'gameController.version' must be 19 or 12, not 15");
-  EXPECT_EQ(errorOf(load, scenario("s8.yaml", robot + "gameController: {events: [{time: 2, state: ready}, {time: 1, state: set}]}\n")),
-            "F:6:59: gameController events must be in time order");
-  EXPECT_EQ(errorOf(load, scenario("s9.yaml", robot + "gameController: {events: [{time: 0, state: kickoff}]}\n")),
-            "F:6:44: 'gameController.events[0].state' must be one of initial, ready, set, playing, finished, got 'kickoff'");
+  EXPECT_EQ(
+      errorOf(load, scenario("s7.yaml", robot + "gameController: {version: 15, events: [{time: 0, state: ready}]}\n")),
+      "F:6:27: 'gameController.version' must be 19 or 12, not 15");
+  EXPECT_EQ(
+      errorOf(load, scenario("s8.yaml",
+                             robot + "gameController: {events: [{time: 2, state: ready}, {time: 1, state: set}]}\n")),
+      "F:6:59: gameController events must be in time order");
+  EXPECT_EQ(
+      errorOf(load, scenario("s9.yaml", robot + "gameController: {events: [{time: 0, state: kickoff}]}\n")),
+      "F:6:44: 'gameController.events[0].state' must be one of initial, ready, set, playing, finished, got 'kickoff'");
   EXPECT_EQ(errorOf(load, scenario("s10.yaml", robot + "gameController: {events: []}\n")),
             "F:6:17: 'gameController.events' must list at least one event");
-  EXPECT_EQ(errorOf(load, scenario("s11.yaml", robot + "gameController: {teams: [3, 3], events: [{time: 0, state: set}]}\n")),
-            "F:6:25: 'gameController.teams' must be two different team numbers");
+  EXPECT_EQ(
+      errorOf(load, scenario("s11.yaml", robot + "gameController: {teams: [3, 3], events: [{time: 0, state: set}]}\n")),
+      "F:6:25: 'gameController.teams' must be two different team numbers");
   fs::remove_all(scratchDir());
 }

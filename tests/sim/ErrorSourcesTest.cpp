@@ -4,12 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <iterator>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string_view>
 
 #include "SimTestScene.h"
@@ -141,7 +140,8 @@ TEST(ErrorSources, LoadedFromTheRobotFileWithLocatedErrors) {
   std::ifstream robotFile("robots/dd2010.yaml");
   const auto robotLines = std::count(std::istreambuf_iterator<char>(robotFile), {}, '\n');
   EXPECT_NE(message("errors:\n  imageLatnecy: 0.03\n")
-                .find(":" + std::to_string(robotLines + 2) + ":3: unknown key 'errors.imageLatnecy' (did you mean 'imageLatency'?)"),
+                .find(":" + std::to_string(robotLines + 2) +
+                      ":3: unknown key 'errors.imageLatnecy' (did you mean 'imageLatency'?)"),
             std::string::npos)
       << message("errors:\n  imageLatnecy: 0.03\n");
   EXPECT_NE(message("errors:\n  droppedFrames: 1.0\n").find("'errors.droppedFrames' must be below 1"),

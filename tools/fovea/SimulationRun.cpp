@@ -4,12 +4,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "FieldLoader.h"
-#include "RobotLoader.h"
-#include "SimulatorPlatform.h"
 #include <cmath>
 #include <sstream>
 
+#include "FieldLoader.h"
+#include "RobotLoader.h"
+#include "SimulatorPlatform.h"
 #include "representations/behavior/KickRequest.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/platform/HeadJointRequest.h"
@@ -110,8 +110,8 @@ void SimulationRun::build(const PipelineConfig& config, const Registry& registry
   separateTeamTraffic(shared);
   if (world_->scenario().gameController.enabled) {
     const auto [port, returnPort] = gameControllerPorts(shared);
-    gameController_ = std::make_unique<GameControllerBroadcaster>(world_->scenario().gameController,
-                                                                  "127.255.255.255", port, returnPort);
+    gameController_ = std::make_unique<GameControllerBroadcaster>(world_->scenario().gameController, "127.255.255.255",
+                                                                  port, returnPort);
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     // The robot's own parameters from the scenario win over the configuration's; the pipeline
@@ -150,7 +150,8 @@ void SimulationRun::runCycle() {
   for (; goalsSeen_ < goals.size(); ++goalsSeen_) {
     if (gameController_) gameController_->goal(goals[goalsSeen_].opponentGoal, goals[goalsSeen_].time);
   }
-  if (gameController_ && world_->cycle() % static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / cycleTime_))) == 1) {
+  if (gameController_ &&
+      world_->cycle() % static_cast<std::uint64_t>(std::max(1.0, std::round(1.0 / cycleTime_))) == 1) {
     static const char* kStates[] = {"initial", "ready", "set", "playing", "finished"};
     if (timeline_.empty()) {
       std::string header = "time,state,goals,goalsAgainst";

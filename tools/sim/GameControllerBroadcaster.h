@@ -25,7 +25,7 @@ class GameControllerBroadcaster {
  public:
   /// One datagram heard on loopback.
   struct Record {
-    double time = 0.0;  ///< s, simulation time at which it was heard
+    double time = 0.0;          ///< s, simulation time at which it was heard
     bool returnPacket = false;  ///< a robot's answer; else the GameController's own packet
     std::vector<std::uint8_t> bytes;
   };
@@ -69,11 +69,11 @@ class GameControllerBroadcaster {
   UdpEndpoint destination_;
   std::size_t nextEvent_ = 0;
   int state_ = 0;
-  std::string kickOff_;                        ///< "own", "opponent" or empty
+  std::string kickOff_;                         ///< "own", "opponent" or empty
   std::vector<std::pair<int, int>> penalties_;  ///< own player number, penalty code
-  int score_[2] = {0, 0};                      ///< own, opponent
-  std::optional<double> setAt_;                ///< the referee's set after a goal
-  std::optional<double> playAt_;               ///< and its playing
+  int score_[2] = {0, 0};                       ///< own, opponent
+  std::optional<double> setAt_;                 ///< the referee's set after a goal
+  std::optional<double> playAt_;                ///< and its playing
   double stateSince_ = 0.0;
   bool placeBall_ = false;
   std::optional<double> playingSince_;

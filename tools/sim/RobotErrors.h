@@ -47,8 +47,9 @@ struct RobotErrors {
   /// Rolling shutter: the rows are exposed one after the other over this time, s, top row first;
   /// the last row's exposure is the image's (imageLatency before the cycle reads the joints).
   double rollingShutter = 0.0;
-  /// Kick noise (the robot file's `noise: kickSpeed, kickDirection`): the ball leaves the foot at the requested speed times (1 + N(0, kickSpeed)) and
-  /// in the requested direction plus N(0, kickDirection) rad (a foot meets the ball off-centre).
+  /// Kick noise (the robot file's `noise: kickSpeed, kickDirection`): the ball leaves the foot at the requested speed
+  /// times (1 + N(0, kickSpeed)) and in the requested direction plus N(0, kickDirection) rad (a foot meets the ball
+  /// off-centre).
   double kickSpeed = 0.0;
   double kickDirection = 0.0;  ///< rad
 };

@@ -37,11 +37,13 @@ std::vector<Waypoint> readWaypoints(const YamlMap& r) {
 ScenarioGameController readGameController(const YamlMap& r) {
   ScenarioGameController gc;
   if (!r.has("gameController")) return gc;
-  const YamlMap m = r.map("gameController", {"version", "teams", "playersPerTeam", "readyAfterGoal", "setDuration", "events"});
+  const YamlMap m =
+      r.map("gameController", {"version", "teams", "playersPerTeam", "readyAfterGoal", "setDuration", "events"});
   gc.enabled = true;
   gc.version = m.has("version") ? m.integer("version", 0, 255) : gc.version;
   if (gc.version != 12 && gc.version != 19) {
-    throw ConfigError(m.where("version"), "'gameController.version' must be 19 or 12, not " + std::to_string(gc.version));
+    throw ConfigError(m.where("version"),
+                      "'gameController.version' must be 19 or 12, not " + std::to_string(gc.version));
   }
   if (m.has("teams")) {
     const Eigen::Vector2d teams = m.vector2("teams", {0.0, 254.0, false, "(team numbers: own, opponent)"});
@@ -49,9 +51,11 @@ ScenarioGameController readGameController(const YamlMap& r) {
     gc.opponentTeam = static_cast<int>(teams.y());
     if (teams.x() != gc.ownTeam || teams.y() != gc.opponentTeam)
       throw ConfigError(m.where("teams"), "'gameController.teams' must be whole team numbers");
-    if (gc.ownTeam == gc.opponentTeam) throw ConfigError(m.where("teams"), "'gameController.teams' must be two different team numbers");
+    if (gc.ownTeam == gc.opponentTeam)
+      throw ConfigError(m.where("teams"), "'gameController.teams' must be two different team numbers");
   }
-  gc.playersPerTeam = m.has("playersPerTeam") ? m.integer("playersPerTeam", 1, gc.version == 12 ? 11 : 20) : gc.playersPerTeam;
+  gc.playersPerTeam =
+      m.has("playersPerTeam") ? m.integer("playersPerTeam", 1, gc.version == 12 ? 11 : 20) : gc.playersPerTeam;
   gc.readyAfterGoal = m.number("readyAfterGoal", Range::positive("s", 120.0), gc.readyAfterGoal);
   gc.setDuration = m.number("setDuration", Range::positive("s", 120.0), gc.setDuration);
   const int maxPlayer = gc.version == 12 ? 11 : 20;
@@ -83,7 +87,8 @@ ScenarioGameController readGameController(const YamlMap& r) {
 
 Scenario loadScenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController"});
+  const YamlMap r =
+      YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController"});
   Scenario s;
   s.file = path;
   s.description = r.text("description", "");

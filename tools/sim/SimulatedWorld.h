@@ -17,12 +17,12 @@
 #include "fovea/math/CameraModel.h"
 #include "fovea/math/Pose2.h"
 #include "fovea/math/Pose3.h"
+#include "representations/behavior/KickRequest.h"
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/GroundTruth.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
-#include "representations/behavior/KickRequest.h"
 
 namespace fovea {
 

@@ -34,14 +34,14 @@
 #include "representations/platform/FieldDimensions.h"
 
 struct MatchBehaviorParameters {
-  double standoff = 0.25;      ///< m, assumption: the robot's radius, the ball's and a foot's length
-  double kickStandoff = 0.19;  ///< m: ball to robot centre for the kick, in reach of a foot, off the body
-  double lineUpDistance = 0.1;  ///< m: the robot counts as lined up within this of the line-up pose
-  double lineUpHeading = 0.25;  ///< rad: and facing the kick within this
-  double ballLateral = 0.08;    ///< m: and with the ball at most this far beside its centre line
-  double keepTarget = 10.0;     ///< s, assumption: a ball lying still stays where it was last seen
-  double maxKickSpeed = 3.0;    ///< m/s, assumption: a KidSize kick's ball speed
-  double kickOvershoot = 1.0;   ///< m the ball should roll beyond the goal line's centre
+  double standoff = 0.25;        ///< m, assumption: the robot's radius, the ball's and a foot's length
+  double kickStandoff = 0.19;    ///< m: ball to robot centre for the kick, in reach of a foot, off the body
+  double lineUpDistance = 0.1;   ///< m: the robot counts as lined up within this of the line-up pose
+  double lineUpHeading = 0.25;   ///< rad: and facing the kick within this
+  double ballLateral = 0.08;     ///< m: and with the ball at most this far beside its centre line
+  double keepTarget = 10.0;      ///< s, assumption: a ball lying still stays where it was last seen
+  double maxKickSpeed = 3.0;     ///< m/s, assumption: a KidSize kick's ball speed
+  double kickOvershoot = 1.0;    ///< m the ball should roll beyond the goal line's centre
   double kickOffDistance = 0.2;  ///< m outside the centre circle when the opponent kicks off
   double supportShare = 0.5;     ///< share of the way from the own goal centre to the ball
   double supportOffset = 0.6;    ///< m beside the goal-ball line
@@ -53,11 +53,14 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
     d.require(&MatchBehavior::ball_).require(&MatchBehavior::field_).require(&MatchBehavior::role_);
     d.require(&MatchBehavior::pose_).use(&MatchBehavior::game_);
     d.provide(&MatchBehavior::target_).provide(&MatchBehavior::kick_);
-    d.parameter("standoff", &Params::standoff, "distance of the line-up pose behind the ball").withUnit("m").range(0.0, 2.0);
+    d.parameter("standoff", &Params::standoff, "distance of the line-up pose behind the ball")
+        .withUnit("m")
+        .range(0.0, 2.0);
     d.parameter("kickStandoff", &Params::kickStandoff, "distance from the ball of the robot's centre when it kicks")
         .withUnit("m")
         .range(0.0, 1.0);
-    d.parameter("lineUpDistance", &Params::lineUpDistance, "distance from the line-up pose within which the robot kicks")
+    d.parameter("lineUpDistance", &Params::lineUpDistance,
+                "distance from the line-up pose within which the robot kicks")
         .withUnit("m")
         .range(0.0, 1.0);
     d.parameter("lineUpHeading", &Params::lineUpHeading, "heading error to the kick within which the robot kicks")
@@ -69,11 +72,14 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
     d.parameter("keepTarget", &Params::keepTarget, "time after the last ball percept the ball stays the target")
         .withUnit("s")
         .range(0.0, 60.0);
-    d.parameter("maxKickSpeed", &Params::maxKickSpeed, "fastest ball speed a kick asks for").withUnit("m/s").range(0.1, 20.0);
+    d.parameter("maxKickSpeed", &Params::maxKickSpeed, "fastest ball speed a kick asks for")
+        .withUnit("m/s")
+        .range(0.1, 20.0);
     d.parameter("kickOvershoot", &Params::kickOvershoot, "distance the kicked ball should roll beyond the goal line")
         .withUnit("m")
         .range(0.0, 10.0);
-    d.parameter("kickOffDistance", &Params::kickOffDistance, "distance outside the centre circle at the opponent's kick-off")
+    d.parameter("kickOffDistance", &Params::kickOffDistance,
+                "distance outside the centre circle at the opponent's kick-off")
         .withUnit("m")
         .range(0.0, 3.0);
     d.parameter("supportShare", &Params::supportShare, "supporter's share of the way from the own goal to the ball")
@@ -98,8 +104,8 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
     }
     if (state != GameState::State::playing) return;
     const BallModel& ball = *ball_;
-    const bool known = (ball.valid || (ball.everSeen && ball.timeSinceLastSeen <= params.keepTarget)) &&
-                       ball.position.allFinite();
+    const bool known =
+        (ball.valid || (ball.everSeen && ball.timeSinceLastSeen <= params.keepTarget)) && ball.position.allFinite();
     switch (role_->role) {
       case RobotRole::Role::striker:
         if (known) strike(ball.position, target, kick);
@@ -174,15 +180,18 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
   }
 
   bool inOwnGoalArea(const Eigen::Vector2d& ball) const {
-    return ball.x() < -0.5 * field_->length + field_->goalAreaLength && std::abs(ball.y()) < 0.5 * field_->goalAreaWidth;
+    return ball.x() < -0.5 * field_->length + field_->goalAreaLength &&
+           std::abs(ball.y()) < 0.5 * field_->goalAreaWidth;
   }
 
   fovea::Pose2 goaliePose(const Eigen::Vector2d& ball) const {
     const Eigen::Vector2d goal = goalCentre(false);
     const double lineX = goal.x() + std::max(field_->goalAreaLength, 0.0);
     double y = 0.0;
-    if (ball.x() > lineX + 1e-6) y = goal.y() + (ball.y() - goal.y()) * (lineX - goal.x()) / (ball.x() - goal.x());
-    else y = ball.y();
+    if (ball.x() > lineX + 1e-6)
+      y = goal.y() + (ball.y() - goal.y()) * (lineX - goal.x()) / (ball.x() - goal.x());
+    else
+      y = ball.y();
     const double half = 0.5 * (field_->goalAreaLength > 0.0 ? field_->goalAreaWidth : 1.0);
     y = std::clamp(y, -half, half);
     const Eigen::Vector2d at(lineX, y);
@@ -211,10 +220,14 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
     const double penaltyLine = -half + field_->penaltyMarkDistance;
     const double quarter = 0.25 * field_->width;
     switch (player) {
-      case 1: return {-half + std::max(field_->goalAreaLength, 0.0), 0.0, 0.0};
-      case 2: return {ownKickOff ? -params.standoff : -(circle + params.kickOffDistance), 0.0, 0.0};
-      case 3: return {penaltyLine, quarter, 0.0};
-      case 4: return {penaltyLine, -quarter, 0.0};
+      case 1:
+        return {-half + std::max(field_->goalAreaLength, 0.0), 0.0, 0.0};
+      case 2:
+        return {ownKickOff ? -params.standoff : -(circle + params.kickOffDistance), 0.0, 0.0};
+      case 3:
+        return {penaltyLine, quarter, 0.0};
+      case 4:
+        return {penaltyLine, -quarter, 0.0};
       default: {
         // Further players share the line half-way between the penalty marks and the centre line.
         const double y = (player % 2 == 0 ? -1.0 : 1.0) * 0.5 * quarter * static_cast<double>((player - 3) / 2);

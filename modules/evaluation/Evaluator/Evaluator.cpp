@@ -483,8 +483,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
     lastTime_ = now;
     if (playing && playingSince_ < 0.0) playingSince_ = now;
     const double touch = robot_->body.radius + truth.ballRadius + params.playContact;
-    if (playing && play.firstBallContact < 0.0 &&
-        (truth.ballPosition - truth.robotPose.translation()).norm() <= touch)
+    if (playing && play.firstBallContact < 0.0 && (truth.ballPosition - truth.robotPose.translation()).norm() <= touch)
       play.firstBallContact = now - playingSince_;
     play.collisions = navigation.collisions;
     play.collisionSeconds = navigation.collisionSeconds;
