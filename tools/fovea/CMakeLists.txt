@@ -1,7 +1,7 @@
 file(GLOB FOVEA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The figures and the terminal report are libraries of their own so that tests can draw and
 # format without the program.
-set(FOVEA_FIGURE_SOURCES Figures.cpp FiguresIndex.cpp GazeFigures.cpp BlackboardCopy.cpp)
+set(FOVEA_FIGURE_SOURCES Figures.cpp FiguresIndex.cpp GazeFigures.cpp BlackboardCopy.cpp MatchFigure.cpp)
 set(FOVEA_REPORT_SOURCES Progress.cpp RunReport.cpp)
 foreach(source ${FOVEA_FIGURE_SOURCES} ${FOVEA_REPORT_SOURCES})
   list(REMOVE_ITEM FOVEA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})

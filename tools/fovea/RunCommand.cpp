@@ -3,12 +3,14 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "Cli.h"
 #include "Experiment.h"
 #include "Figures.h"
 #include "LiveView.h"
+#include "MatchFigure.h"
 #include "Progress.h"
 #include "RunReport.h"
 #include "SimulationRun.h"
@@ -173,6 +175,16 @@ void addRunCommand(CLI::App& app) {
         std::cout << "GameController packets heard on loopback: " << record.string() << "/index.csv\n";
         std::ofstream timeline(std::filesystem::path(o->out) / "match.csv");
         for (const std::string& line : simulation->matchTimeline()) timeline << line << "\n";
+        const MatchTimeline match = parseMatchTimeline(simulation->matchTimeline());
+        if (!match.samples.empty()) {
+          const auto plot = std::filesystem::path(o->out) / "figures" / "roles.png";
+          std::filesystem::create_directories(plot.parent_path());
+          const cv::Mat image =
+              rolesFigure(match, "Roles over time: " + o->config + ", seed " + std::to_string(o->seed));
+          if (!cv::imwrite(plot.string(), image)) throw std::runtime_error("cannot write " + plot.string());
+          std::cout << "match timeline: " << (std::filesystem::path(o->out) / "match.csv").string() << ", roles plot "
+                    << plot.string() << "\n";
+        }
       }
     }
     if (figures) std::cout << figures->finish() << "\n";
