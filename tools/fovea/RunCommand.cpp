@@ -82,7 +82,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("config", o->config, "pipeline file (YAML), or an experiment name for its pipeline")->required();
   cmd->add_option("--cycles", o->cycles, "number of cycles (default: one simulated minute)");
   cmd->add_option("--seed", o->seed, "random seed of the simulation")->capture_default_str();
-  cmd->add_option("--out", o->out, "directory for summary.json");
+  cmd->add_option("--out", o->out, "directory for summary.json (and, in a match, match.csv and figures/roles.png)");
   cmd->add_option("--scenario", o->scenario, "scenario file, instead of the configuration's");
   cmd->add_option("--field", o->field, "field file, instead of the scenario's");
   cmd->add_option("--snapshots", o->snapshots, "directory for the figures of the first robot (docs/figures.md)");
