@@ -44,3 +44,5 @@ angularUncertainty:
   standingPan: 0.04
   walkingTilt: 0.04
   walkingPan: 0.04
+errors:
+  whiteBalance: 5500              # assumption: K, white balance fixed by hand for daylight (simulator only)

@@ -85,8 +85,9 @@ inline int band(double d) { return d < 1.0 ? 0 : d < 2.0 ? 1 : d < 4.0 ? 2 : -1;
 }  // namespace line_measures
 
 /// `frames` views from random places on the 2024 field (modern KidSize robot, seeded), head
-/// turned and tilted at random so that lines from 0.3 m to beyond 4 m are in view.
-inline LineFigures measureLines(int frames, std::uint64_t seed = 1) {
+/// turned and tilted at random so that lines from 0.3 m to beyond 4 m are in view; in flat light
+/// or in the sports hall of configs/scenarios/kidsize-2024-hall.yaml (the same views).
+inline LineFigures measureLines(int frames, std::uint64_t seed = 1, bool hall = false) {
   using namespace line_measures;
   LineFigures fig;
   std::mt19937_64 rng(seed);
@@ -96,7 +97,8 @@ inline LineFigures measureLines(int frames, std::uint64_t seed = 1) {
   double circleSum = 0.0;
   for (int frame = 0; frame < frames; ++frame) {
     const double x = ux(rng), y = uy(rng), theta = uth(rng);
-    VisionRig::Setup setup = field2024Setup(fovea::Pose2(x, y, theta));
+    VisionRig::Setup setup =
+        hall ? hall2024Setup(fovea::Pose2(x, y, theta)) : field2024Setup(fovea::Pose2(x, y, theta));
     setup.seed = seed * 1000 + static_cast<std::uint64_t>(frame);
     VisionRig rig(setup);
     rig.setHead(upan(rng), utilt(rng));

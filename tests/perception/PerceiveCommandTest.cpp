@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -42,12 +43,15 @@ struct RenderedFrame {
   std::string arguments;  // --robot, --field, --head and --imu as the rig's sensors measured them
 };
 
-RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::string& name) {
-  VisionRig::Setup setup = field2024Setup(fovea::Pose2(2.2, 0.4, 0.1));
+// hall: in the sports hall of configs/scenarios/kidsize-2024-hall.yaml, looking further up (tilt
+// 0.15 rad) so that the wall and the white door behind the goal are in the image too.
+RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::string& name, bool hall = false) {
+  const fovea::Pose2 robot(2.2, 0.4, 0.1);
+  VisionRig::Setup setup = hall ? hall2024Setup(robot) : field2024Setup(robot);
   setup.ball = {3.2, 0.2};
   RenderedFrame f;
   f.rig = std::make_unique<VisionRig>(setup);
-  f.rig->setHead(0.0, 0.3);
+  f.rig->setHead(0.0, hall ? 0.15 : 0.3);
   f.rig->frame();
   EXPECT_TRUE(cv::imwrite((dir / name).string(), f.rig->blackboard().get<CameraImage>().image));
   const auto& joints = f.rig->blackboard().get<JointAngles>();
@@ -57,9 +61,9 @@ RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::s
   return f;
 }
 
-TEST(PerceiveCommand, GivesThePipelinesPerceptsOnTheSameFrame) {
+void expectThePipelinesPercepts(bool hall) {
   const fovea::testing::TemporaryDirectory dir("fovea-perceive");
-  const RenderedFrame f = render(dir, "goal.png");
+  const RenderedFrame f = render(dir, "goal.png", hall);
   const ProgramResult r = runFovea("perceive " + (dir / "goal.png").string() + " " + f.arguments + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto objects = jsonLines(r.out);
@@ -85,7 +89,70 @@ TEST(PerceiveCommand, GivesThePipelinesPerceptsOnTheSameFrame) {
   ASSERT_EQ(j.at("balls").size(), 1u);
   EXPECT_NEAR(j["balls"][0].at("distance").get<double>(), f.rig->ball().distance, 1e-9);
   EXPECT_EQ(j.at("fieldBoundary").size(), f.rig->boundary().points.size());
+  for (std::size_t i = 0; i < f.rig->boundary().points.size(); ++i)
+    EXPECT_NEAR(j["fieldBoundary"][i][1].get<double>(), f.rig->boundary().points[i].y(), 1e-9);
   EXPECT_TRUE(j.at("obstacles").is_array());
+}
+
+TEST(PerceiveCommand, GivesThePipelinesPerceptsOnTheSameFrame) { expectThePipelinesPercepts(false); }
+
+TEST(PerceiveCommand, GivesThePipelinesPerceptsOnTheSameFrameInTheHall) { expectThePipelinesPercepts(true); }
+
+// In the hall, looking at the opponent goal with a white door in the wall behind it: the
+// boundary drawn in the debug image follows the carpet's true far edge, and every goal post
+// reported is one of the goal's (none on the door, the wall or the white objects).
+TEST(PerceiveCommand, InTheHallTheBoundaryHugsTheFieldAndNoPostStandsOnTheDoor) {
+  const fovea::testing::TemporaryDirectory dir("fovea-perceive");
+  const RenderedFrame f = render(dir, "hall.png", true);
+  VisionRig& rig = *f.rig;
+  const FieldDimensions& field = rig.world().field();
+  const fovea::Lighting lighting = *fovea::loadScenario("configs/scenarios/kidsize-2024-hall.yaml").lighting;
+  // The door (the scenario's first, in the wall behind the opponent goal) is in the image.
+  const auto door = rig.world().camera(0).project(
+      rig.world().cameraPose(0), {field.carpetHalfLength() + lighting.hallMargin, lighting.doors.at(0).position, 1.0});
+  ASSERT_TRUE(door && rig.world().camera(0).inImage(*door));
+  const ProgramResult r = runFovea("perceive " + (dir / "hall.png").string() + " " + f.arguments + " --json --debug " +
+                                   (dir / "debug").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = jsonLines(r.out).at(0);
+  const fovea::Pose2 robot = rig.world().robotPose(0);
+  const auto& goal = field.goals;
+  EXPECT_GE(j.at("goalPosts").size(), 1u);
+  for (const auto& post : j["goalPosts"]) {
+    const double bearing = post.at("bearing").get<double>();
+    const double distance = post.at("distance").get<double>();
+    const Eigen::Vector2d at = robot * Eigen::Vector2d(distance * std::cos(bearing), distance * std::sin(bearing));
+    double nearest = 1e9;
+    for (const auto& g : goal) nearest = std::min({nearest, (at - g.leftPost).norm(), (at - g.rightPost).norm()});
+    EXPECT_LT(nearest, 0.3 + 0.15 * distance) << "a goal post at " << at.transpose() << " is none of the goals'";
+  }
+  // The boundary (yellow, BGR 0 255 255) against the carpet's true far edge per column. The
+  // tolerance is FieldBoundaryProviderTest's for flat light: the boundary is sampled on the
+  // scanlines' grid (a few px), and between spots the hull runs straight while the true edge
+  // curves slightly with the lens.
+  const cv::Mat debug = cv::imread((dir / "debug" / "hall.png").string());
+  ASSERT_FALSE(debug.empty());
+  const std::vector<int> truth = trueFieldBoundary(rig, field);
+  std::vector<double> errors;
+  int columns = 0;
+  for (int u = 0; u < debug.cols; u += 4) {
+    if (truth[static_cast<std::size_t>(u)] <= 0) continue;
+    ++columns;
+    int best = -1;
+    for (int v = 0; v < debug.rows; ++v) {
+      if (debug.at<cv::Vec3b>(v, u) != cv::Vec3b(0, 255, 255)) continue;
+      if (best < 0 ||
+          std::abs(v - truth[static_cast<std::size_t>(u)]) < std::abs(best - truth[static_cast<std::size_t>(u)]))
+        best = v;
+    }
+    if (best < 0) continue;  // drawn over by a segment or a detection
+    errors.push_back(std::abs(best - truth[static_cast<std::size_t>(u)]));
+  }
+  ASSERT_GT(columns, 100);
+  EXPECT_GT(errors.size(), 0.9 * columns);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 3.0);
+  EXPECT_LT(errors[errors.size() * 95 / 100], 8.0);
 }
 
 TEST(PerceiveCommand, BadFilesOneLineEachAndExitCodeOne) {

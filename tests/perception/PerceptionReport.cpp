@@ -73,21 +73,34 @@ int main(int argc, char** argv) {
       "balls/frame\n",
       empty.frames, double(empty.scanlines) / empty.frames, double(empty.obstaclePoints) / empty.frames,
       double(empty.ballDetections) / empty.frames);
-  // Seeds 2 and 3 are other random views: the spread of the figures over scenes.
-  for (const std::uint64_t seed : {1, 2, 3}) {
-    const LineFigures l = seed == 1 ? lines : measureLines(100, seed);
-    std::printf(
-        "\nField lines, 2024 field, %d random views (seed %d); end error = distance from the nearest painted line\n",
-        l.frames, static_cast<int>(seed));
-    std::printf("  band     ends  mean end err  max end err  intersections visible/found/false  mean err\n");
-    for (const auto& b : l.bands) {
-      std::printf("  %.0f-%.0f m  %5d  %9.3f m  %9.3f m  %14d / %d / %d  %8.3f m\n", b.lo, b.hi, b.endpoints,
-                  b.meanEndpointError, b.maxEndpointError, b.visibleIntersections, b.found, b.falseIntersections,
-                  b.meanIntersectionError);
+  // Seeds 2 and 3 are other random views: the spread of the figures over scenes. The same views
+  // again in the sports hall (configs/scenarios/kidsize-2024-hall.yaml) show what its light costs.
+  for (const bool hall : {false, true})
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      const LineFigures l = seed == 1 && !hall ? lines : measureLines(100, seed, hall);
+      std::printf(
+          "\nField lines, 2024 field, %s, %d random views (seed %d); end error = distance from the nearest painted "
+          "line\n",
+          hall ? "hall lighting" : "flat light", l.frames, static_cast<int>(seed));
+      std::printf("  band     ends  mean end err  max end err  intersections visible/found/false  mean err\n");
+      for (const auto& b : l.bands) {
+        std::printf("  %.0f-%.0f m  %5d  %9.3f m  %9.3f m  %14d / %d / %d  %8.3f m\n", b.lo, b.hi, b.endpoints,
+                    b.meanEndpointError, b.maxEndpointError, b.visibleIntersections, b.found, b.falseIntersections,
+                    b.meanIntersectionError);
+      }
+      std::printf("  centre circle: %d views show it, found in %d (mean centre error %.3f m), %d false\n",
+                  l.circleVisible, l.circleFound, l.meanCircleError, l.circleFalse);
+      std::printf("  marks within 3 m: %d in view, %d found, %d false\n", l.marksVisible, l.marksFound, l.marksFalse);
     }
-    std::printf("  centre circle: %d views show it, found in %d (mean centre error %.3f m), %d false\n",
-                l.circleVisible, l.circleFound, l.meanCircleError, l.circleFalse);
-    std::printf("  marks within 3 m: %d in view, %d found, %d false\n", l.marksVisible, l.marksFound, l.marksFalse);
+  std::printf("\nBall and goal posts, 2024 field, 90 random views per seed\n");
+  std::printf("  light  seed  balls in view / found / false  posts in view / found / false (off the carpet)\n");
+  for (const bool hall : {false, true}) {
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      const BallAndPostFigures b = measureBallAndPosts(90, seed, hall);
+      std::printf("  %s  %4d  %13d / %d / %d  %13d / %d / %d (%d)\n", hall ? "hall " : "flat ", static_cast<int>(seed),
+                  b.ballsInView, b.ballsFound, b.falseBalls, b.postsInView, b.postsFound, b.falsePosts,
+                  b.falsePostsOffCarpet);
+    }
   }
   return 0;
 }

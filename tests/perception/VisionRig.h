@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +48,10 @@ class VisionRig {
     std::map<std::string, std::map<std::string, YAML::Node>> parameters;
     std::string robotFile = "robots/dd2010.yaml";
     std::string fieldFile = "configs/fields/kidsize-2011.yaml";
+    /// The renderer's light and hall (a scenario's `lighting:`); absent: flat light.
+    std::optional<fovea::Lighting> lighting;
+    /// The robot file's `errors:` (the camera's white balance among them) apply when true.
+    bool robotErrors = false;
   };
 
   static const fovea::Registry& registry() {
@@ -63,13 +68,16 @@ class VisionRig {
     s.robots.push_back(self);
     s.obstacles = setup.obstacles;
     s.ball.position = setup.ball;
+    s.lighting = setup.lighting;
     auto robot = fovea::loadRobot(setup.robotFile);
     if (!setup.noisy) {
       robot.camera.pixelNoise = 0.0;
       robot.camera.exposureTime = 0.0;
     }
-    world_ = std::make_unique<fovea::SimulatedWorld>(s, fovea::loadField(setup.fieldFile),
-                                                     std::vector<RobotDescription>{robot}, setup.seed);
+    world_ = std::make_unique<fovea::SimulatedWorld>(
+        s, fovea::loadField(setup.fieldFile), std::vector<RobotDescription>{robot}, setup.seed,
+        setup.robotErrors ? std::vector<fovea::RobotErrors>{fovea::loadRobotErrors(setup.robotFile)}
+                          : std::vector<fovea::RobotErrors>{});
     fovea::PipelineConfig config;
     config.providers["CameraMatrix"] = {YAML::Node("CameraMatrixProvider"), {}};
     for (const auto& [representation, module] : {std::pair{"ColorTable", "ColorTableProvider"},
@@ -132,6 +140,15 @@ inline VisionRig::Setup field2024Setup(const fovea::Pose2& robot) {
   setup.robot = robot;
   setup.robotFile = "robots/modern-kidsize.yaml";
   setup.fieldFile = "configs/fields/kidsize-2024.yaml";
+  return setup;
+}
+
+/// field2024Setup in the sports hall of configs/scenarios/kidsize-2024-hall.yaml: its lighting,
+/// and the robot file's camera white balance.
+inline VisionRig::Setup hall2024Setup(const fovea::Pose2& robot) {
+  VisionRig::Setup setup = field2024Setup(robot);
+  setup.lighting = fovea::loadScenario("configs/scenarios/kidsize-2024-hall.yaml").lighting;
+  setup.robotErrors = true;
   return setup;
 }
 

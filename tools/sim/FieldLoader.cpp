@@ -58,7 +58,7 @@ FieldDimensions loadField(const std::filesystem::path& path) {
   const std::string file = path.string();
   const YamlMap r = YamlMap::file(
       file, {"name", "length", "width", "lineWidth", "borderStripWidth", "centreCircleDiameter", "goalArea",
-             "penaltyArea", "penaltyMarkDistance", "ball", "colours", "goals", "poles", "obstacles"});
+             "penaltyArea", "penaltyMarkDistance", "ball", "colours", "goals", "poles", "obstacles", "lighting"});
   FieldDimensions f;
   f.name = r.text("name");
   f.length = r.number("length", Range::positive("m", 50.0));

@@ -35,6 +35,14 @@ struct Primitive {
   // Sphere: oc = camera minus centre, c = |oc|^2 - r^2.
   // Box: min and max corners minus the camera position.
   double a0, a1, a2, a3, a4, a5, a6;
+  float light;  // illumination at the object's place (lit frames)
+};
+
+/// A cast shadow on the ground: a capsule (the segment a-b widened by radius), field frame.
+struct Shadow {
+  Eigen::Vector2d a, b;
+  double radius;
+  int u0, u1, v0, v1;  // inclusive pixel bounds, per camera pose
 };
 
 /// Pixel bounds of the world-space axis-aligned box [lo, hi] in the image, clipped at the near
@@ -190,7 +198,212 @@ inline double intersect(const Primitive& p, double dx, double dy, double dz, dou
   return tMax;
 }
 
+/// Illumination over the hall's floor on a coarse grid, read bilinearly: smooth by construction.
+struct LightMap {
+  std::vector<float> values;
+  int cols = 0, rows = 0;
+  double x0 = 0.0, y0 = 0.0, invRes = 1.0;
+
+  float at(double x, double y) const {
+    const double fx = std::clamp((x - x0) * invRes, 0.0, cols - 1.001);
+    const double fy = std::clamp((y - y0) * invRes, 0.0, rows - 1.001);
+    const int ix = static_cast<int>(fx);
+    const int iy = static_cast<int>(fy);
+    const float wx = static_cast<float>(fx - ix);
+    const float wy = static_cast<float>(fy - iy);
+    const float* p = values.data() + static_cast<std::size_t>(iy) * cols + ix;
+    return (p[0] * (1 - wx) + p[1] * wx) * (1 - wy) + (p[cols] * (1 - wx) + p[cols + 1] * wx) * wy;
+  }
+};
+
+// Grid step of the light map, m: the light changes over metres, so 0.1 m loses nothing.
+constexpr double kLightMapResolution = 0.1;
+// Width of a shadow's soft edge, m (a window is not a point source).
+constexpr double kPenumbra = 0.02;
+
+/// Outward unit normal of a hall wall and the point where an opening's centre lies in it.
+Eigen::Vector2d wallNormal(HallWall w) {
+  switch (w) {
+    case HallWall::own:
+      return {-1.0, 0.0};
+    case HallWall::opponent:
+      return {1.0, 0.0};
+    case HallWall::left:
+      return {0.0, 1.0};
+    case HallWall::right:
+      return {0.0, -1.0};
+  }
+  return {1.0, 0.0};
+}
+
+Eigen::Vector2d wallPoint(HallWall w, double position, const Eigen::Vector2d& half) {
+  switch (w) {
+    case HallWall::own:
+      return {-half.x(), position};
+    case HallWall::opponent:
+      return {half.x(), position};
+    case HallWall::left:
+      return {position, half.y()};
+    case HallWall::right:
+      return {position, -half.y()};
+  }
+  return {0.0, 0.0};
+}
+
+void addShadow(std::vector<Shadow>& out, const Eigen::Vector2d& base, double z0, double z1, double radius,
+               const Eigen::Vector2d& away, double invTan) {
+  out.push_back({base + away * (z0 * invTan), base + away * (z1 * invTan), radius, 0, -1, 0, -1});
+}
+
+bool shadowBounds(const CameraModel& cam, const Pose3& camera, Shadow& s) {
+  Primitive p{};
+  const Eigen::Vector2d lo = s.a.cwiseMin(s.b) - Eigen::Vector2d::Constant(s.radius + kPenumbra);
+  const Eigen::Vector2d hi = s.a.cwiseMax(s.b) + Eigen::Vector2d::Constant(s.radius + kPenumbra);
+  if (!imageBounds(cam, camera, {lo.x(), lo.y(), 0.0}, {hi.x(), hi.y(), 0.0}, p)) return false;
+  s.u0 = p.u0;
+  s.u1 = p.u1;
+  s.v0 = p.v0;
+  s.v1 = p.v1;
+  return true;
+}
+
 }  // namespace
+
+struct Renderer::FrameLight {
+  const Lighting* lighting = nullptr;
+  Eigen::Vector2d toLight = Eigen::Vector2d::UnitX();  ///< unit, horizontal direction to the light
+  Eigen::Vector3d toLight3 = Eigen::Vector3d::UnitX();
+  float level = 1.0f;  ///< brightness now (clouds)
+  LightMap map;
+  std::vector<Shadow> shadows;
+};
+
+Renderer::FrameLight Renderer::frameLight(const RenderScene& dynamicScene) const {
+  const Lighting& l = *settings_.lighting;
+  FrameLight f;
+  f.lighting = &l;
+  const double azimuth = l.azimuth + l.drift * dynamicScene.time;
+  f.toLight = {std::cos(azimuth), std::sin(azimuth)};
+  f.toLight3 = {std::cos(l.elevation) * f.toLight.x(), std::cos(l.elevation) * f.toLight.y(), std::sin(l.elevation)};
+  // The cloud phase is fixed by the seed, so that runs with the same lighting see the same sky.
+  const double phase = static_cast<double>(l.seed % 1000) * 0.001 * 2.0 * M_PI;
+  f.level = static_cast<float>(l.brightness *
+                               (1.0 + l.clouds * std::sin(2.0 * M_PI * dynamicScene.time / l.cloudPeriod + phase)));
+
+  LightMap& m = f.map;
+  m.invRes = 1.0 / kLightMapResolution;
+  m.x0 = -hallHalf_.x();
+  m.y0 = -hallHalf_.y();
+  m.cols = static_cast<int>(std::ceil(2.0 * hallHalf_.x() * m.invRes)) + 2;
+  m.rows = static_cast<int>(std::ceil(2.0 * hallHalf_.y() * m.invRes)) + 2;
+  m.values.resize(static_cast<std::size_t>(m.cols) * m.rows);
+  // Extent of the hall along the light's direction: the gradient is +-gradient/2 at its edges.
+  const double extent = hallHalf_.x() * std::abs(f.toLight.x()) + hallHalf_.y() * std::abs(f.toLight.y());
+  const double invTan = 1.0 / std::tan(l.elevation);
+  struct Patch {
+    Eigen::Vector2d centre;
+    double inv2s2;
+  };
+  std::vector<Patch> patches;
+  if (l.patchStrength > 0.0) {
+    for (const auto& w : l.windows) {
+      // Sunlight enters through a window only in the wall on the light's side.
+      if (wallNormal(w.wall).dot(f.toLight) <= 0.05) continue;
+      const double sigma = 0.5 * w.width;
+      patches.push_back({wallPoint(w.wall, w.position, hallHalf_) - f.toLight * (0.5 * (w.bottom + w.top) * invTan),
+                         1.0 / (2.0 * sigma * sigma)});
+    }
+  }
+  for (int row = 0; row < m.rows; ++row) {
+    for (int col = 0; col < m.cols; ++col) {
+      const Eigen::Vector2d p(m.x0 + col * kLightMapResolution, m.y0 + row * kLightMapResolution);
+      double light = 1.0 + 0.5 * l.gradient * p.dot(f.toLight) / extent;
+      for (const auto& patch : patches)
+        light += l.patchStrength * std::exp(-(p - patch.centre).squaredNorm() * patch.inv2s2);
+      m.values[static_cast<std::size_t>(row) * m.cols + col] = static_cast<float>(light) * f.level;
+    }
+  }
+
+  if (l.shadows) {
+    const Eigen::Vector2d away = -f.toLight;
+    for (const RenderScene* scene : {&static_, &dynamicScene}) {
+      for (const auto& c : scene->cylinders) addShadow(f.shadows, c.centre, c.zMin, c.zMax, c.radius, away, invTan);
+      for (const auto& s : scene->spheres)
+        addShadow(f.shadows, s.centre.head<2>(), s.centre.z(), s.centre.z(), s.radius, away, invTan);
+      for (const auto& b : scene->boxes) {
+        // A bar's shadow: its long axis at its mid height, as wide as its short side.
+        const Eigen::Vector3d size = b.max - b.min;
+        const Eigen::Vector2d mid = 0.5 * (b.min + b.max).head<2>();
+        const bool alongX = size.x() >= size.y();
+        const Eigen::Vector2d half =
+            alongX ? Eigen::Vector2d(0.5 * size.x(), 0.0) : Eigen::Vector2d(0.0, 0.5 * size.y());
+        const double z = 0.5 * (b.min.z() + b.max.z());
+        const Eigen::Vector2d shift = away * (z * invTan);
+        const double radius = 0.5 * std::min(size.x(), size.y());
+        f.shadows.push_back({mid - half + shift, mid + half + shift, radius, 0, -1, 0, -1});
+      }
+    }
+  }
+  return f;
+}
+
+void Renderer::addHallClutter(const FieldDimensions& field) {
+  const Lighting& l = *settings_.lighting;
+  std::mt19937_64 rng(l.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  const Eigen::Vector2d carpet(field.carpetHalfLength(), field.carpetHalfWidth());
+  // A point on the floor between `near` m beyond the carpet's edge and `wallGap` m before the
+  // walls, uniform along the carpet's perimeter; the wall it is nearest faces it.
+  auto place = [&](double nearGap, double farGap, double footprint) {
+    const double depth = std::max(0.0, l.hallMargin - farGap - nearGap - footprint);
+    const double perimeter = 4.0 * (carpet.x() + carpet.y());
+    const double s = uniform(0.0, perimeter);
+    const double out = nearGap + footprint + uniform(0.0, depth);
+    if (s < 2.0 * carpet.x()) {
+      const double x = -carpet.x() + s;
+      return Eigen::Vector3d(x, (s < carpet.x() ? 1.0 : -1.0) * (carpet.y() + out), 1.0);
+    }
+    const double y = -carpet.y() + (s - 2.0 * carpet.x());
+    return Eigen::Vector3d((s - 2.0 * carpet.x() < carpet.y() ? 1.0 : -1.0) * (carpet.x() + out), y, 0.0);
+  };
+  const FieldColour trousers[] = {{40, 50, 90}, {25, 25, 25}, {150, 130, 90}, {90, 90, 95}};
+  const FieldColour shirts[] = {{240, 240, 240}, {190, 40, 40}, {40, 80, 170},  {60, 140, 70},
+                                {230, 200, 40},  {30, 30, 30},  {130, 130, 135}};
+  const FieldColour skins[] = {{225, 185, 160}, {170, 120, 90}, {110, 75, 55}};
+  auto pick = [&](const auto& list) { return list[static_cast<std::size_t>(uniform(0.0, std::size(list) - 1e-9))]; };
+  for (int i = 0; i < l.people; ++i) {
+    const double radius = uniform(0.17, 0.24);
+    const Eigen::Vector3d p = place(0.3, 0.3, radius);
+    const double height = uniform(1.5, 1.9);
+    const double hip = 0.47 * height;
+    const double shoulder = height - 0.24;
+    const Eigen::Vector2d c = p.head<2>();
+    static_.cylinders.push_back({c, radius, 0.0, hip, pick(trousers)});
+    static_.cylinders.push_back({c, radius, hip, shoulder, pick(shirts)});
+    static_.spheres.push_back({{c.x(), c.y(), height - 0.11}, 0.11, pick(skins)});
+  }
+  const FieldColour furniture[] = {{120, 80, 50}, {95, 95, 100}, {60, 75, 120}, {150, 110, 70}};
+  for (int i = 0; i < l.furniture; ++i) {
+    const double length = uniform(0.8, 1.8);
+    const double depth = uniform(0.4, 0.8);
+    const double height = uniform(0.45, 1.8);
+    const Eigen::Vector3d p = place(0.5, 0.1, 0.5 * depth);
+    // Long side along the carpet's edge it stands by (p.z(): beside a touch line).
+    const Eigen::Vector2d half =
+        p.z() > 0.5 ? Eigen::Vector2d(0.5 * length, 0.5 * depth) : Eigen::Vector2d(0.5 * depth, 0.5 * length);
+    static_.boxes.push_back(
+        {{p.x() - half.x(), p.y() - half.y(), 0.0}, {p.x() + half.x(), p.y() + half.y(), height}, pick(furniture)});
+  }
+  const FieldColour white = field.colour("line");
+  for (int i = 0; i < l.whiteObjects; ++i) {
+    const Eigen::Vector2d half(uniform(0.08, 0.25), uniform(0.08, 0.25));
+    const double height = uniform(0.1, 0.6);
+    const Eigen::Vector3d p = place(0.02, 0.1, std::max(half.x(), half.y()) + 0.3 * unit(rng));
+    static_.boxes.push_back(
+        {{p.x() - half.x(), p.y() - half.y(), 0.0}, {p.x() + half.x(), p.y() + half.y(), height}, white});
+  }
+}
 
 Renderer::Renderer(const FieldDimensions& field, const CameraModel& camera, const RenderSettings& settings,
                    std::mt19937_64& rng)
@@ -201,6 +414,12 @@ Renderer::Renderer(const FieldDimensions& field, const CameraModel& camera, cons
   groundPalette_[kFloor] = field.colour("floor");
   buildTexture(field);
   addStaticScene(field);
+  if (settings_.lighting) {
+    const Lighting& l = *settings_.lighting;
+    hallHalf_ = {field.carpetHalfLength() + l.hallMargin, field.carpetHalfWidth() + l.hallMargin};
+    if (settings_.whiteBalance > 0.0) cast_ = colourCast(l.colourTemperature, settings_.whiteBalance).cast<float>();
+    addHallClutter(field);
+  }
   if (settings_.pixelNoise > 0.0) {
     std::normal_distribution<double> gauss(0.0, settings_.pixelNoise);
     // Eight rows' worth, so that per-row random offsets give rows that do not repeat visibly.
@@ -287,7 +506,12 @@ FieldColour Renderer::groundColour(const Eigen::Vector2d& point) const { return 
 
 void Renderer::renderClean(const Pose3& cameraInWorld, const RenderScene& dynamicScene, cv::Mat& image) const {
   image.create(camera_.height(), camera_.width(), CV_8UC3);
-  renderRows(cameraInWorld, dynamicScene, image, 0, camera_.height());
+  if (!settings_.lighting) {
+    renderRows(cameraInWorld, dynamicScene, image, 0, camera_.height(), nullptr);
+    return;
+  }
+  const FrameLight light = frameLight(dynamicScene);
+  renderRows(cameraInWorld, dynamicScene, image, 0, camera_.height(), &light);
 }
 
 void Renderer::renderRolling(const std::vector<Pose3>& rowPoses, const RenderScene& dynamicScene,
@@ -295,13 +519,15 @@ void Renderer::renderRolling(const std::vector<Pose3>& rowPoses, const RenderSce
   if (rowPoses.size() != static_cast<std::size_t>(camera_.height()))
     throw std::invalid_argument("Renderer::renderRolling needs one camera pose per image row");
   image.create(camera_.height(), camera_.width(), CV_8UC3);
+  std::optional<FrameLight> light;
+  if (settings_.lighting) light = frameLight(dynamicScene);
   for (int v = 0; v < camera_.height(); ++v)
-    renderRows(rowPoses[static_cast<std::size_t>(v)], dynamicScene, image, v, v + 1);
+    renderRows(rowPoses[static_cast<std::size_t>(v)], dynamicScene, image, v, v + 1, light ? &*light : nullptr);
   finish(headAngularVelocity, image, rng);
 }
 
 void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamicScene, cv::Mat& image, int firstRow,
-                          int endRow) const {
+                          int endRow, const FrameLight* light) const {
   const int width = camera_.width();
 
   std::vector<Primitive> primitives;
@@ -329,11 +555,103 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> depth(static_cast<std::size_t>(width));
 
+  // Lit frames: the light reaching each pixel's surface, whether it shows the ground, and how
+  // deep it lies in a shadow (0-1).
+  std::vector<float> lightAt;
+  std::vector<std::uint8_t> onGround;
+  std::vector<float> shade;
+  std::vector<Shadow> shadows;
+  const Lighting* lighting = light ? light->lighting : nullptr;
+  const bool hall = lighting && lighting->hall;
+  float ambient = 1.0f;
+  float vignetteRow = 0.0f;
+  std::vector<float> vignetteColumn;
+  if (light) {
+    lightAt.resize(static_cast<std::size_t>(width));
+    onGround.resize(static_cast<std::size_t>(width));
+    shade.resize(static_cast<std::size_t>(width));
+    ambient = static_cast<float>(lighting->ambientShare);
+    for (Shadow s : light->shadows)
+      if (shadowBounds(camera_, cameraInWorld, s)) shadows.push_back(s);
+    for (auto& p : primitives) {
+      Eigen::Vector2d centre;
+      if (p.kind == Primitive::kBox)
+        centre = o.head<2>() + 0.5 * Eigen::Vector2d(p.a0 + p.a3, p.a1 + p.a4);
+      else
+        centre = o.head<2>() - Eigen::Vector2d(p.a0, p.a1);
+      p.light = light->map.at(centre.x(), centre.y());
+    }
+    vignetteColumn.resize(static_cast<std::size_t>(width));
+    const double cx = 0.5 * width;
+    const double cy = 0.5 * camera_.height();
+    const double norm = lighting->vignetting / (cx * cx + cy * cy);
+    for (int u = 0; u < width; ++u) vignetteColumn[u] = static_cast<float>(norm * (u + 0.5 - cx) * (u + 0.5 - cx));
+  }
+  const Bgr wall = lighting ? bgr(lighting->wallColour) : sky;
+  const Bgr ceiling = lighting ? bgr(lighting->ceilingColour) : sky;
+  const Bgr door = lighting ? bgr(lighting->doorColour) : sky;
+  const Bgr window = lighting ? bgr(lighting->windowColour) : sky;
+
+  // Where a ray leaves the hall (inside the walls it meets one of them or the ceiling): colour
+  // and ray parameter.
+  auto hallHit = [&](double dx, double dy, double dz, Bgr& colour, float& lightLevel) {
+    const double tx = dx > 0.0 ? (hallHalf_.x() - o.x()) / dx : dx < 0.0 ? (-hallHalf_.x() - o.x()) / dx : inf;
+    const double ty = dy > 0.0 ? (hallHalf_.y() - o.y()) / dy : dy < 0.0 ? (-hallHalf_.y() - o.y()) / dy : inf;
+    const double t = std::min(tx, ty);
+    const double z = o.z() + t * dz;
+    if (z > lighting->hallHeight) {
+      colour = ceiling;
+      lightLevel = light->level;
+      return (lighting->hallHeight - o.z()) / dz;
+    }
+    const HallWall w =
+        tx < ty ? (dx > 0.0 ? HallWall::opponent : HallWall::own) : (dy > 0.0 ? HallWall::left : HallWall::right);
+    const double along = tx < ty ? o.y() + t * dy : o.x() + t * dx;
+    colour = wall;
+    lightLevel = light->level;
+    for (const auto& d : lighting->doors) {
+      if (d.wall == w && std::abs(along - d.position) <= 0.5 * d.width && z >= d.bottom && z <= d.top) colour = door;
+    }
+    for (const auto& win : lighting->windows) {
+      if (win.wall == w && std::abs(along - win.position) <= 0.5 * win.width && z >= win.bottom && z <= win.top) {
+        colour = window;
+        lightLevel = 1.0f;  // the daylight outside, not the hall's light
+      }
+    }
+    return t;
+  };
+
   for (int v = firstRow; v < endRow; ++v) {
     Bgr* out = image.ptr<Bgr>(v);
     const Eigen::Vector3d rowRay = firstRay + stepV * v;
     for (int u = 0; u < width; ++u) {
       const double dz = rowRay.z() + stepU.z() * u;
+      if (light) {
+        const double dx = rowRay.x() + stepU.x() * u;
+        const double dy = rowRay.y() + stepU.y() * u;
+        onGround[u] = 0;
+        shade[u] = 0.0f;
+        const double tGround = dz < 0.0 ? -o.z() / dz : inf;
+        const double x = o.x() + tGround * dx;
+        const double y = o.y() + tGround * dy;
+        if (tGround < inf && (!hall || (std::abs(x) <= hallHalf_.x() && std::abs(y) <= hallHalf_.y()))) {
+          const double gx = (x - textureOriginX_) * invRes;
+          const double gy = (y - textureOriginY_) * invRes;
+          out[u] = gx >= 0.0 && gy >= 0.0 && gx < cols && gy < rows
+                       ? palette[texture_[static_cast<std::size_t>(gy) * cols + static_cast<std::size_t>(gx)]]
+                       : palette[kFloor];
+          lightAt[u] = light->map.at(x, y);
+          onGround[u] = 1;
+          depth[u] = tGround;
+        } else if (hall) {
+          depth[u] = hallHit(dx, dy, dz, out[u], lightAt[u]);
+        } else {
+          out[u] = sky;
+          lightAt[u] = light->level;
+          depth[u] = inf;
+        }
+        continue;
+      }
       if (dz >= 0.0) {
         out[u] = sky;
         depth[u] = inf;
@@ -352,6 +670,17 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
       }
       depth[u] = t;
     }
+    for (const auto& s : shadows) {
+      if (v < s.v0 || v > s.v1) continue;
+      for (int u = s.u0; u <= s.u1; ++u) {
+        if (!onGround[u]) continue;
+        const double dx = rowRay.x() + stepU.x() * u;
+        const double dy = rowRay.y() + stepU.y() * u;
+        const Eigen::Vector2d p(o.x() + depth[u] * dx, o.y() + depth[u] * dy);
+        const double inside = (s.radius - segmentDistance(p, s.a, s.b)) / kPenumbra + 0.5;
+        if (inside > 0.0) shade[u] = std::max(shade[u], static_cast<float>(std::min(inside, 1.0)));
+      }
+    }
     for (const auto& p : primitives) {
       if (v < p.v0 || v > p.v1) continue;
       for (int u = p.u0; u <= p.u1; ++u) {
@@ -362,8 +691,34 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
         if (t < depth[u]) {
           depth[u] = t;
           out[u] = p.colour;
+          if (light) {
+            onGround[u] = 0;
+            shade[u] = 0.0f;
+            // Round things are lit on the side facing the light; boxes and top faces evenly.
+            double facing = 1.0;
+            if (p.kind == Primitive::kCylinder) {
+              const Eigen::Vector2d n(p.a0 + t * dx, p.a1 + t * dy);
+              facing = std::max(0.0, n.dot(light->toLight) / std::sqrt(p.a3));
+            } else if (p.kind == Primitive::kSphere) {
+              const Eigen::Vector3d n(p.a0 + t * dx, p.a1 + t * dy, p.a2 + t * dz);
+              facing =
+                  std::max(0.0, n.dot(light->toLight3) / std::sqrt(p.a0 * p.a0 + p.a1 * p.a1 + p.a2 * p.a2 - p.a3));
+            }
+            lightAt[u] = p.light * static_cast<float>(ambient + (1.0f - ambient) * facing);
+          }
         }
       }
+    }
+    if (!light) continue;
+    const double cy = 0.5 * camera_.height();
+    vignetteRow =
+        static_cast<float>(lighting->vignetting * (v + 0.5 - cy) * (v + 0.5 - cy) / (0.25 * width * width + cy * cy));
+    for (int u = 0; u < width; ++u) {
+      const float level = lightAt[u] * (1.0f - shade[u] * (1.0f - ambient)) * (1.0f - vignetteRow - vignetteColumn[u]);
+      auto scale = [&](std::uint8_t c, float gain) {
+        return static_cast<std::uint8_t>(std::clamp(std::lround(c * level * gain), 0L, 255L));
+      };
+      out[u] = {scale(out[u].b, cast_.x()), scale(out[u].g, cast_.y()), scale(out[u].r, cast_.z())};
     }
   }
 }

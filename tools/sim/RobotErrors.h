@@ -47,6 +47,10 @@ struct RobotErrors {
   /// Rolling shutter: the rows are exposed one after the other over this time, s, top row first;
   /// the last row's exposure is the image's (imageLatency before the cycle reads the joints).
   double rollingShutter = 0.0;
+  /// Colour temperature the camera's white balance is set for, K (a fixed manual setting, as
+  /// teams use): under the hall's light of another temperature (the lighting's
+  /// colourTemperature) every colour gets that cast. 0: balanced for the light, no cast.
+  double whiteBalance = 0.0;
 };
 
 }  // namespace fovea

@@ -91,7 +91,7 @@ RobotErrors loadRobotErrors(const std::filesystem::path& path) {
   const YamlMap m =
       r.map("errors", {"imageLatency", "imageJitter", "headBacklash", "calibration", "calibrationSigma", "imuLatency",
                        "imuDrift", "shock", "shockDecay", "droppedFrames", "blobRate", "blobRadius", "blobRange",
-                       "blobLifetime", "borderRobotRate", "borderRobotRange", "borderRobotLifetime", "rollingShutter"});
+                       "blobLifetime", "borderRobotRate", "borderRobotRange", "borderRobotLifetime", "rollingShutter", "whiteBalance"});
   auto pair = [&](const std::string& key, const Range& range) {
     return m.has(key) ? m.vector2(key, range) : Eigen::Vector2d::Zero().eval();
   };
@@ -117,6 +117,7 @@ RobotErrors loadRobotErrors(const std::filesystem::path& path) {
   e.borderRobotRange = interval(m, "borderRobotRange", {0.0, 20.0, false, "m"}, e.borderRobotRange);
   e.borderRobotLifetime = m.number("borderRobotLifetime", {0.0, 10.0, false, "s"}, 0.0);
   e.rollingShutter = m.number("rollingShutter", {0.0, 0.1, false, "s"}, 0.0);
+  e.whiteBalance = m.number("whiteBalance", {0.0, 15000.0, false, "K (0: balanced for the light)"}, 0.0);
   return e;
 }
 

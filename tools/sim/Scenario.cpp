@@ -37,7 +37,7 @@ std::vector<Waypoint> readWaypoints(const YamlMap& r) {
 
 Scenario loadScenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles"});
+  const YamlMap r = YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "lighting"});
   Scenario s;
   s.file = path;
   s.description = r.text("description", "");
@@ -97,6 +97,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
     obstacle.loop = o.flag("loop", false);
     s.obstacles.push_back(obstacle);
   }
+  if (r.has("lighting")) s.lighting = readLighting(r, "lighting");
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "Lighting.h"
 #include "fovea/math/Pose2.h"
 
 namespace fovea {
@@ -64,6 +65,8 @@ struct Scenario {
   std::vector<ScenarioRobot> robots;
   ScenarioBall ball;
   std::vector<ScenarioObstacle> obstacles;
+  /// The scenario's `lighting:` section, over the field file's; neither: flat light.
+  std::optional<Lighting> lighting;
 };
 
 Scenario loadScenario(const std::filesystem::path& file);

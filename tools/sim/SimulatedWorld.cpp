@@ -88,8 +88,10 @@ SimulatedWorld::SimulatedWorld(const Scenario& scenario, const FieldDimensions& 
     r.pan.angle = r.pan.target = std::clamp(0.0, head.panMin, head.panMax);
     if (r.setup.controller == Controller::cognition) {
       const auto& c = r.description.camera;
+      const double whiteBalance = errors.empty() ? 0.0 : errors[i].whiteBalance;
       r.renderer = std::make_unique<Renderer>(field_, CameraModel(c.width, c.height, c.horizontalFov),
-                                              RenderSettings{c.pixelNoise, c.exposureTime, 0.01}, rng_);
+                                              RenderSettings{c.pixelNoise, c.exposureTime, 0.01, scenario.lighting, whiteBalance},
+                                              rng_);
     }
     if (!errors.empty()) r.errors = errors[i];
     const RobotErrors& e = r.errors;
@@ -107,8 +109,10 @@ SimulatedWorld::SimulatedWorld(const Scenario& scenario, const FieldDimensions& 
 
 std::unique_ptr<SimulatedWorld> SimulatedWorld::fromFiles(const std::filesystem::path& scenarioFile, std::uint64_t seed,
                                                           const std::filesystem::path& fieldOverride) {
-  const Scenario scenario = loadScenario(scenarioFile);
-  const FieldDimensions field = loadField(fieldOverride.empty() ? scenario.fieldFile : fieldOverride);
+  Scenario scenario = loadScenario(scenarioFile);
+  const std::filesystem::path fieldFile = fieldOverride.empty() ? scenario.fieldFile : fieldOverride;
+  const FieldDimensions field = loadField(fieldFile);
+  if (!scenario.lighting) scenario.lighting = loadFieldLighting(fieldFile.string());
   std::map<std::filesystem::path, RobotDescription> loaded;
   std::map<std::filesystem::path, RobotErrors> loadedErrors;
   std::vector<RobotDescription> robots;
@@ -466,6 +470,7 @@ void SimulatedWorld::renderImage(std::size_t robot, cv::Mat& image) {
   const Pose3 camera = cameraFrom(r, stateAt(r, exposure));
   spawnFalsePositives(r, camera);
   RenderScene scene = dynamicScene(robot);
+  scene.time = exposure;
   for (const FalseObject& f : r.falseObjects) scene.cylinders.push_back(f.cylinder);
   if (e.rollingShutter > 0.0) {
     // Rows are read out top first; the last row ends the exposure.
