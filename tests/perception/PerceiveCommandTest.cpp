@@ -44,14 +44,16 @@ struct RenderedFrame {
 };
 
 // hall: in the sports hall of configs/scenarios/kidsize-2024-hall.yaml, looking further up (tilt
-// 0.15 rad) so that the wall and the white door behind the goal are in the image too.
+// 0.15 rad) and to the right post (pan -0.3 rad), so that the wall and the white door behind the
+// goal are in the image too; that post's side towards the camera is in the window light (the left
+// post's is in its own shade, grey, and goes unseen: docs/vision.md).
 RenderedFrame render(const fovea::testing::TemporaryDirectory& dir, const std::string& name, bool hall = false) {
   const fovea::Pose2 robot(2.2, 0.4, 0.1);
   VisionRig::Setup setup = hall ? hall2024Setup(robot) : field2024Setup(robot);
   setup.ball = {3.2, 0.2};
   RenderedFrame f;
   f.rig = std::make_unique<VisionRig>(setup);
-  f.rig->setHead(0.0, hall ? 0.15 : 0.3);
+  f.rig->setHead(hall ? -0.3 : 0.0, hall ? 0.15 : 0.3);
   f.rig->frame();
   EXPECT_TRUE(cv::imwrite((dir / name).string(), f.rig->blackboard().get<CameraImage>().image));
   const auto& joints = f.rig->blackboard().get<JointAngles>();

@@ -1,7 +1,8 @@
 // fovea-vision-report: detection figures of CameraMatrixProvider + the vision chain on images the
 // simulator renders with DD2010's pixel noise (seeded, so the figures are reproducible), and the
 // line perceptor's figures on the 2024 field (tests/perception/LineMeasures.h).
-// Run from the repository root. `--json` prints the same figures as one JSON object.
+// Run from the repository root. `--json` prints the same figures as one JSON object; `--posts`
+// only the ball and goal post figures, flat light against the sports hall.
 
 #include <cstdio>
 #include <cstring>
@@ -11,7 +12,32 @@
 #include "LineMeasures.h"
 #include "VisionMeasures.h"
 
+namespace {
+
+// Ball and goal posts from random views on the 2024 field, flat light against the sports hall.
+void ballAndPosts() {
+  std::printf("\nBall and goal posts, 2024 field, 90 random views per seed\n");
+  std::printf(
+      "  light  seed  balls in view / found / false  posts in view / found / false (off the carpet)  obstacle ends "
+      "(off the carpet)\n");
+  for (const bool hall : {false, true}) {
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      const BallAndPostFigures b = measureBallAndPosts(90, seed, hall);
+      std::printf("  %s  %4d  %13d / %d / %d  %13d / %d / %d (%d)  %13d (%d)\n", hall ? "hall " : "flat ",
+                  static_cast<int>(seed), b.ballsInView, b.ballsFound, b.falseBalls, b.postsInView, b.postsFound,
+                  b.falsePosts, b.falsePostsOffCarpet, b.obstacleEnds, b.obstacleEndsOffCarpet);
+    }
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // `--posts` prints the ball and goal post figures only (the quick look at the lighting's cost).
+  if (argc > 1 && std::strcmp(argv[1], "--posts") == 0) {
+    ballAndPosts();
+    return 0;
+  }
   const bool json = argc > 1 && std::strcmp(argv[1], "--json") == 0;
   std::vector<ObstacleFigures> obstacles;
   for (const double d : {1.0, 2.0, 3.0}) obstacles.push_back(measureObstacle(d, 30));
@@ -92,15 +118,6 @@ int main(int argc, char** argv) {
                   l.circleVisible, l.circleFound, l.meanCircleError, l.circleFalse);
       std::printf("  marks within 3 m: %d in view, %d found, %d false\n", l.marksVisible, l.marksFound, l.marksFalse);
     }
-  std::printf("\nBall and goal posts, 2024 field, 90 random views per seed\n");
-  std::printf("  light  seed  balls in view / found / false  posts in view / found / false (off the carpet)\n");
-  for (const bool hall : {false, true}) {
-    for (const std::uint64_t seed : {1, 2, 3}) {
-      const BallAndPostFigures b = measureBallAndPosts(90, seed, hall);
-      std::printf("  %s  %4d  %13d / %d / %d  %13d / %d / %d (%d)\n", hall ? "hall " : "flat ", static_cast<int>(seed),
-                  b.ballsInView, b.ballsFound, b.falseBalls, b.postsInView, b.postsFound, b.falsePosts,
-                  b.falsePostsOffCarpet);
-    }
-  }
+  ballAndPosts();
   return 0;
 }

@@ -130,6 +130,8 @@ struct BallAndPostFigures {
   int postsFound = 0;           ///< of those, one reported within 0.3 m + 15 % of its distance
   int falsePosts = 0;           ///< reported posts with no true post there
   int falsePostsOffCarpet = 0;  ///< of those, standing beyond the carpet (a wall, a door, a person)
+  int obstacleEnds = 0;         ///< scanlines ending on an obstacle (there is none on the carpet)
+  int obstacleEndsOffCarpet = 0;  ///< of those, beyond the carpet's edge (people, furniture)
 };
 
 /// `frames` views from random places on the 2024 field (modern KidSize robot, seeded): the ball
@@ -184,6 +186,12 @@ inline BallAndPostFigures measureBallAndPosts(int frames, std::uint64_t seed = 1
         return (Eigen::Vector2d(truePose * r.observation.position) - p).norm() < 0.3 + 0.15 * distance;
       });
       f.postsFound += found;
+    }
+    for (const auto& s : rig.obstacles().scanlines) {
+      if (!s.endsOnObstacle) continue;
+      const Eigen::Vector2d at = truePose * s.groundEnd;
+      ++f.obstacleEnds;
+      f.obstacleEndsOffCarpet += std::abs(at.x()) > field.carpetHalfLength() || std::abs(at.y()) > field.carpetHalfWidth();
     }
     for (const auto& r : reported) {
       const Eigen::Vector2d at = truePose * r.observation.position;

@@ -7,13 +7,12 @@
 
 #include "SimulatedWorld.h"
 
-// One 640 x 480 camera frame of the paper's Fig. 2 scene from the own robot, with the robot
+// One 640 x 480 camera frame of a scene (the paper's Fig. 2; the sports hall) from the own robot, with the robot
 // file's pixel noise, as the platform loop renders it every cycle. The head sweeps so that the
 // view (and the objects in it) changes from frame to frame.
-static void rendererFig2(benchmark::State& state) {
-  const char* scenario = "configs/scenarios/fig2.yaml";
+static void rendererScene(benchmark::State& state, const char* scenario) {
   if (!std::filesystem::exists(scenario)) {
-    state.SkipWithError("run fovea-bench from the repository root: configs/scenarios/fig2.yaml not found");
+    state.SkipWithError("run fovea-bench from the repository root: the scenario file is not found");
     return;
   }
   auto world = fovea::SimulatedWorld::fromFiles(scenario, 1);
@@ -31,4 +30,11 @@ static void rendererFig2(benchmark::State& state) {
   }
   state.counters["px/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * image.total(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(rendererFig2)->Name("Renderer/640x480")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(rendererScene, fig2, "configs/scenarios/fig2.yaml")
+    ->Name("Renderer/640x480")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+// The sports hall: light map, shadows, shading, cast and vignetting per pixel, walls and clutter.
+BENCHMARK_CAPTURE(rendererScene, hall, "configs/scenarios/kidsize-2024-hall.yaml")
+    ->Name("Renderer/640x480/hall")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);

@@ -13,6 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "FieldLoader.h"
+#include "RobotLoader.h"
+#include "Scenario.h"
 #include "SimulatedWorld.h"
 #include "fovea/Pipeline.h"
 #include "fovea/Registry.h"
@@ -53,10 +56,11 @@ struct Frame {
   std::unique_ptr<fovea::SimulatedWorld> world;
   std::unique_ptr<fovea::Pipeline> chain;
 
-  explicit Frame(const char* field = "")
-      : world(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1, field)) {
+  explicit Frame(const char* field = "") : Frame(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1, field), 0.45) {}
+
+  Frame(std::unique_ptr<fovea::SimulatedWorld> w, double tilt) : world(std::move(w)) {
     const std::size_t self = world->cognitionRobots().front();
-    world->setHeadAngles(self, 0.0, 0.45);
+    world->setHeadAngles(self, 0.0, tilt);
     fovea::PipelineConfig config;
     for (const auto& [representation, module] : kChain) config.providers[representation] = {YAML::Node(module), {}};
     fovea::PlatformSpec platform;
@@ -102,6 +106,40 @@ void visionChain2024(benchmark::State& state) {
   state.counters["segments"] = static_cast<double>(pipeline.blackboard().get<LinePercept>().segments.size());
 }
 BENCHMARK(visionChain2024)->Name("VisionChain/640x480/kidsize-2024")->Unit(benchmark::kMicrosecond);
+
+// The sports hall of configs/scenarios/kidsize-2024-hall.yaml (window light, shadows, colour cast,
+// vignetting, walls, doors and clutter beyond the carpet), the head tilted up so that the goal, the
+// wall and the door behind it are in view; and the same frame in flat light, the pair showing what
+// the light costs the chain.
+std::unique_ptr<fovea::SimulatedWorld> hallWorld(bool lit) {
+  fovea::Scenario s = fovea::loadScenario("configs/scenarios/kidsize-2024-hall.yaml");
+  if (!lit) s.lighting.reset();
+  std::vector<RobotDescription> robots;
+  std::vector<fovea::RobotErrors> errors;
+  for (const auto& r : s.robots) {
+    robots.push_back(fovea::loadRobot(r.robotFile));
+    errors.push_back(fovea::loadRobotErrors(r.robotFile));
+  }
+  return std::make_unique<fovea::SimulatedWorld>(s, fovea::loadField(s.fieldFile), robots, 1, errors);
+}
+
+void visionChainHall(benchmark::State& state, bool lit) {
+  static Frame flat(hallWorld(false), 0.2);
+  static Frame hall(hallWorld(true), 0.2);
+  fovea::Pipeline& pipeline = *(lit ? hall : flat).chain;
+  for (auto _ : state) {
+    pipeline.runCycle();
+    benchmark::DoNotOptimize(pipeline.blackboard().get<LinePercept>().segments.data());
+  }
+  state.counters["segments"] = static_cast<double>(pipeline.blackboard().get<LinePercept>().segments.size());
+  state.counters["goalPosts"] = static_cast<double>(pipeline.blackboard().get<LandmarkPercept>().goalPosts.size());
+}
+BENCHMARK_CAPTURE(visionChainHall, flat, false)
+    ->Name("VisionChain/640x480/kidsize-2024-hall-scene/flat")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(visionChainHall, hall, true)
+    ->Name("VisionChain/640x480/kidsize-2024-hall-scene/hall")
+    ->Unit(benchmark::kMicrosecond);
 
 // One input the stage pipelines take from the platform: its entry and how to copy it over.
 struct Input {

@@ -38,6 +38,10 @@ struct LandmarkPerceptorParameters {
   double boundaryMargin = 4.0;      ///< px a goal post's foot may lie above the field boundary
 };
 
+// px of carpet between a post's foot and the field boundary that make the width measurable in
+// front of the carpet: two rows above the goal line's few, and a few rows of post.
+constexpr int kMinCarpetBehindPost = 6;
+
 class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
  public:
   static void declare(fovea::Declaration& d) {
@@ -234,8 +238,14 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
     const auto horizonRow = camera_.horizon(pose_).rowAt(top.column + 0.5);
     const int upper = std::clamp(horizonRow ? static_cast<int>(*horizonRow) : 0, 0, top.footRow);
     // Halfway between the lowest white sample and the horizon: above the goal line, so that
-    // the width is the post's and not the line's.
-    const int probeRow = (upper + top.footRow) / 2;
+    // the width is the post's and not the line's. Where the field boundary lies well above the
+    // foot, halfway between the two instead: there the carpet is behind the post, while higher
+    // up a white wall or door behind it would merge with it and hide its width.
+    int probeRow = (upper + top.footRow) / 2;
+    if (boundary_->valid) {
+      const int boundaryRow = static_cast<int>(boundary_->rowAt(top.column + 0.5));
+      if (top.footRow - boundaryRow >= kMinCarpetBehindPost) probeRow = std::max(probeRow, (boundaryRow + top.footRow) / 2);
+    }
     if (!white(classAt(top.column, probeRow))) return std::nullopt;
     const auto [l, r] = extent(top.column, probeRow, true, camera_.width(), white);
     const int uc = (l + r) / 2;

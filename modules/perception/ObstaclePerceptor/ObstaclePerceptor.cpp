@@ -18,6 +18,7 @@
 #include "representations/perception/CameraMatrix.h"
 #include "representations/perception/ColorScanlines.h"
 #include "representations/perception/ColorTable.h"
+#include "representations/perception/FieldBoundary.h"
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/platform/CameraImage.h"
 #include "representations/platform/CameraInfo.h"
@@ -26,7 +27,7 @@ class ObstaclePerceptor : public fovea::Module<> {
  public:
   static void declare(fovea::Declaration& d) {
     d.require(&ObstaclePerceptor::scanlines_).require(&ObstaclePerceptor::image_).require(&ObstaclePerceptor::info_);
-    d.require(&ObstaclePerceptor::matrix_).require(&ObstaclePerceptor::table_);
+    d.require(&ObstaclePerceptor::matrix_).require(&ObstaclePerceptor::table_).require(&ObstaclePerceptor::boundary_);
     d.provide(&ObstaclePerceptor::percept_);
   }
 
@@ -54,6 +55,10 @@ class ObstaclePerceptor : public fovea::Module<> {
         // there) sees black further down in its neighbours: the scan then ends free at the last
         // carpet sample, which is truthful, instead of a foot far behind.
         obstacle = !blackBelow(camera, line.u, footRow);
+        // A foot above the field boundary stands beyond the carpet (people, furniture, a bag at
+        // the carpet's edge): not an obstacle on the field; the scan ends free at the carpet.
+        if (obstacle && boundary_->valid && !boundary_->onField(uc(line), footRow + 1.0, kBoundaryMargin))
+          obstacle = false;
       }
       const double uc = line.u + 0.5;
       ObstacleScanline s;
@@ -94,12 +99,19 @@ class ObstaclePerceptor : public fovea::Module<> {
   // blend, not the body.
   static constexpr int kSideProbeColumns = 16;  // px
   static constexpr int kSideProbeRows = 5;      // px
+  // px a foot may lie above the field boundary and still count. The boundary is a hull over
+  // spots on the carpet, so it lies at or above the carpet's own pixels; a person 0.3 m beyond
+  // the edge at 5 m stands only 3 px above it. Fitted (docs/experiments.md): 4 px left 214 of
+  // 236 obstacle ends beyond the carpet in fovea-vision-report --posts (hall, seed 1), 1 px 2.
+  static constexpr double kBoundaryMargin = 1.0;
+  static double uc(const ColorScanline& line) { return line.u + 0.5; }
 
   fovea::In<ColorScanlines> scanlines_;
   fovea::In<CameraImage> image_;
   fovea::In<CameraInfo> info_;
   fovea::In<CameraMatrix> matrix_;
   fovea::In<ColorTable> table_;
+  fovea::In<FieldBoundary> boundary_;
   fovea::Out<ObstaclePercept> percept_;
 };
 
