@@ -31,8 +31,8 @@ walk:
   swayPitchAmplitude: 0.01        # assumption
   stepFrequency: 1.6              # assumption: gait cycles per second
 camera:
-  width: 640                      # assumption: the resolution teams run the top camera at (the
-  height: 480                     # OV5640 delivers up to 2560 x 1920)
+  width: 640                      # REFERENCE: 640 x 480 at 30 Hz, the resolution teams run
+  height: 480                     # (REFERENCE: up to 1280 x 960)
   horizontalFov: 0.9826           # documentation: 56.3 deg horizontal (43.7 deg vertical, 4:3)
   pixelNoise: 3.0                 # assumption: intensity levels (0-255)
   exposureTime: 0.01              # assumption: s
@@ -44,7 +44,7 @@ noise:
   odometryTranslation: 0.1        # assumption: 10 % of the distance walked (1 sigma)
   odometryRotation: 0.1           # assumption
   odometryRotationPerMetre: 0.05  # assumption: rad of heading error per m walked
-angularUncertainty:               # REFERENCE "Camera projection and uncertainty" (the paper's robot)
+angularUncertainty:               # assumption: REFERENCE "Camera projection and uncertainty"'s typical sigmas (the paper's robot)
   standingTilt: 0.02
   standingPan: 0.04
   walkingTilt: 0.04
