@@ -123,14 +123,14 @@ inline EmptyFieldFigures measureEmptyField(int framesPerPose, std::uint64_t seed
 /// Ball and goal posts on the 2024 field, from random views, flat light or the sports hall.
 struct BallAndPostFigures {
   int frames = 0;
-  int ballsInView = 0;          ///< frames whose image shows the ball's centre (8 px from the border)
-  int ballsFound = 0;           ///< of those, a ball reported within 0.15 m + 10 % of its distance
-  int falseBalls = 0;           ///< balls reported farther from the true one, any frame
-  int postsInView = 0;          ///< true goal posts whose foot is in the image, within 5 m
-  int postsFound = 0;           ///< of those, one reported within 0.3 m + 15 % of its distance
-  int falsePosts = 0;           ///< reported posts with no true post there
-  int falsePostsOffCarpet = 0;  ///< of those, standing beyond the carpet (a wall, a door, a person)
-  int obstacleEnds = 0;         ///< scanlines ending on an obstacle (there is none on the carpet)
+  int ballsInView = 0;            ///< frames whose image shows the ball's centre (8 px from the border)
+  int ballsFound = 0;             ///< of those, a ball reported within 0.15 m + 10 % of its distance
+  int falseBalls = 0;             ///< balls reported farther from the true one, any frame
+  int postsInView = 0;            ///< true goal posts whose foot is in the image, within 5 m
+  int postsFound = 0;             ///< of those, one reported within 0.3 m + 15 % of its distance
+  int falsePosts = 0;             ///< reported posts with no true post there
+  int falsePostsOffCarpet = 0;    ///< of those, standing beyond the carpet (a wall, a door, a person)
+  int obstacleEnds = 0;           ///< scanlines ending on an obstacle (there is none on the carpet)
   int obstacleEndsOffCarpet = 0;  ///< of those, beyond the carpet's edge (people, furniture)
 };
 
@@ -191,7 +191,8 @@ inline BallAndPostFigures measureBallAndPosts(int frames, std::uint64_t seed = 1
       if (!s.endsOnObstacle) continue;
       const Eigen::Vector2d at = truePose * s.groundEnd;
       ++f.obstacleEnds;
-      f.obstacleEndsOffCarpet += std::abs(at.x()) > field.carpetHalfLength() || std::abs(at.y()) > field.carpetHalfWidth();
+      f.obstacleEndsOffCarpet +=
+          std::abs(at.x()) > field.carpetHalfLength() || std::abs(at.y()) > field.carpetHalfWidth();
     }
     for (const auto& r : reported) {
       const Eigen::Vector2d at = truePose * r.observation.position;

@@ -1,9 +1,9 @@
+#include <benchmark/benchmark.h>
+
 #include <cmath>
 #include <filesystem>
-#include <random>
-
-#include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
+#include <random>
 
 #include "SimulatedWorld.h"
 
@@ -28,7 +28,8 @@ static void rendererScene(benchmark::State& state, const char* scenario) {
     renderer.render(world->cameraPose(self), scene, {0.0, 0.0}, image, rng);
     benchmark::DoNotOptimize(image.data);
   }
-  state.counters["px/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * image.total(), benchmark::Counter::kIsRate);
+  state.counters["px/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * image.total(), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(rendererScene, fig2, "configs/scenarios/fig2.yaml")
     ->Name("Renderer/640x480")
@@ -37,4 +38,7 @@ BENCHMARK_CAPTURE(rendererScene, fig2, "configs/scenarios/fig2.yaml")
     ->ReportAggregatesOnly(true);
 // The sports hall: light map, shadows, shading, cast and vignetting per pixel, walls and clutter.
 BENCHMARK_CAPTURE(rendererScene, hall, "configs/scenarios/kidsize-2024-hall.yaml")
-    ->Name("Renderer/640x480/hall")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+    ->Name("Renderer/640x480/hall")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);

@@ -56,7 +56,8 @@ struct Frame {
   std::unique_ptr<fovea::SimulatedWorld> world;
   std::unique_ptr<fovea::Pipeline> chain;
 
-  explicit Frame(const char* field = "") : Frame(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1, field), 0.45) {}
+  explicit Frame(const char* field = "")
+      : Frame(fovea::SimulatedWorld::fromFiles("configs/scenarios/fig2.yaml", 1, field), 0.45) {}
 
   Frame(std::unique_ptr<fovea::SimulatedWorld> w, double tilt) : world(std::move(w)) {
     const std::size_t self = world->cognitionRobots().front();

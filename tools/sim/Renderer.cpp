@@ -624,9 +624,9 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
   for (int v = firstRow; v < endRow; ++v) {
     Bgr* out = image.ptr<Bgr>(v);
     const Eigen::Vector3d rowRay = firstRay + stepV * v;
-    for (int u = 0; u < width; ++u) {
-      const double dz = rowRay.z() + stepU.z() * u;
-      if (light) {
+    if (light) {
+      for (int u = 0; u < width; ++u) {
+        const double dz = rowRay.z() + stepU.z() * u;
         const double dx = rowRay.x() + stepU.x() * u;
         const double dy = rowRay.y() + stepU.y() * u;
         onGround[u] = 0;
@@ -650,25 +650,28 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
           lightAt[u] = light->level;
           depth[u] = inf;
         }
-        continue;
       }
-      if (dz >= 0.0) {
-        out[u] = sky;
-        depth[u] = inf;
-        continue;
+    } else {
+      for (int u = 0; u < width; ++u) {
+        const double dz = rowRay.z() + stepU.z() * u;
+        if (dz >= 0.0) {
+          out[u] = sky;
+          depth[u] = inf;
+          continue;
+        }
+        const double t = -o.z() / dz;
+        // Texel coordinates of the ground hit, straight from the ray: o + t d, scaled to texels.
+        const double gx = tx0 + t * (rowRay.x() + stepU.x() * u) * invRes;
+        const double gy = ty0 + t * (rowRay.y() + stepU.y() * u) * invRes;
+        // Negative or huge values fail the unsigned range test; the double range check keeps the
+        // conversion defined.
+        if (gx >= 0.0 && gy >= 0.0 && gx < cols && gy < rows) {
+          out[u] = palette[texture_[static_cast<std::size_t>(gy) * cols + static_cast<std::size_t>(gx)]];
+        } else {
+          out[u] = palette[kFloor];
+        }
+        depth[u] = t;
       }
-      const double t = -o.z() / dz;
-      // Texel coordinates of the ground hit, straight from the ray: o + t d, scaled to texels.
-      const double gx = tx0 + t * (rowRay.x() + stepU.x() * u) * invRes;
-      const double gy = ty0 + t * (rowRay.y() + stepU.y() * u) * invRes;
-      // Negative or huge values fail the unsigned range test; the double range check keeps the
-      // conversion defined.
-      if (gx >= 0.0 && gy >= 0.0 && gx < cols && gy < rows) {
-        out[u] = palette[texture_[static_cast<std::size_t>(gy) * cols + static_cast<std::size_t>(gx)]];
-      } else {
-        out[u] = palette[kFloor];
-      }
-      depth[u] = t;
     }
     for (const auto& s : shadows) {
       if (v < s.v0 || v > s.v1) continue;
@@ -715,8 +718,9 @@ void Renderer::renderRows(const Pose3& cameraInWorld, const RenderScene& dynamic
         static_cast<float>(lighting->vignetting * (v + 0.5 - cy) * (v + 0.5 - cy) / (0.25 * width * width + cy * cy));
     for (int u = 0; u < width; ++u) {
       const float level = lightAt[u] * (1.0f - shade[u] * (1.0f - ambient)) * (1.0f - vignetteRow - vignetteColumn[u]);
+      // level >= 0, so rounding is adding a half and truncating.
       auto scale = [&](std::uint8_t c, float gain) {
-        return static_cast<std::uint8_t>(std::clamp(std::lround(c * level * gain), 0L, 255L));
+        return static_cast<std::uint8_t>(std::min(255.0f, c * level * gain + 0.5f));
       };
       out[u] = {scale(out[u].b, cast_.x()), scale(out[u].g, cast_.y()), scale(out[u].r, cast_.z())};
     }

@@ -244,7 +244,8 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
     int probeRow = (upper + top.footRow) / 2;
     if (boundary_->valid) {
       const int boundaryRow = static_cast<int>(boundary_->rowAt(top.column + 0.5));
-      if (top.footRow - boundaryRow >= kMinCarpetBehindPost) probeRow = std::max(probeRow, (boundaryRow + top.footRow) / 2);
+      if (top.footRow - boundaryRow >= kMinCarpetBehindPost)
+        probeRow = std::max(probeRow, (boundaryRow + top.footRow) / 2);
     }
     if (!white(classAt(top.column, probeRow))) return std::nullopt;
     const auto [l, r] = extent(top.column, probeRow, true, camera_.width(), white);
