@@ -36,13 +36,15 @@ BoundaryError boundaryError(VisionRig& rig) {
   return e;
 }
 
-// Views of the goal, the touch line and a corner (where the boundary bends), from inside the field.
-TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdge) {
+// Views of the goal, the touch line and a corner (where the boundary bends), from inside the field;
+// in flat light and in the sports hall (shadows, the light's gradient, white walls, doors, people
+// and white objects just beyond the carpet), with the same tolerance.
+void expectBoundaryOnTheCarpetsEdge(bool hall) {
   for (const auto& [pose, pan, tilt] :
        {std::tuple{fovea::Pose2(2.5, 0.5, 0.0), 0.0, 0.15}, std::tuple{fovea::Pose2(0.0, 1.5, 1.5708), 0.3, 0.2},
         std::tuple{fovea::Pose2(3.0, 1.5, 0.7854), 0.0, 0.12},
         std::tuple{fovea::Pose2(-3.5, -2.0, -2.3), -0.4, 0.25}}) {
-    VisionRig rig(field2024Setup(pose));
+    VisionRig rig(hall ? hall2024Setup(pose) : field2024Setup(pose));
     rig.setHead(pan, tilt);
     rig.frame();
     ASSERT_TRUE(rig.boundary().valid);
@@ -52,6 +54,10 @@ TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdge) {
     EXPECT_LT(e.p95, 8.0) << pose.x << " " << pose.y;
   }
 }
+
+TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdge) { expectBoundaryOnTheCarpetsEdge(false); }
+
+TEST(FieldBoundaryProvider, BoundaryFollowsTheCarpetsTrueEdgeInTheHall) { expectBoundaryOnTheCarpetsEdge(true); }
 
 // Robots standing on the carpet's edge hide the edge behind them; the convex hull spans them.
 TEST(FieldBoundaryProvider, RobotsAtTheEdgeDoNotPullTheBoundaryDown) {

@@ -152,3 +152,32 @@ TEST(LitRenderer, HallWallsDoorsAndClutterBeyondTheCarpet) {
   const cv::Vec3b carpetBefore = at(*world, m, {4.0, -0.5, 0.0});
   EXPECT_EQ(carpetBefore, at(*crowded, c, {4.0, -0.5, 0.0}));
 }
+
+TEST(LitRenderer, ShadowsTurnWithTheLightsDrift) {
+  fovea::Lighting l;
+  l.azimuth = M_PI / 2;           // from the left at time 0 ...
+  l.drift = -(M_PI / 2) / 100.0;  // ... from +x (azimuth 0) after 100 s
+  l.elevation = M_PI / 4;
+  l.shadows = true;
+  fovea::ScenarioObstacle pole;
+  pole.position = {1.2, 0.0};
+  pole.radius = 0.1;
+  pole.height = 0.9;
+  auto world = litWorld(l, fovea::Pose2(-2.5, 0.0, 0.0), 1, 0.0, {pole});
+  world->setHeadAngles(0, 0.0, 0.35);
+  fovea::RenderScene scene = world->dynamicScene(0);
+  cv::Mat early, late;
+  world->renderer(0).renderClean(world->cameraPose(0), scene, early);
+  scene.time = 100.0;
+  world->renderer(0).renderClean(world->cameraPose(0), scene, late);
+  // At time 0 the shadow points to -y; after 100 s the light comes from +x: the shadow points to
+  // -x, towards the camera.
+  const Eigen::Vector3d right(1.2, -0.5, 0.0);
+  const Eigen::Vector3d beside(1.5, -0.5, 0.0);
+  EXPECT_LT(sum(at(*world, early, right)), 0.8 * sum(at(*world, early, beside)));
+  EXPECT_NEAR(sum(at(*world, late, right)), sum(at(*world, late, beside)), 12);
+  const Eigen::Vector3d front(0.9, 0.0, 0.0);
+  const Eigen::Vector3d frontSide(0.9, 0.4, 0.0);
+  EXPECT_LT(sum(at(*world, late, front)), 0.8 * sum(at(*world, late, frontSide)));
+  EXPECT_NEAR(sum(at(*world, early, front)), sum(at(*world, early, frontSide)), 12);
+}
