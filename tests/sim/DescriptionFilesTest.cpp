@@ -9,6 +9,7 @@
 #include "FieldLoader.h"
 #include "RobotLoader.h"
 #include "Scenario.h"
+#include "SimulatedWorld.h"
 #include "fovea/Config.h"
 
 namespace fs = std::filesystem;
@@ -206,4 +207,43 @@ TEST(ScenarioFile, ErrorsNameTheLocationAndTheRightValue) {
   EXPECT_EQ(errorOf(load, writeFile("s7.yaml", "gameController: [{time: 0.0, state: playing}]\n")),
             "F:1:1: unknown key 'gameController'");
   fs::remove_all(scratchDir());
+}
+
+// `lighting:` in a field file lights every scenario on it; a scenario's own replaces it.
+TEST(LightingSection, FieldFileLightsTheWorldAndTheScenarioReplacesIt) {
+  const fs::path field = writeFile(
+      "lit-field.yaml", readText("configs/fields/kidsize-2011.yaml") + "lighting:\n  gradient: 0.3\n  shadows: true\n");
+  const std::string scenario = "description: lit\nfield: " + field.string() +
+                               "\nrobot: " + fs::absolute("robots/dd2010.yaml").string() +
+                               "\nrobots:\n  - {name: self, team: own, controller: cognition, pose: [0, 0, 0]}\n"
+                               "ball: {position: [1, 0]}\n";
+  const auto fromField = fovea::SimulatedWorld::fromFiles(writeFile("lit-by-field.yaml", scenario), 1);
+  ASSERT_TRUE(fromField->renderer(0).settings().lighting);
+  EXPECT_EQ(fromField->renderer(0).settings().lighting->gradient, 0.3);
+  EXPECT_TRUE(fromField->renderer(0).settings().lighting->shadows);
+  const auto own =
+      fovea::SimulatedWorld::fromFiles(writeFile("lit-by-scenario.yaml", scenario + "lighting: {gradient: 0.1}\n"), 1);
+  EXPECT_EQ(own->renderer(0).settings().lighting->gradient, 0.1);
+  EXPECT_FALSE(own->renderer(0).settings().lighting->shadows);
+  const auto flat = fovea::SimulatedWorld::fromFiles("configs/scenarios/empty.yaml", 1);
+  EXPECT_FALSE(flat->renderer(0).settings().lighting);
+}
+
+TEST(LightingSection, BadValuesNameTheirPlace) {
+  const std::string head = "field: " + fs::absolute("configs/fields/kidsize-2024.yaml").string() +
+                           "\nrobot: " + fs::absolute("robots/modern-kidsize.yaml").string() +
+                           "\nrobots:\n  - {name: self, team: own, controller: cognition, pose: [0, 0, 0]}\n"
+                           "ball: {position: [1, 0]}\n";
+  const auto load = [](const fs::path& p) { return fovea::loadScenario(p); };
+  const auto error = [&](const std::string& name, const std::string& lighting) {
+    return errorOf(load, writeFile(name, head + lighting));
+  };
+  EXPECT_EQ(error("typo.yaml", "lighting: {gradiant: 0.5}\n"),
+            "F:6:12: unknown key 'lighting.gradiant' (did you mean 'gradient'?)");
+  EXPECT_EQ(error("range.yaml", "lighting: {gradient: 3}\n"),
+            "F:6:22: 'lighting.gradient' must be a number in [0, 1.9] (relative), got '3'");
+  EXPECT_EQ(error("door.yaml", "lighting:\n  doors: [{wall: opponent, position: 0, width: 1}]\n"),
+            "F:7:10: 'lighting.doors' needs walls: add a 'hall' section");
+  EXPECT_EQ(error("wall.yaml", "lighting:\n  hall: {}\n  doors: [{wall: north, position: 0, width: 1}]\n"),
+            "F:8:18: 'lighting.doors[0].wall' must be one of own, opponent, left, right, got 'north'");
 }
