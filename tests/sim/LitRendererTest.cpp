@@ -37,6 +37,20 @@ std::unique_ptr<fovea::SimulatedWorld> litWorld(const std::optional<fovea::Light
                                                  std::vector<fovea::RobotErrors>{errors});
 }
 
+/// A 0.9 m pole at (1.2, 0) seen from (-2.5, 0) looking along +x, the light 45 deg high with
+/// shadows; `l` sets the rest.
+std::unique_ptr<fovea::SimulatedWorld> poleWorld(fovea::Lighting l) {
+  l.elevation = M_PI / 4;
+  l.shadows = true;
+  fovea::ScenarioObstacle pole;
+  pole.position = {1.2, 0.0};
+  pole.radius = 0.1;
+  pole.height = 0.9;
+  auto world = litWorld(l, fovea::Pose2(-2.5, 0.0, 0.0), 1, 0.0, {pole});
+  world->setHeadAngles(0, 0.0, 0.35);
+  return world;
+}
+
 fovea::Lighting hall() { return *fovea::loadScenario("configs/scenarios/kidsize-2024-hall.yaml").lighting; }
 
 cv::Mat image(fovea::SimulatedWorld& world) {
@@ -85,14 +99,7 @@ TEST(LitRenderer, GradientTowardsTheWindowsAndShadowAwayFromThem) {
   fovea::Lighting l;
   l.gradient = 0.6;
   l.azimuth = M_PI / 2;  // light from the left (+y)
-  l.elevation = M_PI / 4;
-  l.shadows = true;
-  fovea::ScenarioObstacle pole;
-  pole.position = {1.2, 0.0};
-  pole.radius = 0.1;
-  pole.height = 0.9;
-  auto world = litWorld(l, fovea::Pose2(-2.5, 0.0, 0.0), 1, 0.0, {pole});
-  world->setHeadAngles(0, 0.0, 0.35);
+  auto world = poleWorld(l);
   const cv::Mat m = image(*world);
   // The gradient: 1 m further to the left is 0.6 * 1 / extent brighter.
   EXPECT_GT(sum(at(*world, m, {-0.5, 1.0, 0.0})), sum(at(*world, m, {-0.5, -1.0, 0.0})) + 10);
@@ -157,14 +164,7 @@ TEST(LitRenderer, ShadowsTurnWithTheLightsDrift) {
   fovea::Lighting l;
   l.azimuth = M_PI / 2;           // from the left at time 0 ...
   l.drift = -(M_PI / 2) / 100.0;  // ... from +x (azimuth 0) after 100 s
-  l.elevation = M_PI / 4;
-  l.shadows = true;
-  fovea::ScenarioObstacle pole;
-  pole.position = {1.2, 0.0};
-  pole.radius = 0.1;
-  pole.height = 0.9;
-  auto world = litWorld(l, fovea::Pose2(-2.5, 0.0, 0.0), 1, 0.0, {pole});
-  world->setHeadAngles(0, 0.0, 0.35);
+  auto world = poleWorld(l);
   fovea::RenderScene scene = world->dynamicScene(0);
   cv::Mat early, late;
   world->renderer(0).renderClean(world->cameraPose(0), scene, early);
