@@ -52,6 +52,10 @@ struct RobotErrors {
   /// off-centre).
   double kickSpeed = 0.0;
   double kickDirection = 0.0;  ///< rad
+  /// Colour temperature the camera's white balance is set for, K (a fixed manual setting, as
+  /// teams use): under the hall's light of another temperature (the lighting's
+  /// colourTemperature) every colour gets that cast. 0: balanced for the light, no cast.
+  double whiteBalance = 0.0;
 };
 
 }  // namespace fovea

@@ -87,8 +87,8 @@ ScenarioGameController readGameController(const YamlMap& r) {
 
 Scenario loadScenario(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YamlMap r =
-      YamlMap::file(file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController"});
+  const YamlMap r = YamlMap::file(
+      file, {"description", "field", "robot", "robots", "ball", "obstacles", "gameController", "lighting"});
   Scenario s;
   s.file = path;
   s.description = r.text("description", "");
@@ -149,6 +149,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
     s.obstacles.push_back(obstacle);
   }
   s.gameController = readGameController(r);
+  if (r.has("lighting")) s.lighting = readLighting(r, "lighting");
   return s;
 }
 

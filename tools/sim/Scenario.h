@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "Lighting.h"
 #include "fovea/math/Pose2.h"
 
 namespace fovea {
@@ -91,6 +92,8 @@ struct Scenario {
   ScenarioBall ball;
   std::vector<ScenarioObstacle> obstacles;
   ScenarioGameController gameController;
+  /// The scenario's `lighting:` section, over the field file's; neither: flat light.
+  std::optional<Lighting> lighting;
 };
 
 Scenario loadScenario(const std::filesystem::path& file);
