@@ -9,6 +9,7 @@
 #include "representations/behavior/Path.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TrackedObstacles.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/RobotDescription.h"
 
@@ -222,22 +223,61 @@ TEST(PathPlanner, PlansOnTheMapsItsParameterNamesCombinedMostOccupiedFirst) {
   }
 }
 
-TEST(PathPlanner, KeepsFurtherFromCellsThatTurnedOccupiedFromFreeLately) {
-  // Without the proximity band the path hugs the blocked zone (radius + clearance = 0.2 m).
-  const Values flat = {{"proximityCost", YAML::Node(0.0)}, {"movingMargin", YAML::Node(0.25)}};
-  ObstacleMap pole = freeMap();
-  addObstacle(pole, {0.0, 0.0}, 0.1);
-  // A pole on the map from the first cycle on: an obstacle standing still.
-  Planner standing(flat);
-  const double still = clearanceOf(standing.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.0), pole);
-  EXPECT_GE(still, kRadius + 0.05 - 0.03);  // shortcuts run between cell centres
-  EXPECT_LT(still, kRadius + 0.05 + 0.1);
-  // The same pole where the map knew free cells a cycle before: something walked there, and the
-  // path keeps movingMargin (0.25 m) more for movingWindow (1 s).
-  Planner moved(flat);
-  moved.plan(freeMap(), {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.0);
-  EXPECT_GE(clearanceOf(moved.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.1), pole), kRadius + 0.05 + 0.25 - 0.03);
-  EXPECT_LT(clearanceOf(moved.plan(pole, {-2.0, 0.0}, {2.0, 0.0, 0.0}, 2.2), pole), kRadius + 0.05 + 0.1);
+/// The path's y where it crosses x (the first segment spanning it).
+double crossingAt(const Path& path, double x) {
+  for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+    const Eigen::Vector2d a = path.waypoints[k - 1], b = path.waypoints[k];
+    if ((a.x() - x) * (b.x() - x) <= 0.0 && a.x() != b.x())
+      return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+  }
+  return NAN;
+}
+
+TEST(PathPlanner, KeepsOutOfTheLaneAWalkerIsAboutToTakeWhereTheyCouldMeet) {
+  const Values flat = {{"proximityCost", YAML::Node(0.0)}};
+  const Eigen::Vector2d from(-2.0, 0.0);
+  const fovea::Pose2 to(2.0, 0.0, 0.0);
+  auto planWith = [&](const TrackedObstacle& walker) {
+    Planner planner(flat);
+    planner.h.get<RobotDescription>().walk.maxForwardSpeed = 0.25;
+    planner.h.get<TrackedObstacles>().obstacles = {walker};
+    planner.h.get<TrackedObstacles>().time = 1.0;
+    return planner.plan(freeMap(), from, to, 1.0);
+  };
+  // Standing 0.5 m to the side of the straight way: nothing blocks it.
+  const Path standing = planWith({{-1.6, -0.5}, {0.0, 0.0}, 0.12, 5.0, 150});
+  ASSERT_TRUE(standing.valid);
+  EXPECT_NEAR(crossingAt(standing, -1.6), 0.0, 1e-9);
+  // Walking towards the way at 0.2 m/s: in 3 s (predictionHorizon) it reaches y = 0.1, where the
+  // robot, 0.41 m away, could be by then. The path passes the lane beyond the walker's radius
+  // and the inflation (0.12 + 0.15 + 0.05 m) past its predicted front, or behind the walker.
+  const Path crossing = planWith({{-1.6, -0.5}, {0.0, 0.2}, 0.12, 5.0, 150});
+  ASSERT_TRUE(crossing.valid);
+  EXPECT_TRUE(crossing.targetReachable);
+  const double y = crossingAt(crossing, -1.6);
+  const double keep = 0.12 + kRadius + 0.05 - 0.036;  // shortcuts run between cell centres
+  EXPECT_TRUE(y >= 0.1 + keep || y <= -0.5 - keep) << y;
+  // Walking away from the way: its lane does not meet the path.
+  const Path away = planWith({{-1.6, -0.5}, {0.0, -0.2}, 0.12, 5.0, 150});
+  EXPECT_NEAR(crossingAt(away, -1.6), 0.0, 1e-9);
+  // The same walker 1.4 m further along the way: by the time the robot could be at its lane, it
+  // has crossed (the robot walks 0.75 m in 3 s), so the way stays straight there.
+  const Path ahead = planWith({{-0.2, -0.5}, {0.0, 0.2}, 0.12, 5.0, 150});
+  EXPECT_NEAR(crossingAt(ahead, -0.2), 0.0, 1e-9);
+}
+
+TEST(PathPlanner, AStartInAWalkersLaneStepsOutOfItFirst) {
+  Planner planner;
+  planner.h.get<RobotDescription>().walk.maxForwardSpeed = 0.25;
+  // A walker 0.45 m to the robot's right, coming straight at it at 0.2 m/s.
+  planner.h.get<TrackedObstacles>().obstacles = {{{-2.0, -0.45}, {0.0, 0.2}, 0.12, 5.0, 150}};
+  planner.h.get<TrackedObstacles>().time = 1.0;
+  const Path& path = planner.plan(freeMap(), {-2.0, 0.0}, {2.0, 0.0, 0.0}, 1.0);
+  ASSERT_TRUE(path.valid);
+  ASSERT_GE(path.waypoints.size(), 3u);
+  // The first step leaves the lane (|x + 2| beyond the walker's radius and the inflation) rather
+  // than waiting in it.
+  EXPECT_GE(std::abs(path.waypoints[1].x() + 2.0), 0.12 + kRadius + 0.05 - 0.036);
 }
 
 TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {

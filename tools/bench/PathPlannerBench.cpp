@@ -3,7 +3,9 @@
 // search, with the chosen A* (8-connected, line-of-sight shortcuts) beside the alternative Theta*.
 //
 // The map looks like a match: known free cells in a 3 m disc round the robot, unknown (p = 0.5)
-// elsewhere, ten robots (0.2 m discs, p = 0.95) at seeded places and the four goal posts.
+// elsewhere, ten robots (0.2 m discs, p = 0.95) at seeded places and the four goal posts; two
+// of the robots walk (TrackedObstacles), one across the robot's way 0.4 m ahead of it, so that
+// the prediction of their lanes is part of every cycle's work.
 //  PathPlanner/<algorithm>/across      from (-4, 0) to (4, 0.5), through the crowd
 //  PathPlanner/<algorithm>/worst       the target boxed in by a ring of obstacles: the first
 //                                      search exhausts every reachable cell, then the nearest
@@ -25,6 +27,7 @@
 #include "representations/behavior/Path.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TrackedObstacles.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/RobotDescription.h"
 
@@ -83,9 +86,10 @@ void plan(benchmark::State& state, const std::string& algorithm, bool worst) {
   config.providers["Path"] = {YAML::Node("PathPlanner"), {}};
   config.parameters["PathPlanner"]["algorithm"] = {YAML::Node(algorithm), {}};
   fovea::PlatformSpec platform;
-  platform.provides = {platformInput<ObstacleMap>("ObstacleMap"), platformInput<RobotPose>("RobotPose"),
-                       platformInput<NavigationTarget>("NavigationTarget"), platformInput<FrameInfo>("FrameInfo"),
-                       platformInput<RobotDescription>("RobotDescription")};
+  platform.provides = {
+      platformInput<ObstacleMap>("ObstacleMap"),           platformInput<RobotPose>("RobotPose"),
+      platformInput<NavigationTarget>("NavigationTarget"), platformInput<FrameInfo>("FrameInfo"),
+      platformInput<RobotDescription>("RobotDescription"), platformInput<TrackedObstacles>("TrackedObstacles")};
   fovea::Pipeline pipeline(config, plannerRegistry(), platform);
   fovea::Blackboard& bb = pipeline.blackboard();
   const Eigen::Vector2d robot(-4.0, 0.0);
@@ -97,9 +101,13 @@ void plan(benchmark::State& state, const std::string& algorithm, bool worst) {
   pose.valid = true;
   bb.get<NavigationTarget>() = {true, fovea::Pose2(target, 0.0)};
   bb.get<RobotDescription>().body.radius = 0.12;
+  bb.get<RobotDescription>().walk.maxForwardSpeed = 0.25;
+  bb.get<TrackedObstacles>().obstacles = {{{-3.6, -0.6}, {0.0, 0.2}, 0.12, 5.0, 150},
+                                          {{-3.0, 0.8}, {0.15, -0.15}, 0.12, 5.0, 150}};
   double time = 0.0;
   for (auto _ : state) {
     bb.get<FrameInfo>().time = time;
+    bb.get<TrackedObstacles>().time = time;
     pipeline.runCycle();
     time += 0.033;
   }

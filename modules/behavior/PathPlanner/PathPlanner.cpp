@@ -16,11 +16,11 @@
 // budget keeps the last path if every segment of it is still passable, else it takes the partial
 // path towards the expanded cell nearest the target; the next cycles go on from nearer.
 //
-// The map has no velocities, but a cell that turned occupied while it was known free a moment
-// ago is where something moved to: the front of a walking robot. Such a cell counts as
-// `movingMargin` nearer to everything for `movingWindow` seconds, so the robot keeps that much
-// further from where a walker is heading (and steps out of its lane earlier) than from one
-// standing still. Off by default (movingMargin 0): docs/navigation.md "The moving margin".
+// The map has no velocities; ObstacleTracker's TrackedObstacles has. A track moving faster than
+// `movingSpeed` is predicted along its velocity for `predictionHorizon` seconds, and each predicted
+// position the robot could reach by then (at its fastest walk, RobotDescription) counts as an
+// obstacle of the track's radius: the planner keeps out of the lane a walker is about to take, as
+// far ahead as the two could meet, and no further (docs/navigation.md "Moving obstacles").
 //
 // A start inside the inflated zone (the robot already too close to an obstacle) starts from the
 // nearest passable cell; a target inside it, or one no path reaches, is replaced by the reachable
@@ -41,6 +41,7 @@
 #include "representations/behavior/Path.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TrackedObstacles.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/RobotDescription.h"
 
@@ -56,17 +57,19 @@ struct PathPlannerParameters {
   /// machine the figures in docs/navigation.md were taken on; a search across a 9 x 6 m field
   /// with unknown cells takes about 15000.
   int maxExpansions = 16000;
-  /// m, off by default: 0.25 m (what a walker at 0.2 m/s covers in a little over a second, an
-  /// assumption) cut the navigation experiment's collisions but slowed the way to the ball beyond
-  /// the target (docs/navigation.md "The moving margin").
-  double movingMargin = 0.0;
-  double movingWindow = 1.0;  ///< s, assumption: a few map updates of the walker's front
+  /// s, assumption: about the time the robot needs to step its own width plus a robot's out of a
+  /// lane sideways (0.3 m at 0.1 m/s), so that the lane's end is no nearer than its side.
+  double predictionHorizon = 3.0;
+  double movingSpeed = 0.05;  ///< m/s, assumption: above a standing robot's centroid jitter
 };
 
 class PathPlanner : public fovea::Module<PathPlannerParameters> {
   /// m: how far round a blocked target the free cell to aim at is looked for (a robot's
   /// footprint inflated by another's is well inside it).
   static constexpr double kAimSearchRadius = 1.0;
+  /// m: the largest radius a track is predicted with (a region smeared along a walker's way is
+  /// longer than the robot; its predicted positions cover the length).
+  static constexpr double kMaxTrackRadius = 0.2;
 
  public:
   static void declare(fovea::Declaration& d) {
@@ -74,7 +77,8 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     d.require(&PathPlanner::pose_)
         .require(&PathPlanner::target_)
         .require(&PathPlanner::frame_)
-        .require(&PathPlanner::robot_);
+        .require(&PathPlanner::robot_)
+        .require(&PathPlanner::tracks_);
     d.provide(&PathPlanner::path_);
     d.parameter("maps", &Params::maps, "the ObstacleMap representations planned on (combined: most occupied wins)");
     d.parameter("algorithm", &Params::algorithm, "'aStar' (8-connected, then line-of-sight shortcuts) or 'thetaStar'");
@@ -92,13 +96,13 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         .range(0.0, 100.0);
     d.parameter("maxExpansions", &Params::maxExpansions, "search budget per cycle, in expanded cells")
         .range(1, 100000000);
-    d.parameter("movingMargin", &Params::movingMargin,
-                "extra clearance round cells that turned occupied from known free lately (0: off)")
-        .withUnit("m")
-        .range(0.0, 2.0);
-    d.parameter("movingWindow", &Params::movingWindow, "how long a cell that turned occupied counts as moved into")
+    d.parameter("predictionHorizon", &Params::predictionHorizon,
+                "time a moving track is predicted ahead along its velocity (0: no prediction)")
         .withUnit("s")
-        .range(0.0, 60.0);
+        .range(0.0, 10.0);
+    d.parameter("movingSpeed", &Params::movingSpeed, "speed above which a track is predicted")
+        .withUnit("m/s")
+        .range(0.0, 10.0);
   }
 
   void initialize() override {
@@ -125,7 +129,8 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     const Eigen::Vector2d goalPosition = target_->pose.translation();
     fovea::CellIndex start = geometry.cellOf(position);
     const bool startMoved = !grid_.passable(start);
-    if (startMoved && !fovea::nearestPassableCell(grid_, start, inflation_ + geometry.cellSize(), start)) {
+    // The start may lie deep in a walker's predicted lane, not only an inflation inside a zone.
+    if (startMoved && !fovea::nearestPassableCell(grid_, start, kAimSearchRadius, start)) {
       if (!keepIfPassable(path)) path = Path{};
       return;
     }
@@ -197,15 +202,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     const fovea::GridGeometry& geometry = map.geometry;
     inflation_ = robot_->body.radius + params.clearance;
     const double reach = inflation_ + params.proximityWidth;
-    if (!(geometry == kernelGeometry_) || reach != kernelReach_ || params.movingMargin != kernelMargin_)
-      buildKernels(geometry, reach);
-    if (!(geometry == historyGeometry_)) {
-      historyGeometry_ = geometry;
-      turnedOccupied_.assign(geometry.cellCount(), -std::numeric_limits<double>::infinity());
-      wasFree_.assign(geometry.cellCount(), 0);
-    }
-    const double now = frame_->time;
-    const auto margin = static_cast<float>(params.movingMargin);
+    if (!(geometry == kernelGeometry_) || reach != kernelReach_) buildKernels(geometry, reach);
     grid_.geometry = geometry;
     grid_.cost.assign(geometry.cellCount(), 1.0f);
     nearest_.assign(geometry.cellCount(), std::numeric_limits<float>::infinity());
@@ -223,13 +220,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     for (int row = 0; row < rows; ++row) {
       for (int column = 0; column < columns; ++column) {
         const std::size_t i = geometry.index(column, row);
-        if (map.probability[i] <= threshold) {
-          wasFree_[i] = map.known[i];
-          continue;
-        }
-        if (wasFree_[i]) turnedOccupied_[i] = now;
-        wasFree_[i] = 0;
-        if (margin > 0.0f && now - turnedOccupied_[i] <= params.movingWindow) stamp(movingKernel_, column, row, margin);
+        if (map.probability[i] <= threshold) continue;
         if (occupied(column - 1, row) && occupied(column + 1, row) && occupied(column, row - 1) &&
             occupied(column, row + 1)) {
           nearest_[i] = 0.0f;
@@ -238,6 +229,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         stamp(kernel_, column, row, 0.0f);
       }
     }
+    stampPredictions();
     const auto inflation = static_cast<float>(inflation_);
     const auto width = static_cast<float>(params.proximityWidth);
     const auto proximity = static_cast<float>(params.proximityCost);
@@ -272,8 +264,32 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     }
   }
 
-  // The cell offsets within `reach` of a cell (and within reach + movingMargin, for the cells
-  // moved into), with their distances, computed once per geometry.
+  // Each moving track's positions over the prediction horizon, where the robot could be by the
+  // time the track is: stamped as obstacles of the track's radius.
+  void stampPredictions() {
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    const Eigen::Vector2d robot(pose_->x, pose_->y);
+    const double robotSpeed = robot_->walk.maxForwardSpeed;
+    for (const TrackedObstacle& track : tracks_->obstacles) {
+      const double speed = track.velocity.norm();
+      if (!(speed > params.movingSpeed) || !track.position.allFinite() || params.predictionHorizon <= 0.0) continue;
+      const double radius = std::clamp(track.radius, 0.0, kMaxTrackRadius);
+      // A step of a cell along the way, so that the stamped discs overlap into a lane.
+      const double step = geometry.cellSize() / speed;
+      // The track's own time: a list older than this cycle has moved on since.
+      const double elapsed = std::max(0.0, frame_->time - tracks_->time);
+      for (double t = 0.0; t <= params.predictionHorizon + 1e-9; t += step) {
+        const Eigen::Vector2d q = track.position + (elapsed + t) * track.velocity;
+        if ((q - robot).norm() - radius - inflation_ > robotSpeed * t + geometry.cellSize()) continue;
+        if (!geometry.contains(q)) continue;
+        const fovea::CellIndex c = geometry.cellOf(q);
+        stamp(predictionKernel_, c.x(), c.y(), static_cast<float>(radius));
+      }
+    }
+  }
+
+  // The cell offsets within `reach` of a cell (and within reach + the largest track radius, for
+  // predicted positions), with their distances, computed once per geometry.
   void buildKernels(const fovea::GridGeometry& geometry, double reach) {
     const double cellSize = geometry.cellSize();
     auto build = [&](std::vector<KernelCell>& kernel, double r) {
@@ -287,10 +303,9 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
       }
     };
     build(kernel_, reach);
-    build(movingKernel_, reach + params.movingMargin);
+    build(predictionKernel_, reach + kMaxTrackRadius);
     kernelGeometry_ = geometry;
     kernelReach_ = reach;
-    kernelMargin_ = params.movingMargin;
   }
 
   // True if the last path is valid and every segment of it still passable on this cycle's grid.
@@ -311,19 +326,16 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   fovea::In<NavigationTarget> target_;
   fovea::In<FrameInfo> frame_;
   fovea::In<RobotDescription> robot_;
+  fovea::In<TrackedObstacles> tracks_;
   fovea::Out<Path> path_;
   fovea::GridSearch search_ = fovea::GridSearch::aStar;
   ObstacleMap combined_;
   fovea::CostGrid grid_;
   std::vector<float> nearest_;
   std::vector<KernelCell> kernel_;
-  std::vector<KernelCell> movingKernel_;
+  std::vector<KernelCell> predictionKernel_;
   fovea::GridGeometry kernelGeometry_;
   double kernelReach_ = -1.0;
-  double kernelMargin_ = -1.0;
-  fovea::GridGeometry historyGeometry_;
-  std::vector<double> turnedOccupied_;  ///< s, per cell: when it last turned occupied from known free
-  std::vector<std::uint8_t> wasFree_;   ///< per cell: known and not occupied in the last map
   double inflation_ = 0.0;
 };
 

@@ -1,0 +1,1 @@
+fovea_add_module(ObstacleTracker SOURCES ObstacleTracker.cpp)

@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fovea/testing/Harness.h"
+#include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/TrackedObstacles.h"
+
+namespace {
+
+using fovea::testing::ModuleHarness;
+
+/// An ObstacleList entry: a region of about a robot's size round `centre`.
+Obstacle region(const Eigen::Vector2d& centre) {
+  Obstacle o;
+  o.centroid = centre;
+  o.min = centre - Eigen::Vector2d(0.12, 0.12);
+  o.max = centre + Eigen::Vector2d(0.12, 0.12);
+  o.cellCount = 20;
+  o.maxProbability = 0.95;
+  return o;
+}
+
+struct Tracker {
+  ModuleHarness h{"ObstacleTracker"};
+  const TrackedObstacles& see(const std::vector<Obstacle>& obstacles, double time) {
+    h.get<ObstacleList>() = {obstacles, time};
+    h.cycle();
+    return h.get<TrackedObstacles>();
+  }
+};
+
+TEST(ObstacleTracker, GivesAWalkingRegionItsVelocityAndAStandingOneNone) {
+  Tracker tracker;
+  // 3 s of maps at 30 Hz: one region walking at 0.2 m/s along +y, one standing 1 m away.
+  const TrackedObstacles* out = nullptr;
+  for (int k = 0; k <= 90; ++k) {
+    const double t = k / 30.0;
+    out = &tracker.see({region({0.0, -1.0 + 0.2 * t}), region({1.0, 0.0})}, t);
+  }
+  ASSERT_EQ(out->obstacles.size(), 2u);
+  for (const TrackedObstacle& o : out->obstacles) {
+    EXPECT_EQ(o.updates, 91);
+    EXPECT_NEAR(o.radius, 0.12, 1e-9);
+    EXPECT_NEAR(o.age, 3.0, 1e-9);
+    if (o.position.x() < 0.5) {
+      EXPECT_NEAR(o.position.y(), -1.0 + 0.2 * 3.0, 0.02);
+      EXPECT_NEAR(o.velocity.x(), 0.0, 1e-6);
+      EXPECT_NEAR(o.velocity.y(), 0.2, 0.01);
+    } else {
+      EXPECT_LT(o.velocity.norm(), 1e-9);
+    }
+  }
+}
+
+TEST(ObstacleTracker, TwoRegionsPassingEachOtherKeepTheirTracks) {
+  Tracker tracker;
+  // Two walkers 0.4 m apart in y cross in x: each keeps its own velocity through the crossing.
+  const TrackedObstacles* out = nullptr;
+  for (int k = 0; k <= 90; ++k) {
+    const double t = k / 30.0;
+    out = &tracker.see({region({-0.3 + 0.2 * t, 0.2}), region({0.3 - 0.2 * t, -0.2})}, t);
+  }
+  ASSERT_EQ(out->obstacles.size(), 2u);
+  for (const TrackedObstacle& o : out->obstacles) {
+    EXPECT_EQ(o.updates, 91);
+    EXPECT_NEAR(o.velocity.x(), o.position.y() > 0.0 ? 0.2 : -0.2, 0.01);
+  }
+}
+
+TEST(ObstacleTracker, AJumpBeyondTheGateStartsATrackAtRestAndAnUnseenTrackIsDropped) {
+  Tracker tracker;
+  for (int k = 0; k <= 30; ++k) tracker.see({region({0.0, 0.0})}, k / 30.0);
+  // 1 m away within one map: not the same robot (0.5 m/s and the 0.25 m gate allow 0.27 m).
+  const TrackedObstacles& jumped = tracker.see({region({1.0, 0.0})}, 31 / 30.0);
+  ASSERT_EQ(jumped.obstacles.size(), 1u);
+  EXPECT_EQ(jumped.obstacles[0].updates, 1);
+  EXPECT_EQ(jumped.obstacles[0].velocity, Eigen::Vector2d::Zero());
+  // The old track is kept (not provided) for the timeout, then dropped: the region back at the
+  // origin after 2 s starts afresh.
+  for (int k = 32; k <= 90; ++k) tracker.see({region({1.0, 0.0})}, k / 30.0);
+  const TrackedObstacles& back = tracker.see({region({1.0, 0.0}), region({0.0, 0.0})}, 91 / 30.0);
+  ASSERT_EQ(back.obstacles.size(), 2u);
+  for (const TrackedObstacle& o : back.obstacles) EXPECT_EQ(o.updates, o.position.x() > 0.5 ? 61 : 1);
+}
+
+}  // namespace
