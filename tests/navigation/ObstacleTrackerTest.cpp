@@ -53,6 +53,17 @@ TEST(ObstacleTracker, GivesAWalkingRegionItsVelocityAndAStandingOneNone) {
   }
 }
 
+TEST(ObstacleTracker, ATrackTheMapLosesCoastsAlongItsVelocityUntilTheTimeout) {
+  Tracker tracker;
+  for (int k = 0; k <= 60; ++k) tracker.see({region({0.2 * k / 30.0, 0.0})}, k / 30.0);
+  // Half a second without the region: predicted 0.1 m further on.
+  const TrackedObstacles& lost = tracker.see({}, 75 / 30.0);
+  ASSERT_EQ(lost.obstacles.size(), 1u);
+  EXPECT_NEAR(lost.obstacles[0].position.x(), 0.2 * 2.5, 0.02);
+  EXPECT_NEAR(lost.obstacles[0].velocity.x(), 0.2, 0.01);
+  EXPECT_TRUE(tracker.see({}, 92 / 30.0).obstacles.empty());
+}
+
 TEST(ObstacleTracker, TwoRegionsPassingEachOtherKeepTheirTracks) {
   Tracker tracker;
   // Two walkers 0.4 m apart in y cross in x: each keeps its own velocity through the crossing.
@@ -73,11 +84,13 @@ TEST(ObstacleTracker, AJumpBeyondTheGateStartsATrackAtRestAndAnUnseenTrackIsDrop
   for (int k = 0; k <= 30; ++k) tracker.see({region({0.0, 0.0})}, k / 30.0);
   // 1 m away within one map: not the same robot (0.5 m/s and the 0.25 m gate allow 0.27 m).
   const TrackedObstacles& jumped = tracker.see({region({1.0, 0.0})}, 31 / 30.0);
-  ASSERT_EQ(jumped.obstacles.size(), 1u);
-  EXPECT_EQ(jumped.obstacles[0].updates, 1);
-  EXPECT_EQ(jumped.obstacles[0].velocity, Eigen::Vector2d::Zero());
-  // The old track is kept (not provided) for the timeout, then dropped: the region back at the
-  // origin after 2 s starts afresh.
+  ASSERT_EQ(jumped.obstacles.size(), 2u);  // the new track and the old one, coasting
+  for (const TrackedObstacle& o : jumped.obstacles) {
+    EXPECT_EQ(o.updates, o.position.x() > 0.5 ? 1 : 31);
+    EXPECT_LT(o.velocity.norm(), 1e-9);
+  }
+  // The old track coasts (at rest, where it was) until the timeout (1 s), then is dropped: the
+  // region back at the origin after 2 s starts afresh.
   for (int k = 32; k <= 90; ++k) tracker.see({region({1.0, 0.0})}, k / 30.0);
   const TrackedObstacles& back = tracker.see({region({1.0, 0.0}), region({0.0, 0.0})}, 91 / 30.0);
   ASSERT_EQ(back.obstacles.size(), 2u);

@@ -88,23 +88,16 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
       track.time = now;
       track.updates = 1;
       tracks_.push_back(track);
-      trackTaken_.push_back(1);
     }
-    std::size_t kept = 0;
-    for (std::size_t t = 0; t < tracks_.size(); ++t) {
-      if (now - tracks_[t].time > params.timeout) continue;
-      tracks_[kept] = tracks_[t];
-      trackTaken_[kept] = trackTaken_[t];
-      ++kept;
-    }
-    tracks_.resize(kept);
+    std::erase_if(tracks_, [&](const Track& track) { return now - track.time > params.timeout; });
 
     out.time = now;
     out.obstacles.clear();
-    for (std::size_t t = 0; t < tracks_.size(); ++t) {
-      if (!trackTaken_[t]) continue;
-      const Track& track = tracks_[t];
-      out.obstacles.push_back({track.position, track.velocity, track.radius, now - track.start, track.updates});
+    for (const Track& track : tracks_) {
+      // A track the map lost lately (a walker beside the robot, below the camera's view, leaves
+      // no region) coasts along its velocity until the timeout.
+      const Eigen::Vector2d position = track.position + (now - track.time) * track.velocity;
+      out.obstacles.push_back({position, track.velocity, track.radius, now - track.start, track.updates});
     }
   }
 
