@@ -196,7 +196,14 @@ struct ObstacleErrorTable {
 /// How the robot walked to the ball (docs/evaluation.md "navigation"), from the first cycle on
 /// (not after the warm-up), except pathObserved.
 struct NavigationMetrics {
-  std::uint64_t collisions = 0;   ///< contact events: an object's circle beginning to overlap the robot's
+  std::uint64_t collisions = 0;  ///< contact events: an object's circle beginning to overlap the robot's
+  /// Of the collisions, those begun by a moving object closing in faster than the robot did: a
+  /// walker walking into the robot.
+  std::uint64_t collisionsWalkedInto = 0;
+  /// Of the others (the robot closing in faster), those where the planned Path led into the
+  /// object: its first segment heading towards the object's true centre (the map did not have it
+  /// where it was). The rest happened off the path's heading (following, or the path too close).
+  std::uint64_t collisionsPathInto = 0;
   double collisionSeconds = 0.0;  ///< s with at least one contact
   bool ballReached = false;       ///< the robot came within reach of the ball (Evaluator ballReach)
   double timeToBall = 0.0;        ///< s from the first cycle to the first ball contact (when ballReached)
@@ -210,9 +217,9 @@ struct NavigationMetrics {
 
   template <class Archive>
   void serialize(Archive& ar) {
-    ar(CEREAL_NVP(collisions), CEREAL_NVP(collisionSeconds), CEREAL_NVP(ballReached), CEREAL_NVP(timeToBall),
-       CEREAL_NVP(pathLength), CEREAL_NVP(shortestPath), CEREAL_NVP(pathLengthRatio), CEREAL_NVP(pathObserved),
-       CEREAL_NVP(pathCycles));
+    ar(CEREAL_NVP(collisions), CEREAL_NVP(collisionsWalkedInto), CEREAL_NVP(collisionsPathInto),
+       CEREAL_NVP(collisionSeconds), CEREAL_NVP(ballReached), CEREAL_NVP(timeToBall), CEREAL_NVP(pathLength),
+       CEREAL_NVP(shortestPath), CEREAL_NVP(pathLengthRatio), CEREAL_NVP(pathObserved), CEREAL_NVP(pathCycles));
   }
 };
 

@@ -53,6 +53,40 @@ TEST(NavigationMetrics, CountsEachContactOnceAndItsSecondsOnce) {
   EXPECT_NEAR(m.collisionSeconds, 1.0, 1e-9);
 }
 
+TEST(NavigationMetrics, PutsEachContactDownToAWalkerWalkingInOrThePathLeadingIn) {
+  const NavigationSettings settings;
+  auto walker = [](const Eigen::Vector2d& at) { return TrueObject{"walker", at, "robot", 0.12, true}; };
+  Path ahead;
+  ahead.valid = true;
+  // A walker comes at the standing robot from +x at 0.5 m/s: it walked in, whatever the path.
+  {
+    Navigation navigation;
+    NavigationMetrics m;
+    GroundTruth truth = truthAt({0.0, 0.0}, {2.5, 2.0});
+    ahead.waypoints = {{0.0, 0.0}, {1.0, 0.0}};
+    for (int k = 0; k <= 10; ++k)
+      navigation.observe({walker({0.5 - 0.05 * k, 0.0})}, truth, kRobot, 0.1 * k, kCarpet, settings, m, &ahead);
+    EXPECT_EQ(m.collisions, 1u);
+    EXPECT_EQ(m.collisionsWalkedInto, 1u);
+    EXPECT_EQ(m.collisionsPathInto, 0u);
+  }
+  // The robot walks at 0.5 m/s into a walker standing on its way, the path leading straight in;
+  // then, a second time, with the path leading away to the side: a follower's contact.
+  for (const bool into : {true, false}) {
+    Navigation navigation;
+    NavigationMetrics m;
+    for (int k = 0; k <= 10; ++k) {
+      const Eigen::Vector2d robot(0.05 * k, 0.0);
+      ahead.waypoints = {robot, into ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(robot.x() - 0.5, 1.0)};
+      navigation.observe({walker({0.5, 0.0})}, truthAt(robot, {2.5, 2.0}), kRobot, 0.1 * k, kCarpet, settings, m,
+                         &ahead);
+    }
+    EXPECT_EQ(m.collisions, 1u);
+    EXPECT_EQ(m.collisionsWalkedInto, 0u);
+    EXPECT_EQ(m.collisionsPathInto, into ? 1u : 0u);
+  }
+}
+
 TEST(NavigationMetrics, ShortestPathIsTheStraightLineOrTheTangentsRoundAnObstacle) {
   const double reach = kRobot + 0.0325 + 0.15;
   // Free carpet: the straight line until the robot's centre is within reach of the ball.

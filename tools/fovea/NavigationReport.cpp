@@ -15,6 +15,8 @@ namespace {
 /// One run's navigation figures.
 struct Run {
   double collisions = 0.0;
+  double walkedInto = 0.0;  ///< of the collisions: a walker walked into the robot
+  double pathInto = 0.0;    ///< of the others: the planned path led into the object
   double collisionSeconds = 0.0;
   bool reached = false;
   double timeToBall = 0.0;
@@ -54,6 +56,8 @@ Run runOf(const nlohmann::json& m, const std::string& file) {
   const nlohmann::json& n = m["navigation"];
   Run r;
   r.collisions = n.at("collisions").get<double>();
+  r.walkedInto = n.value("collisionsWalkedInto", 0.0);
+  r.pathInto = n.value("collisionsPathInto", 0.0);
   r.collisionSeconds = n.at("collisionSeconds").get<double>();
   r.reached = n.at("ballReached").get<bool>();
   r.timeToBall = n.at("timeToBall").get<double>();
@@ -80,26 +84,31 @@ std::string text(const std::vector<double>& v, int precision) {
 void printTable(std::ostream& out, const std::vector<Cell>& cells, bool scenes) {
   out << std::left << std::setw(26) << "policy" << std::setw(8) << "map";
   if (scenes) out << std::setw(8) << "scene";
-  out << std::right << std::setw(7) << "coll." << std::setw(8) << "runs" << std::setw(16) << "contact [s]"
-      << std::setw(9) << "reached" << std::setw(16) << "to ball [s]" << std::setw(15) << "length ratio" << std::setw(16)
-      << "ball valid [%]" << std::setw(16) << "path seen [%]"
+  out << std::right << std::setw(7) << "coll." << std::setw(8) << "runs" << std::setw(12) << "walker/path"
+      << std::setw(16) << "contact [s]" << std::setw(9) << "reached" << std::setw(16) << "to ball [s]" << std::setw(15)
+      << "length ratio" << std::setw(16) << "ball valid [%]" << std::setw(16) << "path seen [%]"
       << "\n";
   for (const Cell& c : cells) {
     double collisions = 0.0;
+    double walkedInto = 0.0;
+    double pathInto = 0.0;
     std::size_t colliding = 0;
     for (const Run& r : c.runs) {
       collisions += r.collisions;
+      walkedInto += r.walkedInto;
+      pathInto += r.pathInto;
       if (r.collisions > 0.0) ++colliding;
     }
     out << std::left << std::setw(26) << c.policy << std::setw(8) << c.map;
     if (scenes) out << std::setw(8) << c.scene;
-    std::ostringstream runs, reached;
+    std::ostringstream runs, reached, causes;
     runs << colliding << "/" << c.runs.size();
+    causes << walkedInto << "/" << pathInto;
     reached << c.reached() << "/" << c.runs.size();
-    out << std::right << std::setw(7) << collisions << std::setw(8) << runs.str() << std::setw(16)
-        << text(c.values([](const Run& r) { return r.collisionSeconds; }), 2) << std::setw(9) << reached.str()
-        << std::setw(16) << text(c.values([](const Run& r) { return r.timeToBall; }, true), 1) << std::setw(15)
-        << text(c.values([](const Run& r) { return r.ratio; }, true), 2) << std::setw(16)
+    out << std::right << std::setw(7) << collisions << std::setw(8) << runs.str() << std::setw(12) << causes.str()
+        << std::setw(16) << text(c.values([](const Run& r) { return r.collisionSeconds; }), 2) << std::setw(9)
+        << reached.str() << std::setw(16) << text(c.values([](const Run& r) { return r.timeToBall; }, true), 1)
+        << std::setw(15) << text(c.values([](const Run& r) { return r.ratio; }, true), 2) << std::setw(16)
         << text(c.values([](const Run& r) { return r.ballValidity; }), 1) << std::setw(16)
         << text(c.values([](const Run& r) { return r.pathObserved; }), 1) << "\n";
   }
@@ -133,10 +142,18 @@ void navigationReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
   nlohmann::json list = nlohmann::json::array();
   for (const Cell& c : cells) {
     double collisions = 0.0;
-    for (const Run& run : c.runs) collisions += run.collisions;
+    double walkedInto = 0.0;
+    double pathInto = 0.0;
+    for (const Run& run : c.runs) {
+      collisions += run.collisions;
+      walkedInto += run.walkedInto;
+      pathInto += run.pathInto;
+    }
     list.push_back({{"policy", c.policy},
                     {"map", c.map},
                     {"collisions", static_cast<std::uint64_t>(collisions)},
+                    {"collisionsWalkedInto", static_cast<std::uint64_t>(walkedInto)},
+                    {"collisionsPathInto", static_cast<std::uint64_t>(pathInto)},
                     {"collisionSeconds", spread(c.values([](const Run& x) { return x.collisionSeconds; })).mean},
                     {"timeToBall", meanOrNull(c.values([](const Run& x) { return x.timeToBall; }, true))},
                     {"pathLengthRatio", meanOrNull(c.values([](const Run& x) { return x.ratio; }, true))},
@@ -151,7 +168,9 @@ void navigationReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
   }
   std::cout << "Navigation: the striker to the ball, " << e.seeds << " seed(s) x " << e.duration
             << " s per scene; pose " << r.pose << "\n"
-            << "coll.: contact events summed over the runs, runs: runs with a contact; reached: runs that came to\n"
+            << "coll.: contact events summed over the runs, runs: runs with a contact; walker/path: of the\n"
+               "contacts, those a walker began by walking into the robot / those where the planned path led into\n"
+               "the object (the rest: off the path's heading); reached: runs that came to\n"
                "the ball; to ball, length ratio: over those; mean +- std over runs (scenes and seeds)\n\n";
   printTable(std::cout, cells, false);
   std::cout << "\nper scene (mean +- std over seeds):\n";

@@ -219,7 +219,7 @@ class Evaluator : public fovea::Module<EvaluatorParameters> {
         const Eigen::Vector2d half(field.carpetHalfLength(), field.carpetHalfWidth());
         carpet_ = fovea::GridGeometry::covering(-half, half, params.navigationCellSize);
       }
-      navigation_.observe(objects, truth, robot_->body.radius, now, carpet_, settings, metrics_->navigation);
+      navigation_.observe(objects, truth, robot_->body.radius, now, carpet_, settings, metrics_->navigation, &*path_);
       metrics_->hasNavigation = true;
     }
     if (now < params.warmup) return;

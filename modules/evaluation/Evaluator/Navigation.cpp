@@ -75,7 +75,7 @@ double Navigation::shortestPath(const std::vector<TrueObject>& objects, const Ei
 
 void Navigation::observe(const std::vector<TrueObject>& objects, const GroundTruth& truth, double robotRadius,
                          double now, const fovea::GridGeometry& carpet, const NavigationSettings& settings,
-                         NavigationMetrics& out) {
+                         NavigationMetrics& out, const Path* path) {
   const Eigen::Vector2d position = truth.robotPose.translation();
   const double reach = robotRadius + truth.ballRadius + settings.ballReach;
   if (!started_) {
@@ -89,10 +89,15 @@ void Navigation::observe(const std::vector<TrueObject>& objects, const GroundTru
   bool any = false;
   for (std::size_t k = 0; k < objects.size(); ++k) {
     const bool contact = (objects[k].position - position).norm() < objects[k].radius + robotRadius;
-    if (contact && !inContact_[k]) ++out.collisions;
+    if (contact && !inContact_[k]) {
+      ++out.collisions;
+      classify(objects[k], k, position, now, path, out);
+    }
     inContact_[k] = contact ? 1 : 0;
     any = any || contact;
   }
+  previousObjects_.resize(objects.size());
+  for (std::size_t k = 0; k < objects.size(); ++k) previousObjects_[k] = objects[k].position;
   if (any) out.collisionSeconds += now - previousTime_;
   if (!out.ballReached) {
     out.pathLength += (position - previousPosition_).norm();
@@ -104,6 +109,24 @@ void Navigation::observe(const std::vector<TrueObject>& objects, const GroundTru
   }
   previousTime_ = now;
   previousPosition_ = position;
+}
+
+void Navigation::classify(const TrueObject& object, std::size_t index, const Eigen::Vector2d& position, double now,
+                          const Path* path, NavigationMetrics& out) const {
+  const double dt = now - previousTime_;
+  const Eigen::Vector2d towards = object.position - position;
+  if (dt <= 0.0 || towards.norm() <= 0.0) return;
+  const Eigen::Vector2d n = towards.normalized();
+  const double robotClosing = (position - previousPosition_).dot(n) / dt;
+  const double objectClosing =
+      object.moving && index < previousObjects_.size() ? -(object.position - previousObjects_[index]).dot(n) / dt : 0.0;
+  if (objectClosing > robotClosing) {
+    ++out.collisionsWalkedInto;
+    return;
+  }
+  if (path == nullptr || !path->valid || path->waypoints.size() < 2) return;
+  const Eigen::Vector2d heading = path->waypoints[1] - path->waypoints[0];
+  if (heading.dot(n) > 0.0) ++out.collisionsPathInto;
 }
 
 void Navigation::scorePath(const Path& path, const GroundTruth& truth, const fovea::GridGeometry& coverage,

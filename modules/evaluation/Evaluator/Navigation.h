@@ -31,8 +31,11 @@ class Navigation {
  public:
   /// Every cycle from the first: collisions, ball contact and the distance walked. The first call
   /// fixes the start and computes the shortest path on the true map of that moment.
+  /// Each contact is put down to its cause (NavigationMetrics): from the closing speeds of the
+  /// robot and the object since the previous cycle, and `path` (none: not classified by path).
   void observe(const std::vector<TrueObject>& objects, const GroundTruth& truth, double robotRadius, double now,
-               const fovea::GridGeometry& carpet, const NavigationSettings& settings, NavigationMetrics& out);
+               const fovea::GridGeometry& carpet, const NavigationSettings& settings, NavigationMetrics& out,
+               const Path* path = nullptr);
 
   /// One scored cycle (after the warm-up): the share of the corridor along `path` whose coverage
   /// cells (`coverage`, `lastSeen` per cell in s) were seen within the window.
@@ -48,11 +51,15 @@ class Navigation {
                              const fovea::GridGeometry& carpet);
 
  private:
+  void classify(const TrueObject& object, std::size_t index, const Eigen::Vector2d& position, double now,
+                const Path* path, NavigationMetrics& out) const;
+
   bool started_ = false;
   double previousTime_ = 0.0;
   double startTime_ = 0.0;
   Eigen::Vector2d previousPosition_ = Eigen::Vector2d::Zero();
-  std::vector<std::uint8_t> inContact_;  ///< per object of the previous cycle
+  std::vector<std::uint8_t> inContact_;           ///< per object of the previous cycle
+  std::vector<Eigen::Vector2d> previousObjects_;  ///< m, per object: its position in the previous cycle
   std::uint64_t pathCycles_ = 0;
   double pathShareSum_ = 0.0;
   std::vector<std::uint8_t> marked_;  ///< per coverage cell: in this cycle's corridor
