@@ -4,8 +4,9 @@
 //
 // The map looks like a match: known free cells in a 3 m disc round the robot, unknown (p = 0.5)
 // elsewhere, ten robots (0.2 m discs, p = 0.95) at seeded places and the four goal posts; two
-// of the robots walk (TrackedObstacles), one across the robot's way 0.4 m ahead of it, so that
-// the prediction of their lanes is part of every cycle's work.
+// of the robots walk (TrackedObstacles), one across the field 0.4 m behind the robot, so that
+// predicting their lanes is part of every cycle's work (a lane across the way ahead would make
+// the search detour instead, and the case would no longer be the one it measures).
 //  PathPlanner/<algorithm>/across      from (-4, 0) to (4, 0.5), through the crowd
 //  PathPlanner/<algorithm>/worst       the target boxed in by a ring of obstacles: the first
 //                                      search exhausts every reachable cell, then the nearest
@@ -102,7 +103,7 @@ void plan(benchmark::State& state, const std::string& algorithm, bool worst) {
   bb.get<NavigationTarget>() = {true, fovea::Pose2(target, 0.0)};
   bb.get<RobotDescription>().body.radius = 0.12;
   bb.get<RobotDescription>().walk.maxForwardSpeed = 0.25;
-  bb.get<TrackedObstacles>().obstacles = {{{-3.6, -0.6}, {0.0, 0.2}, 0.12, 5.0, 150},
+  bb.get<TrackedObstacles>().obstacles = {{{-4.4, -0.6}, {0.0, 0.2}, 0.12, 5.0, 150},
                                           {{-3.0, 0.8}, {0.15, -0.15}, 0.12, 5.0, 150}};
   double time = 0.0;
   for (auto _ : state) {
