@@ -10,6 +10,7 @@
 #include "representations/behavior/Path.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TrackedObstacles.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/RobotDescription.h"
 #include "representations/platform/WalkRequest.h"
@@ -122,6 +123,7 @@ TEST(PathFollower, StaysWithinTheWalksLimitsOnEveryWay) {
 TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
   Platform platform = Platform().clock(&FrameInfo::time);
   platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
+  platform.provide<TrackedObstacles>();
   PipelineHarness h(fovea::testing::makeConfig({{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}}), platform);
   RobotDescription& robot = h.get<RobotDescription>();
   robot.body.radius = 0.15;
@@ -161,6 +163,61 @@ TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
   EXPECT_GT(nearest, 0.3);
   // 4 m as the crow flies, plus the turn and the detour: well under 40 s at 0.25 m/s.
   EXPECT_LT(cycles * dt, 30.0);
+}
+
+// A walker crosses the way at 0.2 m/s, timed to meet the robot half-way: on the map where it is
+// each cycle and in TrackedObstacles with its velocity (the test plays mapper and tracker). The
+// robot walks from (-2, 0) to (2, 0) without its cylinder ever touching the walker's, with the
+// prediction; planned on the map alone (predictionHorizon 0) it walks into it.
+double closestApproachToACrossingWalker(double horizon, bool& arrived) {
+  Platform platform = Platform().clock(&FrameInfo::time);
+  platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
+  platform.provide<TrackedObstacles>();
+  fovea::PipelineConfig config = fovea::testing::makeConfig({{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}});
+  config.parameters["PathPlanner"]["predictionHorizon"] = {YAML::Node(horizon), {}};
+  PipelineHarness h(config, platform);
+  RobotDescription& robot = h.get<RobotDescription>();
+  robot.body.radius = 0.12;
+  robot.walk = walkLimits();
+  const fovea::Pose2 target(2.0, 0.0, 0.0);
+  h.get<NavigationTarget>() = {true, target};
+  ObstacleMap free;
+  free.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  free.probability.assign(free.geometry.cellCount(), 0.1f);
+  free.known.assign(free.geometry.cellCount(), 1);
+  fovea::Pose2 pose(-2.0, 0.0, 0.0);
+  const double dt = 0.033;
+  double nearest = INFINITY;
+  arrived = false;
+  for (int cycle = 0; cycle < 1200; ++cycle) {
+    const double t = cycle * dt;
+    const Eigen::Vector2d walker(0.0, -1.6 + 0.2 * t);
+    ObstacleMap& map = h.get<ObstacleMap>();
+    map = free;
+    for (std::size_t i = 0; i < map.probability.size(); ++i)
+      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= 0.12) map.probability[i] = 0.95f;
+    h.get<TrackedObstacles>() = {{{walker, {0.0, 0.2}, 0.12, t, cycle + 1}}, t};
+    RobotPose& estimate = h.get<RobotPose>();
+    estimate.x = pose.x;
+    estimate.y = pose.y;
+    estimate.theta = pose.theta;
+    h.cycle(t);
+    const WalkRequest& walk = h.get<WalkRequest>();
+    if (walk.mode == WalkRequest::Mode::stand) {
+      arrived = (pose.translation() - target.translation()).norm() < 0.05;
+      break;
+    }
+    pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
+    nearest = std::min(nearest, (pose.translation() - walker).norm());
+  }
+  return nearest;
+}
+
+TEST(Navigation, PlannerAndFollowerLetAWalkerCrossingTheWayPass) {
+  bool arrived = false;
+  EXPECT_GT(closestApproachToACrossingWalker(3.0, arrived), 0.24);  // the two radii
+  EXPECT_TRUE(arrived);
+  EXPECT_LT(closestApproachToACrossingWalker(0.0, arrived), 0.24);
 }
 
 }  // namespace
