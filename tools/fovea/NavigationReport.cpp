@@ -168,10 +168,10 @@ void navigationReport(const ExperimentOutcome& r, const ExperimentOptions& o) {
   }
   std::cout << "Navigation: the striker to the ball, " << e.seeds << " seed(s) x " << e.duration
             << " s per scene; pose " << r.pose << "\n"
-            << "coll.: contact events summed over the runs, runs: runs with a contact; walker/path: of the\n"
-               "contacts, those a walker began by walking into the robot / those where the planned path led into\n"
-               "the object (the rest: off the path's heading); reached: runs that came to\n"
-               "the ball; to ball, length ratio: over those; mean +- std over runs (scenes and seeds)\n\n";
+            << "coll.: contact events summed over the runs; runs: runs with a contact; walker/path: of the\n"
+               "contacts, those a walker began by walking into the robot / those where the planned path led\n"
+               "into the object (the rest: off the path's heading); reached: runs that came to the ball;\n"
+               "to ball, length ratio: over those; mean +- std over runs (scenes and seeds)\n\n";
   printTable(std::cout, cells, false);
   std::cout << "\nper scene (mean +- std over seeds):\n";
   printTable(std::cout, scenes, true);
