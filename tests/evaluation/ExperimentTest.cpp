@@ -190,10 +190,12 @@ TEST(NavigationExperiment, WritesOneCellPerPolicyAndMapWithTheIssuesFields) {
       {"ActiveGazeControl", "grid"}, {"LookAtBall", "grid"}, {"ActiveGazeControl", "truth"}};
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const nlohmann::json& c = cells[k];
-    EXPECT_EQ(c.size(), 8u) << c.dump();
+    EXPECT_EQ(c.size(), 10u) << c.dump();
     EXPECT_EQ(c.at("policy"), expected[k].first);
     EXPECT_EQ(c.at("map"), expected[k].second);
     EXPECT_GE(c.at("collisions").get<double>(), 0.0);
+    EXPECT_LE(c.at("collisionsWalkedInto").get<double>() + c.at("collisionsPathInto").get<double>(),
+              c.at("collisions").get<double>());
     EXPECT_GE(c.at("collisionSeconds").get<double>(), 0.0);
     EXPECT_LE(c.at("collisionSeconds").get<double>(), 20.0);
     EXPECT_GE(c.at("ballValidity").get<double>(), 0.0);
