@@ -28,7 +28,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -270,6 +269,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     const fovea::GridGeometry& geometry = grid_.geometry;
     const Eigen::Vector2d robot(pose_->x, pose_->y);
     const double robotSpeed = robot_->walk.maxForwardSpeed;
+    if (!robot.allFinite()) return;
     for (const TrackedObstacle& track : tracks_->obstacles) {
       const double speed = track.velocity.norm();
       if (!(speed > params.movingSpeed) || !track.position.allFinite() || params.predictionHorizon <= 0.0) continue;
