@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cereal/types/vector.hpp>
+#include <vector>
 
 #include "fovea/Representation.h"
 
@@ -20,11 +22,14 @@ struct RobotPose {
   Eigen::Matrix2d positionEigenvectors = Eigen::Matrix2d::Identity();
   double validity = 0.0;  ///< in [0, 1]: how much the estimate is supported by recent observations
   bool valid = false;     ///< true if the estimate is good enough to act on
+  /// (x m, y m, theta rad) of each sample that sensor resetting put into the set this cycle, so
+  /// that an evaluation can count resets onto a wrong pose.
+  std::vector<Eigen::Vector3d> resets;
 
   template <class Archive>
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(x), CEREAL_NVP(y), CEREAL_NVP(theta), CEREAL_NVP(covariance), CEREAL_NVP(positionEigenvalues),
-       CEREAL_NVP(positionEigenvectors), CEREAL_NVP(validity), CEREAL_NVP(valid));
+       CEREAL_NVP(positionEigenvectors), CEREAL_NVP(validity), CEREAL_NVP(valid), CEREAL_NVP(resets));
   }
 };
-FOVEA_REPRESENTATION(RobotPose, 1);
+FOVEA_REPRESENTATION(RobotPose, 2);

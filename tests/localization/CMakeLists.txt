@@ -1,10 +1,25 @@
 # SelfLocator and BallLocator in closed loop on the simulator (rendered images, real vision).
 fovea_add_test(localization_tests SOURCES SelfLocatorTest.cpp BallLocatorTest.cpp LIBS fovea_sim fovea::testing)
-add_dependencies(localization_tests CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor VisionDebugImageProvider SelfLocator BallLocator)
+add_dependencies(localization_tests CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator BallLocator)
 
 # Tracking, kidnap recovery and global localization with maturing on and off:
 # build/bin/fovea-localization-report.
 add_executable(fovea-localization-report LocalizationReport.cpp)
 target_link_libraries(fovea-localization-report PRIVATE fovea::fovea fovea::testing fovea_sim)
 target_compile_options(fovea-localization-report PRIVATE ${FOVEA_WARNINGS})
-add_dependencies(fovea-localization-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor VisionDebugImageProvider SelfLocator)
+add_dependencies(fovea-localization-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator)
+
+# Line-based localization: the SelfLocator's field model, line sensor model and candidate pool
+# compiled in, and the module on synthetic LinePercepts.
+set(self_locator_dir ${PROJECT_SOURCE_DIR}/modules/modeling/SelfLocator)
+fovea_add_test(line_localization_tests SOURCES LineLocalizationTest.cpp ${self_locator_dir}/FieldModel.cpp
+               ${self_locator_dir}/SensorModel.cpp ${self_locator_dir}/CandidatePool.cpp LIBS fovea_sim fovea::testing)
+target_include_directories(line_localization_tests PRIVATE ${self_locator_dir})
+add_dependencies(line_localization_tests SelfLocator)
+
+# Line-based localization on the 2024 field, maturing on and off, resets against the ground truth:
+# build/bin/fovea-line-localization-report.
+add_executable(fovea-line-localization-report LineLocalizationReport.cpp)
+target_link_libraries(fovea-line-localization-report PRIVATE fovea::fovea fovea::testing fovea_sim)
+target_compile_options(fovea-line-localization-report PRIVATE ${FOVEA_WARNINGS})
+add_dependencies(fovea-line-localization-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator)

@@ -103,6 +103,7 @@ class LocalizationRig {
                                         {"ObstaclePercept", "ObstaclePerceptor"},
                                         {"BallPercept", "BallPerceptor"},
                                         {"LandmarkPercept", "LandmarkPerceptor"},
+                                        {"LinePercept", "LinePerceptor"},
                                         {"RobotPose", "SelfLocator"}};
     if (setup.withBallLocator) providers["BallModel"] = "BallLocator";
     return fovea::testing::makeConfig(providers, parameters);

@@ -15,6 +15,7 @@
 #include "fovea/Config.h"
 #include "fovea/math/Gaussian2.h"
 #include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
 
 namespace {
 
@@ -152,7 +153,7 @@ namespace {
 /// SelfLocator alone on the simulator's platform, with the test writing LandmarkPercept.
 fovea::testing::ModuleHarness selfLocator(const std::map<std::string, YAML::Node>& parameters) {
   return fovea::testing::ModuleHarness(
-      "SelfLocator", parameters, fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>());
+      "SelfLocator", parameters, fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>());
 }
 
 class SyntheticRig {

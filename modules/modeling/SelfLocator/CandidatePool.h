@@ -16,21 +16,25 @@ namespace self_locator {
 /// A pose generated from observations, maturing until it may replace a particle.
 struct Candidate {
   fovea::Pose2 pose;
-  std::uint32_t landmarks = 0;  // bit per incorporated landmark
-  double born = 0.0;            // s
+  /// Bit per landmark that observations of later cycles matched; the landmarks the candidate was
+  /// made from do not count, however many they were.
+  std::uint64_t landmarks = 0;
+  double born = 0.0;  // s
 };
 
 /// Sensor resetting with maturing (see SelfLocator.cpp): the candidates generated from the
 /// observations, checked against every later observation.
 class CandidatePool {
  public:
-  /// Adds each observation's best-matching landmark to every candidate; drops those it
-  /// contradicts (beyond consistencyGate).
+  /// Adds each observation's best-matching landmark to every candidate; drops those that more
+  /// than inconsistentShare of the observations contradict (beyond consistencyGate).
   void mature(const SensorModel& sensor, const SelfLocatorParameters& params);
   /// Generates candidatesPerCycle new candidates (each in up to a few attempts), dropping the
   /// oldest beyond candidatePoolSize. Without maturing only this cycle's candidates are kept.
+  /// `near` (the current estimate) picks between a pose and its mirror image on a field whose
+  /// two halves look alike.
   void generate(const SensorModel& sensor, const FieldDimensions& field, double now, Random& random,
-                const SelfLocatorParameters& params);
+                const SelfLocatorParameters& params, const std::optional<fovea::Pose2>& near);
   /// Drops the candidates older than candidateTimeout (and any from the future).
   void dropOld(double now, double timeout);
 

@@ -1,4 +1,5 @@
-// Monte-Carlo self-localization with matured sensor resetting and ancestry clusters (paper V-A).
+// Monte-Carlo self-localization with matured sensor resetting and ancestry clusters (paper V-A), on
+// goal posts, poles and the field lines.
 //
 // Motion. Every particle moves by the cycle's odometry delta (the difference of two accumulated
 // OdometryData poses) with Gaussian noise scaled as the robot file says the odometry drifts
@@ -18,18 +19,39 @@
 // outlierLikelihood + (1 - outlierLikelihood) * exp(-m^2 / 2) with m the Mahalanobis distance,
 // so that one false percept cannot wipe out a correct set.
 //
+// Field lines (LinePercept, docs/localization.md). The line model comes from the field file
+// (FieldDimensions' lines and marks, the centre circle's diameter; FieldModel derives the L, T and
+// X intersections and their orientations). A seen segment's two ends are compared with each model
+// line (their offset across it and how far they lie beyond its ends) and with the centre circle
+// (a short arc may be fitted straight); an intersection with the model intersections of its type
+// only (position and orientation, an X's orientation modulo a quarter turn); the circle with the
+// centre mark; a mark with the nearest mark. Every line feature's covariance is its projection's
+// plus minLineDeviation squared; the best match counts, with the same outlier floor. Segments
+// shorter than minSegmentLength are left out.
+//
 // Sensor resetting with maturing. Every cycle with observations, a few candidate poses are
-// generated from them: from two different landmarks seen together the pose follows (the
-// heading from the direction between them, the position from the first), from one landmark a
-// pose on the circle of its measured distance with a random heading. A candidate remembers which
-// landmarks it has incorporated; later observations move it by odometry like a particle and are
-// checked against it: an observation within consistencyGate sigmas adds its landmark, one outside
-// discards the candidate. Once a candidate has incorporated maturingLandmarks different
-// landmarks it is mature. When the set stops explaining the observations (the smoothed mean
-// likelihood falls below resetLikelihood), mature candidates replace the lowest-weight particles,
-// up to maxResetShare of the set, each with a new ancestry id. With `maturing: false` (the
-// ablation) the candidates generated this cycle enter the set at once, as plain sensor resetting
-// does, and the pool keeps nothing.
+// generated from them, each generator whose features were seen equally likely: from two
+// different posts or poles seen together (the heading from the direction between them, the
+// position from the first), from one a pose on the circle of its measured distance with a random
+// heading; from one L or T intersection taken as a random model intersection of its type (it
+// carries a heading); from two intersections taken as a model pair of their types at the seen
+// distance; from the centre circle with a segment through its centre (the halfway line; heading
+// up to a half turn). A candidate remembers which landmarks later observations matched: every
+// cycle it is checked against the observations, those within consistencyGate sigmas add their
+// landmark; more than inconsistentShare of them outside discards it. Once later cycles have
+// added maturingLandmarks different landmarks it is mature: the landmarks it was made from do
+// not count, so a candidate made from two landmarks at once matures like any other. When the set
+// stops explaining the observations (the smoothed mean likelihood falls below resetLikelihood),
+// mature candidates replace the lowest-weight particles, up to maxResetShare of the set, each
+// with a new ancestry id; RobotPose::resets lists them. With `maturing: false` (the ablation) the
+// candidates generated this cycle enter the set at once, as plain sensor resetting does, and the
+// pool keeps nothing.
+//
+// Symmetry. On a field whose halves look alike (goals of one colour, no poles) every candidate
+// has a twin, its half turn about the centre mark, that explains the same observations. With
+// symmetryFromEstimate the twin nearer last cycle's estimate is kept: the estimate goes back to
+// the known start placement (startPose), as teams resolve the symmetry from where the robot was
+// put on the field. A robot carried onto its mirrored pose is then not recovered from lines alone.
 //
 // Estimate. Low-variance resampling (when the effective sample size falls below
 // resampleThreshold * N) copies the ancestry id with the particle; repeated copies of one sample
@@ -64,6 +86,7 @@
 #include "fovea/math/Pose2.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
 #include "representations/platform/FieldDimensions.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/OdometryData.h"
@@ -76,6 +99,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
   static void declare(fovea::Declaration& d) {
     d.require(&SelfLocator::odometry_)
         .require(&SelfLocator::percept_)
+        .require(&SelfLocator::lines_)
         .require(&SelfLocator::field_)
         .require(&SelfLocator::robot_)
         .require(&SelfLocator::frame_);
@@ -118,6 +142,22 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
                 "bearing difference within which percepts that may be the same landmark count once")
         .withUnit("rad")
         .range(0.0, 1.0);
+    d.parameter("minLineDeviation", &Params::minLineDeviation,
+                "deviation added to every line feature's projection covariance (fit error, line width)")
+        .withUnit("m")
+        .range(0.001, 1.0);
+    d.parameter("intersectionOrientationDeviation", &Params::intersectionOrientationDeviation,
+                "deviation of a seen intersection's orientation")
+        .withUnit("rad")
+        .range(0.01, 3.2);
+    d.parameter("minSegmentLength", &Params::minSegmentLength, "segments shorter than this are not used")
+        .withUnit("m")
+        .range(0.0, 5.0);
+    d.parameter("inconsistentShare", &Params::inconsistentShare,
+                "share of a cycle's observations beyond consistencyGate at which a candidate is dropped")
+        .range(0.0, 1.0);
+    d.parameter("symmetryFromEstimate", &Params::symmetryFromEstimate,
+                "on a field whose halves look alike, make reset candidates on the estimate's half");
     d.parameter("translationNoise", &Params::translationNoise, "motion noise floor per cycle")
         .withUnit("m")
         .range(0.0, 0.1);
@@ -173,16 +213,18 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     if (particles_.empty()) initializeParticles(field);
 
     move(odometry_->pose, robot_->noise);
-    sensor_.collect(*percept_, field, params);
-    if (!sensor_.observations().empty()) {
+    sensor_.collect(*percept_, *lines_, field, params);
+    pose_->resets.clear();
+    if (!sensor_.empty()) {
       weigh(field, frame.time);
       pool_.mature(sensor_, params);
-      pool_.generate(sensor_, field, frame.time, random_, params);
-      resetFromCandidates(field);
+      pool_.generate(sensor_, field, frame.time, random_, params, lastEstimate_);
+      resetFromCandidates(field, pose_->resets);
       resampleIfNeeded();
     }
     pool_.dropOld(frame.time, params.candidateTimeout);
     estimate(frame.time, *pose_);
+    lastEstimate_ = fovea::Pose2(pose_->x, pose_->y, pose_->theta);
   }
 
  private:
@@ -203,6 +245,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
       }
       lastSupport_ = 0.0;
       meanLikelihood_ = params.resetLikelihood;
+      lastEstimate_ = fovea::Pose2(params.startPose[0], params.startPose[1], params.startPose[2]);
     } else {
       // Anywhere on the playing field: every sample its own hypothesis.
       for (Particle& p : particles_) {
@@ -255,7 +298,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     for (Particle& p : particles_) p.weight = sum > 0.0 && std::isfinite(sum) ? p.weight / sum : uniform;
   }
 
-  void resetFromCandidates(const FieldDimensions& field) {
+  void resetFromCandidates(const FieldDimensions& field, std::vector<Eigen::Vector3d>& resets) {
     std::vector<self_locator::Candidate>& candidates = pool_.candidates();
     const double deficit = std::clamp(1.0 - meanLikelihood_ / std::max(params.resetLikelihood, 1e-9), 0.0, 1.0);
     const double expected = params.maxResetShare * deficit * static_cast<double>(particles_.size());
@@ -264,7 +307,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
       if (!params.maturing) candidates.clear();
       return;
     }
-    const int required = params.maturing ? params.maturingLandmarks : 1;
+    const int required = params.maturing ? params.maturingLandmarks : 0;
     // Candidates with the most landmarks first, the youngest among equals.
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const self_locator::Candidate& l, const self_locator::Candidate& r) {
@@ -286,6 +329,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
       p.pose = it->pose;
       p.weight = prior * sensor_.likelihood(p.pose, field, params.outlierLikelihood).first;
       p.ancestry = nextAncestry_++;
+      resets.emplace_back(p.pose.x, p.pose.y, p.pose.theta);
       it = candidates.erase(it);
       --count;
     }
@@ -340,6 +384,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
 
   fovea::In<OdometryData> odometry_;
   fovea::In<LandmarkPercept> percept_;
+  fovea::In<LinePercept> lines_;
   fovea::In<FieldDimensions> field_;
   fovea::In<RobotDescription> robot_;
   fovea::In<FrameInfo> frame_;
@@ -350,10 +395,12 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
   self_locator::CandidatePool pool_;
   std::vector<Particle> particles_;
   std::optional<fovea::Pose2> lastOdometry_;
-  std::optional<double> lastSupport_;  ///< s, last cycle whose observations the set explained
-  double meanLikelihood_ = 0.0;        ///< running average of the set's per-observation likelihood
+  std::optional<fovea::Pose2> lastEstimate_;  ///< last cycle's pose, or the known start pose
+  std::optional<double> lastSupport_;         ///< s, last cycle whose observations the set explained
+  double meanLikelihood_ = 0.0;               ///< running average of the set's per-observation likelihood
   std::uint64_t nextAncestry_ = 0;
 };
 
 FOVEA_MODULE(SelfLocator,
-             "Monte-Carlo localization on goal posts and poles with matured sensor resetting and ancestry clusters")
+             "Monte-Carlo localization on goal posts, poles and field lines with matured sensor resetting and ancestry "
+             "clusters")

@@ -1,7 +1,10 @@
 #include "SensorModel.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 
 #include "fovea/math/Angle.h"
@@ -22,18 +25,25 @@ void addId(Observation& o, int id) {
 }  // namespace
 
 void SensorModel::setField(const FieldDimensions& field) {
+  if (fieldSet_) return;  // the field file does not change during a run
+  fieldSet_ = true;
   landmarks_.clear();
   for (const FieldGoal& g : field.goals) {
     landmarks_.push_back(g.leftPost);
     landmarks_.push_back(g.rightPost);
   }
   for (const FieldPole& p : field.poles) landmarks_.push_back(p.position);
-  if (landmarks_.size() > static_cast<std::size_t>(kMaxLandmarks)) landmarks_.resize(kMaxLandmarks);
+  model_ = buildFieldModel(field);
+  intersectionBase_ = static_cast<int>(landmarks_.size());
+  circleBase_ = intersectionBase_ + static_cast<int>(model_.intersections.size());
+  markBase_ = circleBase_ + 1;
+  lineBase_ = markBase_ + static_cast<int>(model_.marks.size());
 }
 
-void SensorModel::collect(const LandmarkPercept& percept, const FieldDimensions& field,
+void SensorModel::collect(const LandmarkPercept& percept, const LinePercept& lines, const FieldDimensions& field,
                           const SelfLocatorParameters& params) {
   observations_.clear();
+  collectLines(lines, params);
   for (const GoalPostPercept& post : percept.goalPosts) {
     Observation o;
     for (std::size_t g = 0; g < field.goals.size() && 2 * g + 1 < landmarks_.size(); ++g) {
@@ -54,6 +64,39 @@ void SensorModel::collect(const LandmarkPercept& percept, const FieldDimensions&
       }
     }
     add(o, pole.observation, params);
+  }
+}
+
+void SensorModel::collectLines(const LinePercept& lines, const SelfLocatorParameters& params) {
+  segments_.clear();
+  points_.clear();
+  orientationSigma_ = params.intersectionOrientationDeviation;
+  // The projection's covariance models the camera's angular noise only; the floor covers the
+  // fit's own error and the line's width.
+  const Eigen::Matrix2d floor = params.minLineDeviation * params.minLineDeviation * Eigen::Matrix2d::Identity();
+  const auto finite = [](const Eigen::Vector2d& p, const Eigen::Matrix2d& c) { return p.allFinite() && c.allFinite(); };
+  for (const LineSegment& s : lines.segments) {
+    if (!finite(s.from, s.fromCovariance) || !finite(s.to, s.toCovariance)) continue;
+    if ((s.to - s.from).norm() < params.minSegmentLength) continue;
+    segments_.push_back({s.from, s.to, s.fromCovariance + floor, s.toCovariance + floor});
+  }
+  if (!model_.lines.empty()) {
+    for (const LineIntersection& x : lines.intersections) {
+      if (!finite(x.position, x.covariance) || !std::isfinite(x.orientation)) continue;
+      points_.push_back(
+          {PointObservation::Kind::intersection, x.type, x.orientation, x.position, x.covariance + floor});
+    }
+  }
+  if (lines.circle.seen && model_.circleRadius > 0.0 && finite(lines.circle.centre, lines.circle.covariance)) {
+    points_.push_back({PointObservation::Kind::circle, LineIntersection::Type::L, 0.0, lines.circle.centre,
+                       lines.circle.covariance + floor});
+  }
+  if (!model_.marks.empty()) {
+    for (const MarkObservation& m : lines.penaltyMarks) {
+      if (!finite(m.position, m.covariance)) continue;
+      points_.push_back(
+          {PointObservation::Kind::mark, LineIntersection::Type::L, 0.0, m.position, m.covariance + floor});
+    }
   }
 }
 
@@ -112,17 +155,104 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Ob
   return best;
 }
 
+namespace {
+
+/// Squared Mahalanobis distance of a field-frame offset `d` under robot-frame covariance `c`.
+double mahalanobis(const fovea::Pose2& pose, const Eigen::Vector2d& d, const Eigen::Matrix2d& c) {
+  const Eigen::Matrix2d r = pose.rotation();
+  const Eigen::Matrix2d field = r * c * r.transpose();
+  return d.dot(field.inverse() * d);
+}
+
+/// Squared error of one seen segment end (field frame `p`, robot-frame covariance `c`) against a
+/// model line: its offset across the line, and how far it lies beyond the line's ends.
+double endError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const Eigen::Matrix2d& c, const FieldLine& line) {
+  const Eigen::Vector2d d = line.to - line.from;
+  const double length = d.norm();
+  const Eigen::Vector2d u = d / length;
+  const Eigen::Vector2d n(-u.y(), u.x());
+  const Eigen::Vector2d w = p - line.from;
+  const Eigen::Matrix2d rt = pose.rotation().transpose();
+  const Eigen::Vector2d nr = rt * n;
+  const Eigen::Vector2d ur = rt * u;
+  const double across = n.dot(w);
+  const double along = u.dot(w);
+  const double beyond = std::max({0.0, -along, along - length});
+  return across * across / nr.dot(c * nr) + beyond * beyond / ur.dot(c * ur);
+}
+
+double circleEndError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const Eigen::Matrix2d& c,
+                      const Eigen::Vector2d& centre, double radius) {
+  const Eigen::Vector2d w = p - centre;
+  const double r = w.norm();
+  const Eigen::Vector2d dir = r > 1e-9 ? Eigen::Vector2d(w / r) : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d dr = pose.rotation().transpose() * dir;
+  const double e = r - radius;
+  return e * e / dr.dot(c * dr);
+}
+
+}  // namespace
+
+std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const SegmentObservation& s) const {
+  const Eigen::Vector2d a = pose * s.from;
+  const Eigen::Vector2d b = pose * s.to;
+  std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < model_.lines.size(); ++i) {
+    const double e =
+        endError(pose, a, s.fromCovariance, model_.lines[i]) + endError(pose, b, s.toCovariance, model_.lines[i]);
+    if (e < best.second) best = {lineId(i), e};
+  }
+  if (model_.circleRadius > 0.0) {
+    // A short piece of the circle may be fitted as a straight segment.
+    const double e = circleEndError(pose, a, s.fromCovariance, model_.circleCentre, model_.circleRadius) +
+                     circleEndError(pose, b, s.toCovariance, model_.circleCentre, model_.circleRadius);
+    if (e < best.second) best = {circleBase_, e};
+  }
+  return best;
+}
+
+std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const PointObservation& p) const {
+  const Eigen::Vector2d seen = pose * p.position;
+  std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+  switch (p.kind) {
+    case PointObservation::Kind::intersection:
+      for (std::size_t i = 0; i < model_.intersections.size(); ++i) {
+        const ModelIntersection& m = model_.intersections[i];
+        if (m.type != p.type) continue;  // type-matched: an L is never taken for a T
+        double dTheta = fovea::angleDifference(p.orientation + pose.theta, m.orientation);
+        if (m.type == LineIntersection::Type::X) {
+          // An X looks the same every quarter turn.
+          dTheta = std::remainder(dTheta, 0.5 * std::numbers::pi);
+        }
+        const double e = mahalanobis(pose, seen - m.position, p.covariance) +
+                         dTheta * dTheta / (orientationSigma_ * orientationSigma_);
+        if (e < best.second) best = {intersectionId(i), e};
+      }
+      break;
+    case PointObservation::Kind::circle:
+      best = {circleBase_, mahalanobis(pose, seen - model_.circleCentre, p.covariance)};
+      break;
+    case PointObservation::Kind::mark:
+      for (std::size_t i = 0; i < model_.marks.size(); ++i) {
+        const double e = mahalanobis(pose, seen - model_.marks[i], p.covariance);
+        if (e < best.second) best = {markBase_ + static_cast<int>(i), e};
+      }
+      break;
+  }
+  return best;
+}
+
 std::pair<double, double> SensorModel::likelihood(const fovea::Pose2& pose, const FieldDimensions& field,
                                                   double outlierLikelihood) const {
   double product = 1.0;
-  for (const Observation& o : observations_) {
-    product *= outlierLikelihood + (1.0 - outlierLikelihood) * std::exp(-0.5 * bestMatch(pose, o).second);
-  }
+  forEachMatch(pose, [&](int, double error) {
+    product *= outlierLikelihood + (1.0 - outlierLikelihood) * std::exp(-0.5 * error);
+  });
   // The robot stands on the carpet: a sample beyond it explains nothing.
   if (std::abs(pose.x) > field.carpetHalfLength() || std::abs(pose.y) > field.carpetHalfWidth()) {
-    product *= std::pow(outlierLikelihood, static_cast<double>(observations_.size()));
+    product *= std::pow(outlierLikelihood, static_cast<double>(observationCount()));
   }
-  return {product, std::pow(product, 1.0 / static_cast<double>(observations_.size()))};
+  return {product, std::pow(product, 1.0 / static_cast<double>(observationCount()))};
 }
 
 }  // namespace self_locator

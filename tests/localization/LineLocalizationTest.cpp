@@ -1,0 +1,278 @@
+// Line-based self-localization (docs/localization.md): the field model derived from the field
+// file, the line sensor model against geometry, maturing, and SelfLocator on synthetic LinePercepts
+// drawn from the 2024 field's model.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "CandidatePool.h"
+#include "FieldLoader.h"
+#include "FieldModel.h"
+#include "SensorModel.h"
+#include "SimulatedWorld.h"
+#include "SimulatorPlatform.h"
+#include "fovea/math/Angle.h"
+#include "fovea/math/Pose2.h"
+#include "fovea/testing/Harness.h"
+#include "representations/modeling/RobotPose.h"
+#include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
+#include "representations/platform/HeadJointRequest.h"
+#include "representations/platform/WalkRequest.h"
+
+using self_locator::FieldModel;
+using self_locator::ModelIntersection;
+using Type = LineIntersection::Type;
+
+namespace {
+
+const FieldDimensions& field2024() {
+  static const FieldDimensions field = fovea::loadField("configs/fields/kidsize-2024.yaml");
+  return field;
+}
+
+int count(const FieldModel& m, Type t) {
+  int n = 0;
+  for (const ModelIntersection& x : m.intersections) n += x.type == t ? 1 : 0;
+  return n;
+}
+
+/// What a robot at `pose` sees of the field model in a wedge of +-`halfAngle` rad, 0.3 to
+/// `range` m ahead: the visible part of every line, every intersection with its orientation, the
+/// circle if its centre is in view, the marks; positions with Gaussian noise of `sigma` m.
+LinePercept synthetic(const FieldModel& model, const fovea::Pose2& pose, std::mt19937_64& rng, double sigma = 0.02,
+                      double halfAngle = 0.7, double range = 3.5) {
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const fovea::Pose2 inverse = pose.inverse();
+  const auto visible = [&](const Eigen::Vector2d& rel) {
+    return rel.norm() > 0.3 && rel.norm() < range && std::abs(std::atan2(rel.y(), rel.x())) < halfAngle;
+  };
+  const auto jitter = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d(p.x() + sigma * noise(rng), p.y() + sigma * noise(rng));
+  };
+  const auto covariance = [&](const Eigen::Vector2d& p) {
+    const double s = sigma * (1.0 + 0.5 * p.norm());
+    return Eigen::Matrix2d(s * s * Eigen::Matrix2d::Identity());
+  };
+  LinePercept percept;
+  for (const FieldLine& line : model.lines) {
+    // The visible interval of a straight line in a convex wedge: first and last visible sample.
+    std::vector<Eigen::Vector2d> seen;
+    const int steps = static_cast<int>((line.to - line.from).norm() / 0.02);
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector2d rel = inverse * (line.from + (line.to - line.from) * (k / static_cast<double>(steps)));
+      if (visible(rel)) seen.push_back(rel);
+    }
+    if (seen.size() < 10) continue;
+    LineSegment s;
+    s.from = jitter(seen.front());
+    s.to = jitter(seen.back());
+    s.fromCovariance = covariance(s.from);
+    s.toCovariance = covariance(s.to);
+    percept.segments.push_back(s);
+  }
+  for (const ModelIntersection& x : model.intersections) {
+    const Eigen::Vector2d rel = inverse * x.position;
+    if (!visible(rel)) continue;
+    LineIntersection i;
+    i.type = x.type;
+    i.position = jitter(rel);
+    i.covariance = covariance(rel);
+    i.orientation = fovea::normalizeAngle(x.orientation - pose.theta + 0.03 * noise(rng));
+    percept.intersections.push_back(i);
+  }
+  const Eigen::Vector2d centre = inverse * model.circleCentre;
+  if (visible(centre)) {
+    percept.circle.seen = true;
+    percept.circle.centre = jitter(centre);
+    percept.circle.radius = model.circleRadius;
+    percept.circle.covariance = covariance(centre);
+  }
+  return percept;
+}
+
+}  // namespace
+
+TEST(LineLocalization, FieldModelHasTheIntersectionsOfThe2024Field) {
+  const FieldModel m = self_locator::buildFieldModel(field2024());
+  // 17 lines: touch, goal and halfway lines, three per goal area and per penalty area.
+  EXPECT_EQ(m.lines.size(), 17u);
+  // L: 4 corners, 2 front corners per goal area and per penalty area; T: the halfway line on the
+  // touch lines and the area side lines on the goal lines; no X.
+  EXPECT_EQ(count(m, Type::L), 12);
+  EXPECT_EQ(count(m, Type::T), 10);
+  EXPECT_EQ(count(m, Type::X), 0);
+  ASSERT_GE(m.halfwayLine, 0);
+  const FieldLine& halfway = m.lines[static_cast<std::size_t>(m.halfwayLine)];
+  EXPECT_NEAR(halfway.from.x(), 0.0, 1e-9);
+  EXPECT_NEAR(halfway.to.x(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(m.circleRadius, 0.75);
+  // The opponent's left corner (4.5, 3) opens towards the field's centre: bisector at -3/4 pi.
+  bool corner = false;
+  bool stem = false;
+  for (const ModelIntersection& x : m.intersections) {
+    if ((x.position - Eigen::Vector2d(4.5, 3.0)).norm() < 1e-6) {
+      corner = true;
+      EXPECT_EQ(x.type, Type::L);
+      EXPECT_NEAR(fovea::angleDifference(x.orientation, -0.75 * std::numbers::pi), 0.0, 1e-9);
+    }
+    // The halfway line meets the upper touch line in a T whose stem points down the field (-y).
+    if ((x.position - Eigen::Vector2d(0.0, 3.0)).norm() < 1e-6) {
+      stem = true;
+      EXPECT_EQ(x.type, Type::T);
+      EXPECT_NEAR(fovea::angleDifference(x.orientation, -0.5 * std::numbers::pi), 0.0, 1e-9);
+    }
+  }
+  EXPECT_TRUE(corner);
+  EXPECT_TRUE(stem);
+}
+
+TEST(LineLocalization, FeaturesFitTheTruePoseBetterThanAShiftedOne) {
+  const FieldDimensions& field = field2024();
+  self_locator::SensorModel sensor;
+  sensor.setField(field);
+  std::mt19937_64 rng(3);
+  const fovea::Pose2 truth(2.8, 1.6, 0.4);
+  const LinePercept percept = synthetic(sensor.fieldModel(), truth, rng, 0.01);
+  ASSERT_GE(percept.segments.size(), 2u);
+  ASSERT_GE(percept.intersections.size(), 1u);
+  SelfLocatorParameters params;
+  sensor.collect(LandmarkPercept{}, percept, field, params);
+  const double atTruth = sensor.likelihood(truth, field, params.outlierLikelihood).second;
+  EXPECT_GT(atTruth, 0.5);
+  for (const fovea::Pose2& off :
+       {fovea::Pose2(0.2, 0.0, 0.0), fovea::Pose2(0.0, 0.2, 0.0), fovea::Pose2(0.0, 0.0, 0.1)}) {
+    EXPECT_LT(sensor.likelihood(truth * off, field, params.outlierLikelihood).second, 0.5 * atTruth);
+  }
+  // Every segment matches a line (or the circle) within a few sigma at the true pose.
+  for (const self_locator::SegmentObservation& s : sensor.segments()) EXPECT_LT(sensor.bestMatch(truth, s).second, 9.0);
+}
+
+TEST(LineLocalization, AnIntersectionOfTheWrongTypeIsNotMatched) {
+  const FieldDimensions& field = field2024();
+  self_locator::SensorModel sensor;
+  sensor.setField(field);
+  const fovea::Pose2 truth(3.5, 2.5, -0.75 * std::numbers::pi);  // 0.7 m before the opponent's left corner
+  // The corner (4.5, 3.0) seen where it is, once as the L it is and once reported as a T or an X.
+  for (const Type type : {Type::L, Type::T, Type::X}) {
+    LinePercept percept;
+    LineIntersection x;
+    x.type = type;
+    x.position = truth.inverse() * Eigen::Vector2d(4.5, 3.0);
+    x.covariance = 0.0004 * Eigen::Matrix2d::Identity();
+    x.orientation = fovea::normalizeAngle(-0.75 * std::numbers::pi - truth.theta);
+    percept.intersections.push_back(x);
+    SelfLocatorParameters params;
+    sensor.collect(LandmarkPercept{}, percept, field, params);
+    ASSERT_EQ(sensor.points().size(), 1u);
+    const auto [id, error] = sensor.bestMatch(truth, sensor.points()[0]);
+    if (type == Type::L) {
+      EXPECT_LT(error, 1.0);
+      const ModelIntersection& m =
+          sensor.fieldModel().intersections[static_cast<std::size_t>(id - sensor.intersectionId(0))];
+      EXPECT_LT((m.position - Eigen::Vector2d(4.5, 3.0)).norm(), 1e-6);
+    } else {
+      // The nearest T (the goal area's, 1.5 m away) or no X at all: far outside any gate.
+      EXPECT_GT(error, 100.0) << "type " << static_cast<int>(type);
+    }
+  }
+}
+
+TEST(LineLocalization, ACandidateFromOneObservationDoesNotMature) {
+  const FieldDimensions& field = field2024();
+  self_locator::SensorModel sensor;
+  sensor.setField(field);
+  std::mt19937_64 rng(5);
+  SelfLocatorParameters params;
+  Random random;
+  random.seed(1);
+  self_locator::CandidatePool pool;
+  // Two intersections in one image: candidates made from the pair (and from each) are not mature
+  // on their own, however many landmarks they were made from.
+  const fovea::Pose2 truth(3.2, 2.2, 0.6);
+  sensor.collect(LandmarkPercept{}, synthetic(sensor.fieldModel(), truth, rng), field, params);
+  ASSERT_GE(sensor.points().size(), 2u);
+  pool.mature(sensor, params);
+  pool.generate(sensor, field, 0.0, random, params, truth);
+  ASSERT_FALSE(pool.candidates().empty());
+  for (const self_locator::Candidate& c : pool.candidates()) EXPECT_EQ(c.landmarks, 0u);
+  // A later image of the same place confirms the right candidates with its landmarks, and drops
+  // those that contradict it.
+  sensor.collect(LandmarkPercept{}, synthetic(sensor.fieldModel(), truth, rng), field, params);
+  pool.mature(sensor, params);
+  int mature = 0;
+  for (const self_locator::Candidate& c : pool.candidates()) {
+    if (std::popcount(c.landmarks) < params.maturingLandmarks) continue;
+    ++mature;
+    EXPECT_LT((c.pose.translation() - truth.translation()).norm(), 0.3);
+  }
+  EXPECT_GT(mature, 0);
+}
+
+namespace {
+
+/// SelfLocator alone on the simulator's platform on the 2024 localization scene, the test writing
+/// LandmarkPercept (empty: white posts are left out) and a synthetic LinePercept of the true pose.
+class SyntheticLineRig {
+ public:
+  explicit SyntheticLineRig(const std::map<std::string, YAML::Node>& parameters)
+      : world_(fovea::SimulatedWorld::fromFiles("configs/scenarios/localization-2024.yaml", 1)),
+        harness_(
+            "SelfLocator", parameters,
+            fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>()),
+        model_(self_locator::buildFieldModel(world_->field())) {}
+
+  void step(double turnRate) {
+    fovea::Blackboard& bb = harness_.blackboard();
+    world_->fillInputs(0, bb);
+    truth_ = world_->robotPose(0);
+    bb.get<LandmarkPercept>() = LandmarkPercept{};
+    bb.get<LinePercept>() = synthetic(model_, truth_, rng_);
+    harness_.cycle();
+    WalkRequest walk;
+    walk.mode = WalkRequest::Mode::velocity;
+    walk.vx = 0.15;
+    walk.vtheta = turnRate;
+    world_->applyRequests(0, HeadJointRequest{}, walk);
+    world_->step(0.033);
+  }
+
+  const RobotPose& pose() const { return harness_.get<RobotPose>(); }
+  double positionError() const { return std::hypot(pose().x - truth_.x, pose().y - truth_.y); }
+  double headingError() const { return std::abs(fovea::angleDifference(pose().theta, truth_.theta)); }
+
+ private:
+  std::unique_ptr<fovea::SimulatedWorld> world_;
+  fovea::testing::ModuleHarness harness_;
+  FieldModel model_;
+  fovea::Pose2 truth_;
+  std::mt19937_64 rng_{11};
+};
+
+}  // namespace
+
+TEST(LineLocalization, SelfLocatorConvergesOnLinesFromAWrongStart) {
+  // Placed 0.4 m and 0.25 rad off its true start (-3, -2, 0.588): the lines pull it in.
+  SyntheticLineRig rig(
+      {{"startPose", YAML::Load("[-2.7, -2.25, 0.34]")}, {"startDeviation", YAML::Load("[0.3, 0.3, 0.3]")}});
+  double position = 0.0;
+  double heading = 0.0;
+  int n = 0;
+  for (int k = 0; k < 300; ++k) {
+    rig.step(0.2);
+    if (k >= 150) {
+      position += rig.positionError() * rig.positionError();
+      heading += rig.headingError() * rig.headingError();
+      ++n;
+    }
+  }
+  EXPECT_LT(std::sqrt(position / n), 0.05);
+  EXPECT_LT(std::sqrt(heading / n), 0.03);
+  EXPECT_TRUE(rig.pose().valid);
+}
