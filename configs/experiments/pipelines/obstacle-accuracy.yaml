@@ -12,6 +12,7 @@ providers:
   ObstaclePercept: ObstaclePerceptor
   BallPercept: BallPerceptor
   LandmarkPercept: LandmarkPerceptor
+  LinePercept: LinePerceptor
   RobotPose: SelfLocator
   VisionObstacleLayer: VisionObstacleMapper
   StaticObstacleLayer: StaticObstacleMapper

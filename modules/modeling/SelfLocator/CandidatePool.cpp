@@ -47,15 +47,19 @@ void CandidatePool::mature(const SensorModel& sensor, const SelfLocatorParameter
   const double allowed = params.inconsistentShare * static_cast<double>(sensor.observationCount());
   std::erase_if(candidates_, [&](Candidate& c) {
     int inconsistent = 0;
+    bool contradicted = false;
     std::uint64_t confirmed = 0;
-    sensor.forEachMatch(c.pose, [&](int id, double error) {
+    sensor.forEachMatch(c.pose, [&](int id, double error, bool identified) {
       if (id < 0 || !(error <= gate)) {
         ++inconsistent;
+        // A post or pole is never taken for another: one that contradicts is enough, while line
+        // features have false percepts (short far segments crossing where no lines meet).
+        contradicted = contradicted || identified;
       } else {
         confirmed |= landmarkBit(id);
       }
     });
-    if (static_cast<double>(inconsistent) > allowed) return true;
+    if (contradicted || static_cast<double>(inconsistent) > allowed) return true;
     c.landmarks |= confirmed;
     return false;
   });

@@ -27,7 +27,10 @@
 // only (position and orientation, an X's orientation modulo a quarter turn); the circle with the
 // centre mark; a mark with the nearest mark. Every line feature's covariance is its projection's
 // plus minLineDeviation squared; the best match counts, with the same outlier floor. Segments
-// shorter than minSegmentLength are left out.
+// shorter than minSegmentLength are left out. How well the set explains a cycle (the reset
+// criterion) is the smaller of two geometric means, over the posts and poles and over the line
+// features, so that many line features, which the mirrored pose explains as well, cannot outvote
+// a post of the wrong colour.
 //
 // Sensor resetting with maturing. Every cycle with observations, a few candidate poses are
 // generated from them, each generator whose features were seen equally likely: from two
@@ -38,14 +41,13 @@
 // distance; from the centre circle with a segment through its centre (the halfway line; heading
 // up to a half turn). A candidate remembers which landmarks later observations matched: every
 // cycle it is checked against the observations, those within consistencyGate sigmas add their
-// landmark; more than inconsistentShare of them outside discards it. Once later cycles have
-// added maturingLandmarks different landmarks it is mature: the landmarks it was made from do
-// not count, so a candidate made from two landmarks at once matures like any other. When the set
-// stops explaining the observations (the smoothed mean likelihood falls below resetLikelihood),
-// mature candidates replace the lowest-weight particles, up to maxResetShare of the set, each
-// with a new ancestry id; RobotPose::resets lists them. With `maturing: false` (the ablation) the
-// candidates generated this cycle enter the set at once, as plain sensor resetting does, and the
-// pool keeps nothing.
+// landmark; more than inconsistentShare of them outside, or one post or pole outside, discards it. Once later cycles
+// have added maturingLandmarks different landmarks it is mature: the landmarks it was made from do not count, so a
+// candidate made from two landmarks at once matures like any other. When the set stops explaining the observations (the
+// smoothed mean likelihood falls below resetLikelihood), mature candidates replace the lowest-weight particles, up to
+// maxResetShare of the set, each with a new ancestry id; RobotPose::resets lists them. With `maturing: false` (the
+// ablation) the candidates generated this cycle enter the set at once, as plain sensor resetting does, and the pool
+// keeps nothing.
 //
 // Symmetry. On a field whose halves look alike (goals of one colour, no poles) every candidate
 // has a twin, its half turn about the centre mark, that explains the same observations. With

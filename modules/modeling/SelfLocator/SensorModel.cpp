@@ -244,15 +244,19 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Po
 
 std::pair<double, double> SensorModel::likelihood(const fovea::Pose2& pose, const FieldDimensions& field,
                                                   double outlierLikelihood) const {
-  double product = 1.0;
-  forEachMatch(pose, [&](int, double error) {
-    product *= outlierLikelihood + (1.0 - outlierLikelihood) * std::exp(-0.5 * error);
+  double products[2] = {1.0, 1.0};  // posts and poles, line features
+  forEachMatch(pose, [&](int, double error, bool identified) {
+    products[identified ? 0 : 1] *= outlierLikelihood + (1.0 - outlierLikelihood) * std::exp(-0.5 * error);
   });
   // The robot stands on the carpet: a sample beyond it explains nothing.
   if (std::abs(pose.x) > field.carpetHalfLength() || std::abs(pose.y) > field.carpetHalfWidth()) {
-    product *= std::pow(outlierLikelihood, static_cast<double>(observationCount()));
+    for (double& p : products) p *= std::pow(outlierLikelihood, static_cast<double>(observationCount()));
   }
-  return {product, std::pow(product, 1.0 / static_cast<double>(observationCount()))};
+  const std::size_t counts[2] = {observations_.size(), segments_.size() + points_.size()};
+  double support = 1.0;
+  for (int k = 0; k < 2; ++k)
+    if (counts[k] > 0) support = std::min(support, std::pow(products[k], 1.0 / static_cast<double>(counts[k])));
+  return {products[0] * products[1], support};
 }
 
 }  // namespace self_locator

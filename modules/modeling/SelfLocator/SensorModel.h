@@ -81,23 +81,27 @@ class SensorModel {
   std::pair<int, double> bestMatch(const fovea::Pose2& pose, const SegmentObservation& s) const;
   /// -1 and +inf when nothing of the kind (and type) exists on the field.
   std::pair<int, double> bestMatch(const fovea::Pose2& pose, const PointObservation& p) const;
-  /// Calls f(landmark id, squared error) with the best match of every observation.
+  /// Calls f(landmark id, squared error, identified) with the best match of every observation;
+  /// identified: a post or pole, which tells the field's halves apart (line features do not).
   template <class F>
   void forEachMatch(const fovea::Pose2& pose, F&& f) const {
     for (const Observation& o : observations_) {
       const auto [id, e] = bestMatch(pose, o);
-      f(id, e);
+      f(id, e, true);
     }
     for (const SegmentObservation& s : segments_) {
       const auto [id, e] = bestMatch(pose, s);
-      f(id, e);
+      f(id, e, false);
     }
     for (const PointObservation& p : points_) {
       const auto [id, e] = bestMatch(pose, p);
-      f(id, e);
+      f(id, e, false);
     }
   }
-  /// Likelihood of all observations, and their geometric mean (comparable across counts).
+  /// Likelihood of all observations, and how well the pose explains them: the smaller of the
+  /// geometric means of the posts and poles and of the line features (comparable across counts;
+  /// taken apart so that many line features, which a mirrored pose explains as well, cannot
+  /// outvote a post of the wrong colour).
   std::pair<double, double> likelihood(const fovea::Pose2& pose, const FieldDimensions& field,
                                        double outlierLikelihood) const;
 
