@@ -17,6 +17,7 @@ constexpr double kKidnapTime = 30.0;  // s
 // A reset sample farther than this from the true pose is a reset onto a wrong pose.
 constexpr double kWrongPosition = 0.5;  // m
 constexpr double kWrongHeading = 0.5;   // rad
+constexpr double kRecoveredHeading = 0.3;  // rad, besides RecoveryTimer's 0.3 m
 const std::vector<std::uint64_t> kSeeds = {1, 2, 3, 4, 5};
 
 enum class Kidnap { none, across, mirrored };
@@ -68,7 +69,9 @@ Figures measure(bool maturing, std::uint64_t seed, Kidnap kidnap) {
       kidnapped = true;
       return;
     }
-    if (kidnapped) timer.add(rig.time(), rig.positionError());
+    // Recovered means the heading too: on the figure eight through the centre mark the mirrored
+    // pose passes within centimetres of the true position, facing the other way.
+    if (kidnapped) timer.add(rig.time(), rig.headingError() < kRecoveredHeading ? rig.positionError() : kWrongPosition);
     if (kidnap == Kidnap::none) stats.add(rig.time(), rig.positionError(), rig.headingError());
   });
   f.tracking = stats.figures();
@@ -93,7 +96,7 @@ int main() {
       "after 10 s;\n",
       kDuration);
   std::printf(
-      "kidnaps at %.0f s (recovered: below 0.3 m for 1 s); resets: samples injected, false: > %.1f m or > %.1f rad off "
+      "kidnaps at %.0f s (recovered: below 0.3 m and 0.3 rad for 1 s); resets: samples injected, false: > %.1f m or > %.1f rad off "
       "the truth\n",
       kKidnapTime, kWrongPosition, kWrongHeading);
   std::printf("%-5s %-8s | %-11s %-14s %-8s %-7s %-7s | %-12s %-7s %-7s | %-12s %-7s %-7s | %s\n", "seed", "maturing",

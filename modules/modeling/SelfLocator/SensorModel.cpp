@@ -157,22 +157,20 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Ob
 
 namespace {
 
-/// Squared Mahalanobis distance of a field-frame offset `d` under robot-frame covariance `c`.
-double mahalanobis(const fovea::Pose2& pose, const Eigen::Vector2d& d, const Eigen::Matrix2d& c) {
-  const Eigen::Matrix2d r = pose.rotation();
+/// The inverse of robot-frame covariance `c` in the field frame (r: the pose's rotation).
+Eigen::Matrix2d fieldInformation(const Eigen::Matrix2d& r, const Eigen::Matrix2d& c) {
   const Eigen::Matrix2d field = r * c * r.transpose();
-  return d.dot(field.inverse() * d);
+  return field.inverse();
 }
 
 /// Squared error of one seen segment end (field frame `p`, robot-frame covariance `c`) against a
 /// model line: its offset across the line, and how far it lies beyond the line's ends.
-double endError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const Eigen::Matrix2d& c, const FieldLine& line) {
+double endError(const Eigen::Matrix2d& rt, const Eigen::Vector2d& p, const Eigen::Matrix2d& c, const FieldLine& line) {
   const Eigen::Vector2d d = line.to - line.from;
   const double length = d.norm();
   const Eigen::Vector2d u = d / length;
   const Eigen::Vector2d n(-u.y(), u.x());
   const Eigen::Vector2d w = p - line.from;
-  const Eigen::Matrix2d rt = pose.rotation().transpose();
   const Eigen::Vector2d nr = rt * n;
   const Eigen::Vector2d ur = rt * u;
   const double across = n.dot(w);
@@ -181,12 +179,12 @@ double endError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const Eigen:
   return across * across / nr.dot(c * nr) + beyond * beyond / ur.dot(c * ur);
 }
 
-double circleEndError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const Eigen::Matrix2d& c,
+double circleEndError(const Eigen::Matrix2d& rt, const Eigen::Vector2d& p, const Eigen::Matrix2d& c,
                       const Eigen::Vector2d& centre, double radius) {
   const Eigen::Vector2d w = p - centre;
   const double r = w.norm();
   const Eigen::Vector2d dir = r > 1e-9 ? Eigen::Vector2d(w / r) : Eigen::Vector2d::UnitX();
-  const Eigen::Vector2d dr = pose.rotation().transpose() * dir;
+  const Eigen::Vector2d dr = rt * dir;
   const double e = r - radius;
   return e * e / dr.dot(c * dr);
 }
@@ -196,16 +194,17 @@ double circleEndError(const fovea::Pose2& pose, const Eigen::Vector2d& p, const 
 std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const SegmentObservation& s) const {
   const Eigen::Vector2d a = pose * s.from;
   const Eigen::Vector2d b = pose * s.to;
+  const Eigen::Matrix2d rt = pose.rotation().transpose();
   std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
   for (std::size_t i = 0; i < model_.lines.size(); ++i) {
     const double e =
-        endError(pose, a, s.fromCovariance, model_.lines[i]) + endError(pose, b, s.toCovariance, model_.lines[i]);
+        endError(rt, a, s.fromCovariance, model_.lines[i]) + endError(rt, b, s.toCovariance, model_.lines[i]);
     if (e < best.second) best = {lineId(i), e};
   }
   if (model_.circleRadius > 0.0) {
     // A short piece of the circle may be fitted as a straight segment.
-    const double e = circleEndError(pose, a, s.fromCovariance, model_.circleCentre, model_.circleRadius) +
-                     circleEndError(pose, b, s.toCovariance, model_.circleCentre, model_.circleRadius);
+    const double e = circleEndError(rt, a, s.fromCovariance, model_.circleCentre, model_.circleRadius) +
+                     circleEndError(rt, b, s.toCovariance, model_.circleCentre, model_.circleRadius);
     if (e < best.second) best = {circleBase_, e};
   }
   return best;
@@ -213,6 +212,8 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Se
 
 std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const PointObservation& p) const {
   const Eigen::Vector2d seen = pose * p.position;
+  const Eigen::Matrix2d information = fieldInformation(pose.rotation(), p.covariance);
+  const auto mahalanobis = [&](const Eigen::Vector2d& d) { return d.dot(information * d); };
   std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
   switch (p.kind) {
     case PointObservation::Kind::intersection:
@@ -224,17 +225,16 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Po
           // An X looks the same every quarter turn.
           dTheta = std::remainder(dTheta, 0.5 * std::numbers::pi);
         }
-        const double e = mahalanobis(pose, seen - m.position, p.covariance) +
-                         dTheta * dTheta / (orientationSigma_ * orientationSigma_);
+        const double e = mahalanobis(seen - m.position) + dTheta * dTheta / (orientationSigma_ * orientationSigma_);
         if (e < best.second) best = {intersectionId(i), e};
       }
       break;
     case PointObservation::Kind::circle:
-      best = {circleBase_, mahalanobis(pose, seen - model_.circleCentre, p.covariance)};
+      best = {circleBase_, mahalanobis(seen - model_.circleCentre)};
       break;
     case PointObservation::Kind::mark:
       for (std::size_t i = 0; i < model_.marks.size(); ++i) {
-        const double e = mahalanobis(pose, seen - model_.marks[i], p.covariance);
+        const double e = mahalanobis(seen - model_.marks[i]);
         if (e < best.second) best = {markBase_ + static_cast<int>(i), e};
       }
       break;
