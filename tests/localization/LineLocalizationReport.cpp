@@ -15,8 +15,8 @@ namespace {
 constexpr double kDuration = 60.0;    // s
 constexpr double kKidnapTime = 30.0;  // s
 // A reset sample farther than this from the true pose is a reset onto a wrong pose.
-constexpr double kWrongPosition = 0.5;  // m
-constexpr double kWrongHeading = 0.5;   // rad
+constexpr double kWrongPosition = 0.5;     // m
+constexpr double kWrongHeading = 0.5;      // rad
 constexpr double kRecoveredHeading = 0.3;  // rad, besides RecoveryTimer's 0.3 m
 const std::vector<std::uint64_t> kSeeds = {1, 2, 3, 4, 5};
 
@@ -81,13 +81,6 @@ Figures measure(bool maturing, std::uint64_t seed, Kidnap kidnap) {
   return f;
 }
 
-std::string seconds(const std::optional<double>& t) {
-  char buffer[32];
-  if (!t) return "never";
-  std::snprintf(buffer, sizeof buffer, "%.2f s", *t);
-  return buffer;
-}
-
 }  // namespace
 
 int main() {
@@ -96,7 +89,8 @@ int main() {
       "after 10 s;\n",
       kDuration);
   std::printf(
-      "kidnaps at %.0f s (recovered: below 0.3 m and 0.3 rad for 1 s); resets: samples injected, false: > %.1f m or > %.1f rad off "
+      "kidnaps at %.0f s (recovered: below 0.3 m and 0.3 rad for 1 s); resets: samples injected, false: > %.1f m or > "
+      "%.1f rad off "
       "the truth\n",
       kKidnapTime, kWrongPosition, kWrongHeading);
   std::printf("%-5s %-8s | %-11s %-14s %-8s %-7s %-7s | %-12s %-7s %-7s | %-12s %-7s %-7s | %s\n", "seed", "maturing",

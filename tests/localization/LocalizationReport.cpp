@@ -13,14 +13,14 @@ namespace {
 
 struct Figures {
   TrackingFigures tracking;
-  double moduleMean = 0.0;  // s per cycle, SelfLocator, from the pipeline's own statistics
-  double moduleP99 = 0.0;   // s
+  double moduleMean = 0.0;         // s per cycle, SelfLocator, from the pipeline's own statistics
+  double moduleP99 = 0.0;          // s
   std::optional<double> recovery;  // s
   TrackingFigures global;
   std::optional<double> globalConvergence;  // s
 };
 
-constexpr double kDuration = 60.0;  // s
+constexpr double kDuration = 60.0;    // s
 constexpr double kKidnapTime = 30.0;  // s
 const std::vector<std::uint64_t> kSeeds = {1, 2, 3, 4, 5};
 
@@ -76,29 +76,25 @@ Figures measure(bool maturing, std::uint64_t seed) {
   return f;
 }
 
-std::string seconds(const std::optional<double>& t) {
-  char buffer[32];
-  if (!t) return "never";
-  std::snprintf(buffer, sizeof buffer, "%.2f s", *t);
-  return buffer;
-}
-
 }  // namespace
 
 int main() {
-  std::printf("fig2 scenario, 2011 field, walking a loop with a head sweep; %.0f s runs, figures after 10 s;\n", kDuration);
-  std::printf("kidnap at %.0f s (recovered: below 0.3 m for 1 s); global: unknown start, time to the same criterion\n", kKidnapTime);
-  std::printf("%-5s %-8s | %-11s %-14s %-8s %-11s | %-14s %-11s | %-s\n", "seed", "maturing", "posRMSE [m]", "headRMSE [rad]", "lost [%]",
-              "kidnap rec.", "global posRMSE", "global conv.", "SelfLocator mean/p99 [ms]");
+  std::printf("fig2 scenario, 2011 field, walking a loop with a head sweep; %.0f s runs, figures after 10 s;\n",
+              kDuration);
+  std::printf("kidnap at %.0f s (recovered: below 0.3 m for 1 s); global: unknown start, time to the same criterion\n",
+              kKidnapTime);
+  std::printf("%-5s %-8s | %-11s %-14s %-8s %-11s | %-14s %-11s | %-s\n", "seed", "maturing", "posRMSE [m]",
+              "headRMSE [rad]", "lost [%]", "kidnap rec.", "global posRMSE", "global conv.",
+              "SelfLocator mean/p99 [ms]");
   for (const bool maturing : {true, false}) {
     double position = 0.0, heading = 0.0, lost = 0.0, recovery = 0.0;
     int recovered = 0;
     for (const std::uint64_t seed : kSeeds) {
       const Figures f = measure(maturing, seed);
-      std::printf("%-5llu %-8s | %-11.3f %-14.3f %-8.1f %-11s | %-14.3f %-11s | %.3f / %.3f\n", static_cast<unsigned long long>(seed),
-                  maturing ? "on" : "off", f.tracking.positionRmse, f.tracking.headingRmse, 100.0 * f.tracking.lostShare,
-                  seconds(f.recovery).c_str(), f.global.positionRmse, seconds(f.globalConvergence).c_str(), 1e3 * f.moduleMean,
-                  1e3 * f.moduleP99);
+      std::printf("%-5llu %-8s | %-11.3f %-14.3f %-8.1f %-11s | %-14.3f %-11s | %.3f / %.3f\n",
+                  static_cast<unsigned long long>(seed), maturing ? "on" : "off", f.tracking.positionRmse,
+                  f.tracking.headingRmse, 100.0 * f.tracking.lostShare, seconds(f.recovery).c_str(),
+                  f.global.positionRmse, seconds(f.globalConvergence).c_str(), 1e3 * f.moduleMean, 1e3 * f.moduleP99);
       std::fflush(stdout);
       position += f.tracking.positionRmse;
       heading += f.tracking.headingRmse;
@@ -109,8 +105,10 @@ int main() {
       }
     }
     const double n = static_cast<double>(kSeeds.size());
-    std::printf("mean  %-8s | %-11.3f %-14.3f %-8.1f %-11s | recovered %d of %zu kidnaps\n", maturing ? "on" : "off", position / n, heading / n,
-                100.0 * lost / n, seconds(recovered ? std::optional<double>(recovery / recovered) : std::nullopt).c_str(), recovered, kSeeds.size());
+    std::printf("mean  %-8s | %-11.3f %-14.3f %-8.1f %-11s | recovered %d of %zu kidnaps\n", maturing ? "on" : "off",
+                position / n, heading / n, 100.0 * lost / n,
+                seconds(recovered ? std::optional<double>(recovery / recovered) : std::nullopt).c_str(), recovered,
+                kSeeds.size());
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -195,3 +196,11 @@ class RecoveryTimer {
   double belowSince_ = 0.0;  ///< s, valid while below_
   std::optional<double> recovered_;
 };
+
+/// A recovery time for the reports: "1.23 s", or "never".
+inline std::string seconds(const std::optional<double>& t) {
+  char buffer[32];
+  if (!t) return "never";
+  std::snprintf(buffer, sizeof buffer, "%.2f s", *t);
+  return buffer;
+}

@@ -153,7 +153,8 @@ namespace {
 /// SelfLocator alone on the simulator's platform, with the test writing LandmarkPercept.
 fovea::testing::ModuleHarness selfLocator(const std::map<std::string, YAML::Node>& parameters) {
   return fovea::testing::ModuleHarness(
-      "SelfLocator", parameters, fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>());
+      "SelfLocator", parameters,
+      fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>());
 }
 
 class SyntheticRig {
