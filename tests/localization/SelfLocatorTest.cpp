@@ -287,3 +287,24 @@ TEST(SelfLocator, RejectsAMalformedStartPose) {
             }),
             "test: module 'SelfLocator': startPose must be [x, y, theta] or empty");
 }
+
+// End to end on the field of the current rules: rendered images, the vision chain with
+// LinePerceptor, SelfLocator on lines alone (the white posts are alike), the robot walking the
+// localization-2024 figure eight with a head sweep. Short, for CI; the experiment
+// (configs/experiments/localization-2024.yaml) and fovea-line-localization-report run longer.
+TEST(SelfLocator, TracksOnLinesOnThe2024Field) {
+  LocalizationRig::Setup s;
+  s.scenario = "configs/scenarios/localization-2024.yaml";
+  s.waypoints = {{0.0, 0.0}, {3.0, 2.0}, {3.0, -2.0}};
+  s.selfLocator["startPose"] = YAML::Load("[-3.0, -2.0, 0.588]");
+  s.selfLocator["startDeviation"] = YAML::Load("[0.1, 0.1, 0.1]");
+  s.tilt = 0.4;
+  LocalizationRig rig(s);
+  TrackingStatistics stats(3.0);
+  rig.runUntil(12.0, [&] { stats.add(rig.time(), rig.positionError(), rig.headingError()); });
+  const TrackingFigures f = stats.figures();
+  std::printf("2024 field: position RMSE %.3f m, heading RMSE %.3f rad\n", f.positionRmse, f.headingRmse);
+  EXPECT_LT(f.positionRmse, 0.08);
+  EXPECT_LT(f.headingRmse, 0.05);
+  EXPECT_TRUE(rig.pose().valid);
+}
