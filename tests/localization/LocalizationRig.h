@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -103,6 +104,7 @@ class LocalizationRig {
                                         {"ObstaclePercept", "ObstaclePerceptor"},
                                         {"BallPercept", "BallPerceptor"},
                                         {"LandmarkPercept", "LandmarkPerceptor"},
+                                        {"LinePercept", "LinePerceptor"},
                                         {"RobotPose", "SelfLocator"}};
     if (setup.withBallLocator) providers["BallModel"] = "BallLocator";
     return fovea::testing::makeConfig(providers, parameters);
@@ -194,3 +196,11 @@ class RecoveryTimer {
   double belowSince_ = 0.0;  ///< s, valid while below_
   std::optional<double> recovered_;
 };
+
+/// A recovery time for the reports: "1.23 s", or "never".
+inline std::string seconds(const std::optional<double>& t) {
+  char buffer[32];
+  if (!t) return "never";
+  std::snprintf(buffer, sizeof buffer, "%.2f s", *t);
+  return buffer;
+}

@@ -15,6 +15,7 @@
 #include "fovea/Config.h"
 #include "fovea/math/Gaussian2.h"
 #include "representations/perception/LandmarkPercept.h"
+#include "representations/perception/LinePercept.h"
 
 namespace {
 
@@ -152,7 +153,8 @@ namespace {
 /// SelfLocator alone on the simulator's platform, with the test writing LandmarkPercept.
 fovea::testing::ModuleHarness selfLocator(const std::map<std::string, YAML::Node>& parameters) {
   return fovea::testing::ModuleHarness(
-      "SelfLocator", parameters, fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>());
+      "SelfLocator", parameters,
+      fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>());
 }
 
 class SyntheticRig {
@@ -284,4 +286,25 @@ TEST(SelfLocator, RejectsAMalformedStartPose) {
               selfLocator({{"startPose", YAML::Load("[1.0, 2.0]")}});
             }),
             "test: module 'SelfLocator': startPose must be [x, y, theta] or empty");
+}
+
+// End to end on the field of the current rules: rendered images, the vision chain with
+// LinePerceptor, SelfLocator on lines alone (the white posts are alike), the robot walking the
+// localization-2024 figure eight with a head sweep. Short, for CI; the experiment
+// (configs/experiments/localization-2024.yaml) and fovea-line-localization-report run longer.
+TEST(SelfLocator, TracksOnLinesOnThe2024Field) {
+  LocalizationRig::Setup s;
+  s.scenario = "configs/scenarios/localization-2024.yaml";
+  s.waypoints = {{0.0, 0.0}, {3.0, 2.0}, {3.0, -2.0}};
+  s.selfLocator["startPose"] = YAML::Load("[-3.0, -2.0, 0.588]");
+  s.selfLocator["startDeviation"] = YAML::Load("[0.1, 0.1, 0.1]");
+  s.tilt = 0.4;
+  LocalizationRig rig(s);
+  TrackingStatistics stats(3.0);
+  rig.runUntil(12.0, [&] { stats.add(rig.time(), rig.positionError(), rig.headingError()); });
+  const TrackingFigures f = stats.figures();
+  std::printf("2024 field: position RMSE %.3f m, heading RMSE %.3f rad\n", f.positionRmse, f.headingRmse);
+  EXPECT_LT(f.positionRmse, 0.08);
+  EXPECT_LT(f.headingRmse, 0.05);
+  EXPECT_TRUE(rig.pose().valid);
 }
