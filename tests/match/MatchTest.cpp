@@ -246,7 +246,8 @@ TEST(Goal, CountedWhenTheWholeBallCrossesTheLineBetweenThePosts) {
 // goes to ready with the opponent's kick-off and the new score, then to set with the ball on the
 // centre mark, then to playing, and the robot hears all of it.
 TEST(Match, AKickScoresAndTheRefereeRestartsTheGame) {
-  fovea::cli::SimulationRun run(matchConfig(), fovea::testing::plugins(), 1, FOVEA_SOURCE_DIR "/tests/match/kick.yaml");
+  fovea::cli::SimulationRun run(matchConfig(), fovea::testing::plugins(), 1,
+                                FOVEA_SOURCE_DIR "/tests/match/kick-approach.yaml");
   double goalAt = -1.0, setAt = -1.0, playingAgainAt = -1.0;
   for (int c = 0; c < 400 && playingAgainAt < 0.0; ++c) {
     run.runCycle();

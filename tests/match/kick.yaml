@@ -1,4 +1,4 @@
-# One own robot 0.5 m behind the ball (in view from the start), 0.8 m before the opponent goal, and the
+# One own robot lined up 0.2 m behind the ball, 0.8 m before the opponent goal, and the
 # GameController playing from the start (tests/match/MatchTest.cpp: kicks, goals, the referee).
 description: A kick into the opponent goal
 field: ../../configs/fields/kidsize-2011.yaml
@@ -7,11 +7,11 @@ robots:
   - name: striker
     team: own
     controller: cognition
-    pose: [1.7, 0.1, 0.0]
+    pose: [2.0, 0.1, 0.0]
     parameters:
       TeamCommunication: {playerNumber: 2}
       GameControllerReceiver: {playerNumber: 2}
-      SelfLocator: {startPose: [1.7, 0.1, 0.0]}
+      SelfLocator: {startPose: [2.0, 0.1, 0.0]}
 ball:
   position: [2.2, 0.1]
 gameController:
