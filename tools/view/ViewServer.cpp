@@ -152,7 +152,7 @@ class Session : public std::enable_shared_from_this<Session> {
     ws_.async_write(net::buffer(outbox_.front().first),
                     [self = shared_from_this()](beast::error_code error, std::size_t) {
                       self->writing_ = false;
-                      if (error) return self->close();
+                      if (error) return self->fail(error);
                       self->outbox_.pop_front();
                       self->pump();
                     });
@@ -165,8 +165,7 @@ class Session : public std::enable_shared_from_this<Session> {
         self->queueReply(errorMessage("message too large (at most 65536 bytes)").dump());
         return;  // Beast closes the connection after this error.
       }
-      if (error == beast::error::timeout) ++self->server_.stalled;
-      if (error) return self->close();
+      if (error) return self->fail(error);
       std::string reply;
       if (!self->ws_.got_text()) {
         reply = "binary messages are not understood: send JSON text";
@@ -191,6 +190,13 @@ class Session : public std::enable_shared_from_this<Session> {
       }
       self->watch();
     });
+  }
+
+  /// Beast's idle timeout closes the socket and reports `timeout` to one pending operation only,
+  /// the read or, where a frame's send is blocked by a client that does not read, the write.
+  void fail(beast::error_code error) {
+    if (error == beast::error::timeout) ++server_.stalled;
+    close();
   }
 
   void close() {
