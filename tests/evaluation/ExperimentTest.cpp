@@ -118,6 +118,18 @@ TEST(ExperimentSchema, ErrorsNameTheLineAndColumn) {
             "3:11: 'duration' must be a number in [0.001, 36000]\n");
 }
 
+TEST(ExperimentSchema, ALightingEditNeedsAScenarioWithLighting) {
+  // The variant lights its scene as the named scenario's hall; a scenario without `lighting:`
+  // has nothing to light it with, which is said before anything runs.
+  const std::string root = std::filesystem::current_path().string();
+  const std::string body = "report: obstacle-accuracy\npipeline: " + root +
+                           "/configs/experiments/pipelines/obstacle-accuracy.yaml\nduration: 1.0\n"
+                           "variants: [{name: lit, scenario: {lighting: " +
+                           root + "/configs/scenarios/fig2.yaml}}]\n";
+  EXPECT_EQ(errorOf(body), "4:12: variant 'lit': " + root +
+                               "/configs/scenarios/fig2.yaml has no 'lighting' to light the scene with\n");
+}
+
 // Table I, short: one seed, the 1 m and 3 m poles, 8 simulated seconds each (5 s warm-up, so
 // about 6 samples per model), once with two jobs and once with one: the same results.json.
 TEST(ObstacleAccuracyExperiment, GridBeatsSectorAndJobsDoNotChangeTheResults) {

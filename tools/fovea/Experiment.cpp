@@ -70,7 +70,7 @@ ScenarioPoint point(const YAML::Node& map, const std::string& file, const std::s
 }
 
 std::vector<ObstacleEdit> obstacleEdits(const YAML::Node& scenario, const std::string& file) {
-  checkKeys(scenario, file, {"file", "obstacles"}, "a variant's 'scenario'");
+  checkKeys(scenario, file, {"file", "obstacles", "lighting"}, "a variant's 'scenario'");
   std::vector<ObstacleEdit> edits;
   const YAML::Node list = scenario["obstacles"];
   if (!list) return edits;
@@ -200,10 +200,12 @@ Experiment loadExperiment(const fs::path& path) {
     overlay(v["providers"], v["parameters"], file, variant.providers, variant.parameters);
     if (v["scenario"]) {
       variant.obstacles = obstacleEdits(v["scenario"], file);
-      if (v["scenario"]["file"]) {
-        const fs::path scene = text(v["scenario"], "file", file);
-        variant.scenarioFile = (scene.is_relative() ? path.parent_path() / scene : scene).lexically_normal();
-      }
+      const auto relative = [&](const char* key) {
+        const fs::path p = text(v["scenario"], key, file);
+        return (p.is_relative() ? path.parent_path() / p : p).lexically_normal();
+      };
+      if (v["scenario"]["file"]) variant.scenarioFile = relative("file");
+      if (v["scenario"]["lighting"]) variant.lightingFile = relative("lighting");
     }
     if (const YAML::Node label = v["label"]) {
       if (!label.IsMap()) throw ConfigError(locationOf(label, file), "'label' must be a map");
@@ -238,6 +240,14 @@ PipelineConfig variantConfig(const PipelineConfig& base, const ExperimentVariant
 
 Scenario variantScenario(const Scenario& base, const ExperimentVariant& variant) {
   Scenario s = variant.scenarioFile.empty() ? base : loadScenario(variant.scenarioFile);
+  if (!variant.lightingFile.empty()) {
+    // The same scene lit as another scenario's hall, so that a scene is not copied to be lit.
+    s.lighting = loadScenario(variant.lightingFile).lighting;
+    if (!s.lighting) {
+      throw ConfigError(variant.where, "variant '" + variant.name + "': " + variant.lightingFile.string() +
+                                           " has no 'lighting' to light the scene with");
+    }
+  }
   if (variant.obstacles.empty()) return s;
   const auto robot = std::find_if(s.robots.begin(), s.robots.end(),
                                   [](const ScenarioRobot& r) { return r.controller == Controller::cognition; });

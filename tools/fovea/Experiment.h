@@ -33,6 +33,7 @@ struct ExperimentVariant {
   std::map<std::string, std::map<std::string, Located>> parameters;
   std::vector<ObstacleEdit> obstacles;
   std::filesystem::path scenarioFile;       ///< empty: the pipeline's scenario
+  std::filesystem::path lightingFile;       ///< a scenario whose light and hall replace the scene's; empty: none
   YAML::Node label;                         ///< map copied into the variant's results
   std::map<std::string, double> reference;  ///< metric path -> the paper's value
 };
