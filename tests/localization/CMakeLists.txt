@@ -23,3 +23,14 @@ add_executable(fovea-line-localization-report LineLocalizationReport.cpp)
 target_link_libraries(fovea-line-localization-report PRIVATE fovea::fovea fovea::testing fovea_sim)
 target_compile_options(fovea-line-localization-report PRIVATE ${FOVEA_WARNINGS})
 add_dependencies(fovea-line-localization-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator)
+
+# The symmetry resolved by the team: three robots with team communication on the 2024 field, one
+# kidnapped onto its mirrored pose, with the teammates' ball check on and off (fovea run's
+# simulation loop linked in): build/bin/fovea-mirror-report.
+add_executable(fovea-mirror-report MirrorReport.cpp ${PROJECT_SOURCE_DIR}/tools/fovea/SimulationRun.cpp)
+target_link_libraries(fovea-mirror-report PRIVATE fovea::fovea fovea::testing fovea_sim)
+target_include_directories(fovea-mirror-report PRIVATE ${PROJECT_SOURCE_DIR}/tools/fovea)
+target_compile_options(fovea-mirror-report PRIVATE ${FOVEA_WARNINGS})
+add_dependencies(fovea-mirror-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider
+                 ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator
+                 BallLocator TeamCommunication TrajectoryWalker)

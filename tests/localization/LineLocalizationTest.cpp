@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -20,7 +23,10 @@
 #include "fovea/math/Angle.h"
 #include "fovea/math/Pose2.h"
 #include "fovea/testing/Harness.h"
+#include "representations/modeling/GameState.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TeammateData.h"
+#include "representations/perception/BallPercept.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
 #include "representations/platform/HeadJointRequest.h"
@@ -218,15 +224,29 @@ TEST(LineLocalization, ACandidateFromOneObservationDoesNotMature) {
 namespace {
 
 /// SelfLocator alone on the simulator's platform on the 2024 localization scene, the test writing
-/// LandmarkPercept (empty: white posts are left out) and a synthetic LinePercept of the true pose.
+/// LandmarkPercept (empty: white posts are left out) and a synthetic LinePercept of the true pose;
+/// and, for the symmetry, the own BallPercept (the ball at `ball`, seen from the true pose), a
+/// teammate's message every 0.5 s with the ball at `teammateBall` (none while empty) and `game`.
 class SyntheticLineRig {
  public:
   explicit SyntheticLineRig(const std::map<std::string, YAML::Node>& parameters)
       : world_(fovea::SimulatedWorld::fromFiles("configs/scenarios/localization-2024.yaml", 1)),
-        harness_(
-            "SelfLocator", parameters,
-            fovea::testing::Platform(fovea::simulatorPlatformSpec()).provide<LandmarkPercept>().provide<LinePercept>()),
+        harness_("SelfLocator", parameters,
+                 fovea::testing::Platform(fovea::simulatorPlatformSpec())
+                     .provide<LandmarkPercept>()
+                     .provide<LinePercept>()
+                     .provide<BallPercept>()
+                     .provide<TeammateData>()
+                     .provide<GameState>()),
         model_(self_locator::buildFieldModel(world_->field())) {}
+
+  std::optional<Eigen::Vector2d> ball;
+  std::optional<Eigen::Vector2d> teammateBall;
+  GameState game;
+
+  /// Carries the robot to `to`, odometry unaware.
+  void kidnap(const fovea::Pose2& to) { world_->setRobotPose(0, to); }
+  fovea::Pose2 truth() const { return world_->robotPose(0); }
 
   void step(double turnRate) {
     fovea::Blackboard& bb = harness_.blackboard();
@@ -234,6 +254,28 @@ class SyntheticLineRig {
     truth_ = world_->robotPose(0);
     bb.get<LandmarkPercept>() = LandmarkPercept{};
     bb.get<LinePercept>() = synthetic(model_, truth_, rng_);
+    BallPercept& own = bb.get<BallPercept>();
+    own = BallPercept{};
+    if (ball) {
+      own.seen = true;
+      own.position = truth_.inverse() * *ball;
+      own.covariance = 0.01 * Eigen::Matrix2d::Identity();
+    }
+    const double now = world_->time();
+    TeammateData& team = bb.get<TeammateData>();
+    if (teammateBall && now - lastMessage_ >= 0.5) {
+      lastMessage_ = now;
+      TeammateData::Teammate t;
+      t.playerNumber = 1;
+      t.state = TeammateData::State::unpenalised;
+      t.ballKnown = true;
+      t.ballPosition = *teammateBall;
+      t.ballCovariance = 0.01 * Eigen::Matrix2d::Identity();
+      t.timeOfLastMessage = now;
+      team.teammates = {t};
+    }
+    for (TeammateData::Teammate& t : team.teammates) t.age = now - t.timeOfLastMessage;
+    bb.get<GameState>() = game;
     harness_.cycle();
     WalkRequest walk;
     walk.mode = WalkRequest::Mode::velocity;
@@ -253,6 +295,7 @@ class SyntheticLineRig {
   FieldModel model_;
   fovea::Pose2 truth_;
   std::mt19937_64 rng_{11};
+  double lastMessage_ = -1.0;  ///< s, the teammate's last message
 };
 
 }  // namespace
@@ -275,4 +318,90 @@ TEST(LineLocalization, SelfLocatorConvergesOnLinesFromAWrongStart) {
   EXPECT_LT(std::sqrt(position / n), 0.05);
   EXPECT_LT(std::sqrt(heading / n), 0.03);
   EXPECT_TRUE(rig.pose().valid);
+}
+
+namespace {
+
+const Eigen::Vector2d kBall(-2.0, -0.8);  // m, in the own half: its mirror image lies 4.3 m away
+
+fovea::Pose2 mirrored(const fovea::Pose2& p) {
+  return fovea::Pose2(-p.x, -p.y, fovea::normalizeAngle(p.theta + std::numbers::pi));
+}
+
+/// Seconds after a kidnap onto the mirrored pose at 3 s until the estimate is back within 0.3 m
+/// and 0.3 rad of the truth; `seconds` if it never is.
+double mirrorRecovery(SyntheticLineRig& rig, double seconds) {
+  double recovered = seconds;
+  for (int k = 0; k * 0.033 < 3.0 + seconds; ++k) {
+    if (k == static_cast<int>(3.0 / 0.033)) rig.kidnap(mirrored(rig.truth()));
+    rig.step(0.2);
+    const double t = k * 0.033 - 3.0;
+    if (t > 0.0 && recovered == seconds && rig.positionError() < 0.3 && rig.headingError() < 0.3) recovered = t;
+  }
+  return recovered;
+}
+
+std::map<std::string, YAML::Node> knownStart() {
+  return {{"startPose", YAML::Load("[-3.0, -2.0, 0.588]")}, {"startDeviation", YAML::Load("[0.05, 0.05, 0.05]")}};
+}
+
+}  // namespace
+
+// Carried onto its mirrored pose, the robot sees the same lines; its ball agrees with the one its
+// teammate sends only mirrored, and three such messages (1.5 s) turn the estimate back.
+TEST(MirrorCheck, TeammatesBallTurnsAMirroredEstimateBack) {
+  SyntheticLineRig rig(knownStart());
+  rig.ball = kBall;
+  rig.teammateBall = kBall;
+  const double recovery = mirrorRecovery(rig, 8.0);
+  std::printf("mirror recovery with a teammate's ball: %.2f s\n", recovery);
+  EXPECT_LT(recovery, 3.0);
+  EXPECT_TRUE(rig.pose().valid);
+}
+
+// Without a teammate nothing tells the twins apart: the estimate stays mirrored (no flip from the
+// lines or the own ball alone), and a robot that was never carried keeps its pose.
+TEST(MirrorCheck, WithoutTeammatesNothingFlips) {
+  SyntheticLineRig mirroredRig(knownStart());
+  mirroredRig.ball = kBall;
+  EXPECT_EQ(mirrorRecovery(mirroredRig, 8.0), 8.0);
+  SyntheticLineRig tracked(knownStart());
+  tracked.ball = kBall;
+  for (int k = 0; k < 300; ++k) {
+    tracked.step(0.2);
+    ASSERT_LT(tracked.positionError(), 0.3) << "cycle " << k;
+  }
+}
+
+// A teammate that agrees keeps the estimate; one message with the ball where the mirror image
+// would see it (a bad message, a teammate itself mirrored) is not enough to flip, nor are two.
+TEST(MirrorCheck, AgreeingTeammatesAndABadMessageDoNotFlip) {
+  SyntheticLineRig rig(knownStart());
+  rig.ball = kBall;
+  rig.teammateBall = kBall;
+  for (int k = 0; k < 450; ++k) {
+    // From 5 s to 6 s the teammate sends the mirrored ball: two messages.
+    rig.teammateBall = k * 0.033 >= 5.0 && k * 0.033 < 6.0 ? Eigen::Vector2d(-kBall) : kBall;
+    rig.step(0.2);
+    ASSERT_LT(rig.positionError(), 0.3) << "cycle " << k;
+  }
+}
+
+// In the GameController's set every robot stands in its own half: an estimate started on the
+// mirrored placement is turned round; without a GameController (not connected) it is not.
+TEST(MirrorCheck, SetPutsTheEstimateIntoTheOwnHalf) {
+  for (const bool connected : {true, false}) {
+    std::map<std::string, YAML::Node> start = knownStart();
+    start["startPose"] = YAML::Load("[3.0, 2.0, -2.554]");  // the true start's mirror image
+    SyntheticLineRig rig(start);
+    rig.game.state = GameState::State::set;
+    rig.game.connected = connected;
+    for (int k = 0; k < 30; ++k) rig.step(0.0);
+    if (connected) {
+      EXPECT_LT(rig.positionError(), 0.3);
+      EXPECT_LT(rig.headingError(), 0.3);
+    } else {
+      EXPECT_GT(rig.positionError(), 3.0);
+    }
+  }
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "FieldModel.h"
+#include "MirrorCheck.h"
 #include "fovea/math/Angle.h"
 
 namespace self_locator {
@@ -31,14 +33,6 @@ fovea::Pose2 poseFrom(const Eigen::Vector2d& known, const Eigen::Vector2d& seen,
 }
 
 double direction(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
-
-/// A field whose two halves look alike: every goal the same colour and no poles to tell them apart.
-bool symmetric(const FieldDimensions& field) {
-  if (!field.poles.empty()) return false;
-  for (const FieldGoal& g : field.goals)
-    if (g.colour != field.goals.front().colour) return false;
-  return true;
-}
 
 }  // namespace
 
@@ -68,7 +62,7 @@ void CandidatePool::mature(const SensorModel& sensor, const SelfLocatorParameter
 void CandidatePool::generate(const SensorModel& sensor, const FieldDimensions& field, double now, Random& random,
                              const SelfLocatorParameters& params, const std::optional<fovea::Pose2>& near) {
   if (!params.maturing) candidates_.clear();
-  const bool mirror = params.symmetryFromEstimate && near && symmetric(field);
+  const bool mirror = params.symmetryFromEstimate && near && halvesLookAlike(field);
   for (int k = 0; k < params.candidatesPerCycle; ++k) {
     for (int attempt = 0; attempt < kGenerationAttempts; ++attempt) {
       if (auto c = generateOne(sensor, field, now, random, params)) {
@@ -76,7 +70,7 @@ void CandidatePool::generate(const SensorModel& sensor, const FieldDimensions& f
           // The halves look alike: of a pose and its mirror image (a half turn about the centre
           // mark) the observations cannot choose; the one nearer the estimate, which goes back to
           // the known start placement, is taken.
-          const fovea::Pose2 m(-c->pose.x, -c->pose.y, fovea::normalizeAngle(c->pose.theta + std::numbers::pi));
+          const fovea::Pose2 m = mirrored(c->pose);
           const auto distance = [&](const fovea::Pose2& p) {
             return (p.translation() - near->translation()).norm() +
                    std::abs(fovea::angleDifference(p.theta, near->theta));

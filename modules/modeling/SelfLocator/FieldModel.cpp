@@ -60,4 +60,11 @@ FieldModel buildFieldModel(const FieldDimensions& field) {
   return m;
 }
 
+bool halvesLookAlike(const FieldDimensions& field) {
+  if (!field.poles.empty()) return false;
+  for (const FieldGoal& g : field.goals)
+    if (g.colour != field.goals.front().colour) return false;
+  return true;
+}
+
 }  // namespace self_locator

@@ -31,4 +31,7 @@ struct FieldModel {
 /// right angle within a line width: L at an end of both, T at an end of one, X at an end of none.
 FieldModel buildFieldModel(const FieldDimensions& field);
 
+/// A field whose two halves look alike: every goal the same colour and no poles to tell them apart.
+bool halvesLookAlike(const FieldDimensions& field);
+
 }  // namespace self_locator

@@ -53,7 +53,13 @@
 // has a twin, its half turn about the centre mark, that explains the same observations. With
 // symmetryFromEstimate the twin nearer last cycle's estimate is kept: the estimate goes back to
 // the known start placement (startPose), as teams resolve the symmetry from where the robot was
-// put on the field. A robot carried onto its mirrored pose is then not recovered from lines alone.
+// put on the field. What the lines cannot see decides between the twins (MirrorCheck.h): in the
+// GameController's initial and set every robot stands in its own half, and during play the
+// ball seen, put into the field frame by the estimate, must agree with the ball the teammates send
+// (TeammateData); when it agrees only mirrored, in mirrorEvidence messages in a row, every
+// particle and candidate is turned about the centre mark. The own ball is this image's percept,
+// not the ball filter's, which after a kidnap keeps the ball where it was on the field. Both inputs are USES: without a
+// GameController or teammates the check simply has nothing to go on.
 //
 // Estimate. Low-variance resampling (when the effective sample size falls below
 // resampleThreshold * N) copies the ancestry id with the particle; repeated copies of one sample
@@ -79,6 +85,8 @@
 
 #include "CandidatePool.h"
 #include "ClusterEstimate.h"
+#include "FieldModel.h"
+#include "MirrorCheck.h"
 #include "Particle.h"
 #include "Random.h"
 #include "SelfLocatorParameters.h"
@@ -86,7 +94,10 @@
 #include "fovea/Module.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/Pose2.h"
+#include "representations/modeling/GameState.h"
 #include "representations/modeling/RobotPose.h"
+#include "representations/modeling/TeammateData.h"
+#include "representations/perception/BallPercept.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
 #include "representations/platform/FieldDimensions.h"
@@ -94,6 +105,7 @@
 #include "representations/platform/OdometryData.h"
 #include "representations/platform/RobotDescription.h"
 
+using self_locator::halvesLookAlike;
 using self_locator::Particle;
 
 class SelfLocator : public fovea::Module<SelfLocatorParameters> {
@@ -104,7 +116,10 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
         .require(&SelfLocator::lines_)
         .require(&SelfLocator::field_)
         .require(&SelfLocator::robot_)
-        .require(&SelfLocator::frame_);
+        .require(&SelfLocator::frame_)
+        .use(&SelfLocator::ball_)
+        .use(&SelfLocator::team_)
+        .use(&SelfLocator::game_);
     d.provide(&SelfLocator::pose_);
     d.parameter("particleCount", &Params::particleCount, "samples in the set").range(10, 5000);
     d.parameter("seed", &Params::seed, "seed of the filter's random generator").range(0, 2147483647);
@@ -183,6 +198,32 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
                 "known start pose [x, y, theta] (m, m, rad); empty: global localization");
     d.parameter("startDeviation", &Params::startDeviation,
                 "standard deviations [x, y, theta] (m, m, rad) around startPose");
+    d.parameter("ownHalfFromGameState", &Params::ownHalfFromGameState,
+                "on a field whose halves look alike, take the mirror image of an estimate in the opponent half "
+                "during the GameController's initial and set");
+    d.parameter("ownHalfMargin", &Params::ownHalfMargin,
+                "depth in the opponent half beyond which an estimate in initial or set is mirrored")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("teamBallCheck", &Params::teamBallCheck,
+                "on a field whose halves look alike, mirror the estimate when the own ball agrees with the "
+                "teammates' only mirrored");
+    d.parameter("teamBallGate", &Params::teamBallGate, "Mahalanobis distance within which the own and a teammate's ball agree")
+        .range(0.5, 10.0);
+    d.parameter("teamBallDeviation", &Params::teamBallDeviation,
+                "deviation added to both balls' (message delay, pose errors)")
+        .withUnit("m")
+        .range(0.0, 5.0);
+    d.parameter("teamBallMaxAge", &Params::teamBallMaxAge,
+                "oldest teammate message compared with the ball seen")
+        .withUnit("s")
+        .range(0.0, 10.0);
+    d.parameter("teamBallMaxSpeed", &Params::teamBallMaxSpeed, "speed of a teammate's ball above which it is not compared")
+        .withUnit("m/s")
+        .range(0.0, 20.0);
+    d.parameter("mirrorEvidence", &Params::mirrorEvidence,
+                "teammate messages in a row whose ball agrees only mirrored before the estimate is mirrored")
+        .range(1, 100);
     d.parameter("observationTimeout", &Params::observationTimeout,
                 "time without supporting observations at which validity reaches 0")
         .withUnit("s")
@@ -226,6 +267,14 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     }
     pool_.dropOld(frame.time, params.candidateTimeout);
     estimate(frame.time, *pose_);
+    if (halvesLookAlike(field) &&
+        mirror_.update(fovea::Pose2(pose_->x, pose_->y, pose_->theta), pose_->valid,
+                       ball_.provided() ? &*ball_ : nullptr, team_.provided() ? &*team_ : nullptr,
+                       game_.provided() ? &*game_ : nullptr, params)) {
+      for (Particle& p : particles_) p.pose = self_locator::mirrored(p.pose);
+      for (self_locator::Candidate& c : pool_.candidates()) c.pose = self_locator::mirrored(c.pose);
+      estimate(frame.time, *pose_);
+    }
     lastEstimate_ = fovea::Pose2(pose_->x, pose_->y, pose_->theta);
   }
 
@@ -390,11 +439,15 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
   fovea::In<FieldDimensions> field_;
   fovea::In<RobotDescription> robot_;
   fovea::In<FrameInfo> frame_;
+  fovea::In<BallPercept> ball_;     ///< the ball in this image, robot frame
+  fovea::In<TeammateData> team_;    ///< the teammates' balls
+  fovea::In<GameState> game_;       ///< which half the robot stands in before play
   fovea::Out<RobotPose> pose_;
 
   Random random_;
   self_locator::SensorModel sensor_;
   self_locator::CandidatePool pool_;
+  self_locator::MirrorCheck mirror_;
   std::vector<Particle> particles_;
   std::optional<fovea::Pose2> lastOdometry_;
   std::optional<fovea::Pose2> lastEstimate_;  ///< last cycle's pose, or the known start pose

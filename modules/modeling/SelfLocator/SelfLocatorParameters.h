@@ -38,4 +38,15 @@ struct SelfLocatorParameters {
   double minValidity = 0.5;
   double maxPositionDeviation = 0.5;  ///< m
   double maxHeadingDeviation = 0.5;   ///< rad
+  // Symmetry from what the lines cannot see (MirrorCheck.h). Chosen, not fitted: the gate and the
+  // deviation as for the line features' consistency, three messages = 1.5 s of one teammate's
+  // sendInterval (0.5 s).
+  bool ownHalfFromGameState = true;
+  double ownHalfMargin = 0.5;  ///< m beyond the halfway line that an estimate in initial or set may lie
+  bool teamBallCheck = true;
+  double teamBallGate = 3.0;       ///< Mahalanobis distance within which two balls agree
+  double teamBallDeviation = 0.3;  ///< m, added to both balls' deviations (message delay, pose errors)
+  double teamBallMaxAge = 1.0;     ///< s, oldest teammate message compared
+  double teamBallMaxSpeed = 0.5;   ///< m/s, a faster ball (as sent) is not compared
+  int mirrorEvidence = 3;          ///< mirror votes of distinct messages in a row that flip the estimate
 };
