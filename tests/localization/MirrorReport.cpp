@@ -5,7 +5,9 @@
 // the report times how long its estimate takes to follow (within 0.3 m and 0.3 rad for 1 s) and
 // counts every robot's flips (the estimate jumping to the mirror image of last cycle's), false
 // when the estimate was right before and wrong after. With the teammates' ball check on and off,
-// seeds 1-5: build/bin/fovea-mirror-report [SEEDS] (run from the repository root).
+// seeds 1-5: build/bin/fovea-mirror-report [--robot N] [SEEDS] (run from the repository root).
+// `--robot N` carries the N-th cognition robot instead (0: self, 1: keeper, 2: supporter): with a
+// teammate mirrored, what it sends is a bad ball for the others, which must not flip.
 
 #include <cmath>
 #include <cstdio>
@@ -21,9 +23,9 @@
 
 namespace {
 
-constexpr double kKidnapTime = 15.0;  // s
-constexpr double kDuration = 30.0;    // s
-constexpr double kRight = 0.5;        // m, an estimate within this of the truth is right
+constexpr double kKidnapTime = 15.0;       // s
+constexpr double kDuration = 30.0;         // s
+constexpr double kRight = 0.5;             // m, an estimate within this of the truth is right
 constexpr double kRecoveredHeading = 0.3;  // rad, besides RecoveryTimer's 0.3 m
 
 struct Figures {
@@ -42,7 +44,7 @@ bool isFlip(const RobotPose& before, const RobotPose& after) {
 
 double error(const RobotPose& p, const fovea::Pose2& truth) { return std::hypot(p.x - truth.x, p.y - truth.y); }
 
-Figures measure(bool teamBallCheck, std::uint64_t seed) {
+Figures measure(bool teamBallCheck, std::uint64_t seed, std::size_t kidnapped) {
   fovea::ConfigSchema schema;
   schema.pathKeys = {"field", "scenario"};
   fovea::PipelineConfig config = fovea::loadConfig("configs/experiments/pipelines/localization-2024.yaml", schema);
@@ -55,13 +57,13 @@ Figures measure(bool teamBallCheck, std::uint64_t seed) {
   std::vector<RobotPose> last(run.robotCount());
   double squares = 0.0;
   int samples = 0;
-  bool kidnapped = false;
+  bool done = false;
   while (run.world().time() < kDuration) {
-    if (!kidnapped && run.world().time() >= kKidnapTime) {
-      const fovea::Pose2 p = run.world().robotPose(run.worldIndex(0));
-      run.world().setRobotPose(run.worldIndex(0),
+    if (!done && run.world().time() >= kKidnapTime) {
+      const fovea::Pose2 p = run.world().robotPose(run.worldIndex(kidnapped));
+      run.world().setRobotPose(run.worldIndex(kidnapped),
                                fovea::Pose2(-p.x, -p.y, fovea::normalizeAngle(p.theta + std::numbers::pi)));
-      kidnapped = true;
+      done = true;
     }
     run.runCycle();
     for (std::size_t r = 0; r < run.robotCount(); ++r) {
@@ -73,7 +75,7 @@ Figures measure(bool teamBallCheck, std::uint64_t seed) {
         f.falseFlips += error(last[r], truth) < kRight && e >= kRight ? 1 : 0;
       }
       last[r] = pose;
-      if (r == 0 && kidnapped) {
+      if (r == kidnapped && done) {
         const bool headingRight = std::abs(fovea::angleDifference(pose.theta, truth.theta)) < kRecoveredHeading;
         timer.add(run.world().time(), headingRight ? e : kRight);
       } else if (run.world().time() >= 10.0) {
@@ -90,12 +92,23 @@ Figures measure(bool teamBallCheck, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
-  if (argc > 1) {
-    seeds.clear();
-    for (int i = 1; i < argc; ++i) seeds.push_back(std::strtoull(argv[i], nullptr, 10));
+  std::vector<std::uint64_t> seeds;
+  std::size_t kidnapped = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--robot" && i + 1 < argc) {
+      kidnapped = std::strtoull(argv[++i], nullptr, 10);
+      if (kidnapped > 2) {
+        std::fprintf(stderr, "--robot must be 0 (self), 1 (keeper) or 2 (supporter)\n");
+        return 2;
+      }
+    } else {
+      seeds.push_back(std::strtoull(argv[i], nullptr, 10));
+    }
   }
-  std::printf("kidnap of 'self' onto its mirrored pose at %.0f s, runs of %.0f s\n", kKidnapTime, kDuration);
+  if (seeds.empty()) seeds = {1, 2, 3, 4, 5};
+  static const char* kNames[] = {"self", "keeper", "supporter"};
+  std::printf("kidnap of '%s' onto its mirrored pose at %.0f s, runs of %.0f s\n", kNames[kidnapped], kKidnapTime,
+              kDuration);
   std::printf("| team ball check | seed | recovery | flips / false | tracking RMSE (not kidnapped) [m] |\n");
   std::printf("|---|---|---|---|---|\n");
   for (const bool check : {true, false}) {
@@ -104,7 +117,7 @@ int main(int argc, char** argv) {
     int flips = 0;
     int falseFlips = 0;
     for (const std::uint64_t seed : seeds) {
-      const Figures f = measure(check, seed);
+      const Figures f = measure(check, seed, kidnapped);
       std::printf("| %s | %llu | %s | %d / %d | %.3f |\n", check ? "on" : "off", static_cast<unsigned long long>(seed),
                   seconds(f.recovery).c_str(), f.flips, f.falseFlips, f.trackingRmse);
       std::fflush(stdout);

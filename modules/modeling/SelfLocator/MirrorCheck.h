@@ -29,10 +29,10 @@ inline fovea::Pose2 mirrored(const fovea::Pose2& p) {
 ///   opponent half is the twin;
 /// - the teammates' ball: the ball seen in this cycle's image (BallPercept, not the ball filter,
 ///   which after a kidnap keeps the ball where it was on the field), put into the field frame by
-///   the estimate, against the ball each teammate sent. A message votes "mirror" when the ball agrees with it only mirrored, and
-///   "direct" when it agrees as it is; a direct vote clears the mirror votes, and only
-///   mirrorEvidence mirror votes from distinct messages in a row flip the estimate, so that one
-///   bad message (or a teammate that is itself mirrored once) cannot.
+///   the estimate, against the ball each teammate sent. A message votes "mirror" when the ball agrees with it only
+///   mirrored, and "direct" when it agrees as it is; a direct vote clears the mirror votes, and only mirrorEvidence
+///   mirror votes from distinct messages in a row flip the estimate, so that one bad message (or a teammate that is
+///   itself mirrored once) cannot.
 class MirrorCheck {
  public:
   /// True if the estimate `pose` should be replaced by its mirror image this cycle.
@@ -72,7 +72,7 @@ class MirrorCheck {
   }
 
  private:
-  int votes_ = 0;                   ///< mirror votes since the last direct one
+  int votes_ = 0;                  ///< mirror votes since the last direct one
   std::map<int, double> counted_;  ///< per teammate, the receive time of the last message that voted
 };
 

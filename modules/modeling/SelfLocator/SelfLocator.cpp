@@ -208,17 +208,18 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     d.parameter("teamBallCheck", &Params::teamBallCheck,
                 "on a field whose halves look alike, mirror the estimate when the own ball agrees with the "
                 "teammates' only mirrored");
-    d.parameter("teamBallGate", &Params::teamBallGate, "Mahalanobis distance within which the own and a teammate's ball agree")
+    d.parameter("teamBallGate", &Params::teamBallGate,
+                "Mahalanobis distance within which the own and a teammate's ball agree")
         .range(0.5, 10.0);
     d.parameter("teamBallDeviation", &Params::teamBallDeviation,
                 "deviation added to both balls' (message delay, pose errors)")
         .withUnit("m")
         .range(0.0, 5.0);
-    d.parameter("teamBallMaxAge", &Params::teamBallMaxAge,
-                "oldest teammate message compared with the ball seen")
+    d.parameter("teamBallMaxAge", &Params::teamBallMaxAge, "oldest teammate message compared with the ball seen")
         .withUnit("s")
         .range(0.0, 10.0);
-    d.parameter("teamBallMaxSpeed", &Params::teamBallMaxSpeed, "speed of a teammate's ball above which it is not compared")
+    d.parameter("teamBallMaxSpeed", &Params::teamBallMaxSpeed,
+                "speed of a teammate's ball above which it is not compared")
         .withUnit("m/s")
         .range(0.0, 20.0);
     d.parameter("mirrorEvidence", &Params::mirrorEvidence,
@@ -439,9 +440,9 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
   fovea::In<FieldDimensions> field_;
   fovea::In<RobotDescription> robot_;
   fovea::In<FrameInfo> frame_;
-  fovea::In<BallPercept> ball_;     ///< the ball in this image, robot frame
-  fovea::In<TeammateData> team_;    ///< the teammates' balls
-  fovea::In<GameState> game_;       ///< which half the robot stands in before play
+  fovea::In<BallPercept> ball_;   ///< the ball in this image, robot frame
+  fovea::In<TeammateData> team_;  ///< the teammates' balls
+  fovea::In<GameState> game_;     ///< which half the robot stands in before play
   fovea::Out<RobotPose> pose_;
 
   Random random_;
