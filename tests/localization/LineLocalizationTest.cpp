@@ -17,6 +17,7 @@
 #include "CandidatePool.h"
 #include "FieldLoader.h"
 #include "FieldModel.h"
+#include "MirrorCheck.h"
 #include "SensorModel.h"
 #include "SimulatedWorld.h"
 #include "SimulatorPlatform.h"
@@ -324,16 +325,12 @@ namespace {
 
 const Eigen::Vector2d kBall(-2.0, -0.8);  // m, in the own half: its mirror image lies 4.3 m away
 
-fovea::Pose2 mirrored(const fovea::Pose2& p) {
-  return fovea::Pose2(-p.x, -p.y, fovea::normalizeAngle(p.theta + std::numbers::pi));
-}
-
 /// Seconds after a kidnap onto the mirrored pose at 3 s until the estimate is back within 0.3 m
 /// and 0.3 rad of the truth; `seconds` if it never is.
 double mirrorRecovery(SyntheticLineRig& rig, double seconds) {
   double recovered = seconds;
   for (int k = 0; k * 0.033 < 3.0 + seconds; ++k) {
-    if (k == static_cast<int>(3.0 / 0.033)) rig.kidnap(mirrored(rig.truth()));
+    if (k == static_cast<int>(3.0 / 0.033)) rig.kidnap(self_locator::mirrored(rig.truth()));
     rig.step(0.2);
     const double t = k * 0.033 - 3.0;
     if (t > 0.0 && recovered == seconds && rig.positionError() < 0.3 && rig.headingError() < 0.3) recovered = t;
