@@ -34,3 +34,12 @@ target_compile_options(fovea-mirror-report PRIVATE ${FOVEA_WARNINGS})
 add_dependencies(fovea-mirror-report CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider
                  ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator
                  BallLocator TeamCommunication TrajectoryWalker)
+
+# The same kidnap end to end as a test: 8 s per case in Release, labelled long because the
+# sanitized build would run three full vision pipelines on rendered images.
+fovea_add_test(mirror_pipeline_tests SOURCES MirrorPipelineTest.cpp ${PROJECT_SOURCE_DIR}/tools/fovea/SimulationRun.cpp
+               LIBS fovea_sim fovea::testing LABELS long)
+target_include_directories(mirror_pipeline_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/fovea)
+add_dependencies(mirror_pipeline_tests CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider
+                 ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor VisionDebugImageProvider SelfLocator
+                 BallLocator TeamCommunication TrajectoryWalker)
