@@ -169,7 +169,9 @@ TEST(EntropyMapProvider, BallWeightGrowsWithAgeAndRoleFactorsApply) {
 
 TEST(EntropyMapProvider, CellsAlongThePathGainBitsUntilTheCameraSeesThem) {
   ModuleHarness h("EntropyMapProvider",
-                  {{"pathGain", YAML::Node(1.0)}, {"pathWindow", YAML::Node(2.0)}, {"pathLength", YAML::Node(2.0)},
+                  {{"pathGain", YAML::Node(1.0)},
+                   {"pathWindow", YAML::Node(2.0)},
+                   {"pathLength", YAML::Node(2.0)},
                    {"pathCorridor", YAML::Node(0.3)}},
                   entropyInputs().provide<CameraMatrix>().provide<Path>());
   h.get<ObstacleMap>() = uniformMap(0.0f);  // all free: every bit below comes from the path term
@@ -190,10 +192,10 @@ TEST(EntropyMapProvider, CellsAlongThePathGainBitsUntilTheCameraSeesThem) {
   const EntropyMap& e = h.get<EntropyMap>();
   const fovea::GridGeometry g = uniformMap(0.0f).geometry;
   const fovea::CellIndex ahead = g.cellOf({0.6, 0.1});
-  const fovea::CellIndex round = g.cellOf({1.1, 0.8});     // on the second leg, within 2 m of path
-  const fovea::CellIndex beyond = g.cellOf({1.0, 1.5});    // 2.5 m along: past pathLength
-  const fovea::CellIndex aside = g.cellOf({0.6, -0.5});    // 0.5 m off the path
-  const fovea::CellIndex under = g.cellOf({0.05, 0.0});    // under the robot
+  const fovea::CellIndex round = g.cellOf({1.1, 0.8});       // on the second leg, within 2 m of path
+  const fovea::CellIndex beyond = g.cellOf({1.0, 1.5});      // 2.5 m along: past pathLength
+  const fovea::CellIndex aside = g.cellOf({0.6, -0.5});      // 0.5 m off the path
+  const fovea::CellIndex under = g.cellOf({0.05, 0.0});      // under the robot
   const fovea::CellIndex straightOn = g.cellOf({1.8, 0.0});  // where a fixed front would be
 
   look(-2.0, 0.5);  // behind to the right: nothing of the way in view
@@ -236,7 +238,7 @@ TEST(GazeCandidates, WeightsPreferAheadAtThePreferredDistanceAndTheCurrentHead) 
   h.get<JointAngles>().headTilt = std::atan2(0.55, 0.8);
   h.cycle(0.0);
   const auto& list = h.get<GazeCandidates>().candidates;
-  ASSERT_EQ(list.size(), 8u);
+  ASSERT_GE(list.size(), 8u);  // the best-K list and the best cells of the pan sectors it leaves out
   const GazeCandidate& best = list.front();
   EXPECT_NEAR(best.relative.norm(), 0.8, 0.15);  // preferredDistance
   EXPECT_NEAR(std::atan2(best.relative.y(), best.relative.x()), 0.0, 0.1);
@@ -255,6 +257,7 @@ TEST(GazeCandidates, SortedSuppressedAndInsideTheFeasibleArea) {
   p["candidates"] = YAML::Node(6);
   p["suppressionDistance"] = YAML::Node(0.8);
   p["maxDistance"] = YAML::Node(3.0);
+  p["panSectorWidth"] = YAML::Node(0.0);  // the paper's list alone
   ModuleHarness h("EntropyMapProvider", p, entropyInputs());
   ObstacleMap map = uniformMap(0.0f);
   // Unknown patches: a ring of small blobs, some closer to each other than the suppression distance.
@@ -336,6 +339,68 @@ TEST(ActiveGazeControl, FieldOfViewEntropyPrefersTheUnknownSideWithHysteresis) {
   h.cycle(0.5);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.x(), 1.2, 1e-9);
   EXPECT_NEAR(h.get<HeadMotionRequest>().gazePoint.y(), -1.5, 1e-9);
+}
+
+/// The map of a robot that has looked everywhere but behind its left shoulder: the quarter x < 0,
+/// y > 0 never seen (1 bit), the rest seen free a few seconds ago (p = 0.25, 0.81 bit: on its way
+/// back to unknown, as cells are within the mapper's reliability timeout).
+ObstacleMap leftRearUnseen() {
+  ObstacleMap map = uniformMap(0.25f);
+  for (int row = 0; row < map.geometry.rows(); ++row)
+    for (int column = 0; column < map.geometry.columns(); ++column) {
+      const Eigen::Vector2d c = map.geometry.centreOf({column, row});
+      if (c.x() < 0.0 && c.y() > 0.0) {
+        map.probability[map.geometry.index(column, row)] = 0.5f;
+        map.known[map.geometry.index(column, row)] = 0;
+      }
+    }
+  return map;
+}
+
+TEST(GazeCandidates, PanSectorsReachAnUnseenAreaFarFromTheGazeAndFoveTurnsThere) {
+  // Head turned right (pan -1 rad). A cell to the left is 2-3 rad of pan away: its pan-change
+  // weight is near the floor (0.05), so even at 1 bit it scores below the seen cells near the
+  // gaze, and the best-K list of equation (6) holds nothing beyond 1.2 rad to the left. The pan sectors add the best
+  // cell of each sector of the reachable range; FOVE (equation 7), which integrates the footprint's entropy, then turns
+  // the head to the unseen area.
+  for (const double sectorWidth : {1.1, 0.0}) {
+    Values p = occupancyOnly();
+    p["panSectorWidth"] = YAML::Node(sectorWidth);
+    ModuleHarness entropy("EntropyMapProvider", p, entropyInputs());
+    entropy.get<ObstacleMap>() = leftRearUnseen();
+    entropy.get<RobotPose>() = certainPose();
+    entropy.get<JointAngles>().headPan = -1.0;
+    entropy.get<JointAngles>().headTilt = std::atan2(0.55, 0.8);
+    entropy.cycle(0.0);
+    const auto& list = entropy.get<GazeCandidates>().candidates;
+    ASSERT_FALSE(list.empty());
+    // The reachable +-135 deg in five sectors of 0.94 rad.
+    std::vector<int> perSector(5, 0);
+    for (const GazeCandidate& c : list) {
+      const double pan = std::atan2(c.relative.y(), c.relative.x());
+      ASSERT_LE(std::abs(pan), 2.3562 + 1e-3);
+      ++perSector[std::min(4, static_cast<int>((pan + 2.3562) / 0.94248))];
+    }
+    for (std::size_t i = 1; i < list.size(); ++i) EXPECT_GE(list[i - 1].score, list[i].score);
+
+    ModuleHarness gaze("ActiveGazeControl", {}, clocked());
+    gaze.get<RobotPose>() = certainPose();
+    gaze.get<GazeCandidates>() = entropy.get<GazeCandidates>();
+    gaze.get<EntropyMap>() = entropy.get<EntropyMap>();
+    gaze.cycle(0.0);
+    ASSERT_EQ(gaze.get<HeadMotionRequest>().mode, HeadMotionRequest::Mode::gazePoint);
+    const Eigen::Vector2d target = gaze.get<HeadMotionRequest>().gazePoint;
+    const double targetBearing = std::atan2(target.y(), target.x());
+    if (sectorWidth == 0.0) {
+      // Without the sectors (the paper's list): nothing there to choose, the gaze stays in the seen area.
+      EXPECT_EQ(perSector[4], 0);
+      EXPECT_LT(targetBearing, 1.2) << target.transpose();
+      continue;
+    }
+    for (int i = 0; i < 5; ++i) EXPECT_GE(perSector[i], 1) << "sector " << i;
+    // The footprint of the leftmost sector's cell reaches into the unseen quarter: FOVE turns there.
+    EXPECT_GT(targetBearing, 1.2) << target.transpose();
+  }
 }
 
 TEST(EntropyMapProvider, BallAgeFullZeroSwitchesTheAgeTermOff) {

@@ -32,6 +32,17 @@
 // joint angles for the weights use the neck height and the camera offset's height without the
 // fixed-point IK (ActiveGazeControl does the exact one): the weights are coarse triangles anyway.
 //
+// Pan sectors (fovea's addition to equation (6)'s list, panSectorWidth 0 switches it off): the
+// head's pan range is cut into equal sectors no wider than panSectorWidth (1.1 rad, about the
+// camera's 65 deg horizontal field of view: an assumption, not fitted), and a sector that holds no
+// candidate of the best-K list adds its best-scoring cell. The weights still rank the cells inside
+// a sector; the sectors only make sure that the list spans the whole reachable range. Without
+// them all K candidates lay beside the current gaze (the pan-change triangle gives a cell 1 rad
+// away about 0.1 while a cell's entropy is at most 1 bit), so FOVE, which integrates the
+// footprint's information, never got an unseen area to choose (docs/mapping.md "The gaze that
+// never looks left"). A sector's cell may lie closer than suppressionDistance to a list candidate
+// in the neighbouring sector.
+//
 // Cost per cycle: the table lookup over the whole grid (what equation (2) needs for the full map
 // and the Fig. 5 panels), the blobs' few thousand cells, and the feasible disc at candidateSpacing
 // (about 6000 cells at 4.5 m and 0.1 m), where a cell is rejected by one comparison when its H
@@ -54,8 +65,8 @@
 #include "fovea/Module.h"
 #include "fovea/math/GaussianStamp.h"
 #include "representations/behavior/EntropyMap.h"
-#include "representations/behavior/Path.h"
 #include "representations/behavior/GazeCandidates.h"
+#include "representations/behavior/Path.h"
 #include "representations/behavior/RobotRole.h"
 #include "representations/modeling/BallModel.h"
 #include "representations/modeling/ObstacleMap.h"
@@ -160,6 +171,11 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
         .withUnit("rad")
         .range(1e-3, 10.0);
     d.parameter("weightFloor", &Params::weightFloor, "least value of each triangular weight").range(0.0, 1.0);
+    d.parameter("panSectorWidth", &Params::panSectorWidth,
+                "widest pan sector whose best cell joins the candidates when the list has none there (0: off, the "
+                "paper's list only)")
+        .withUnit("rad")
+        .range(0.0, 10.0);
   }
 
   void initialize() override {

@@ -59,6 +59,21 @@ void findGazeCandidates(const EntropyMap& map, const RobotPose& pose, const Robo
   const double max2 = params.maxDistance * params.maxDistance;
   const int stride = std::max(1, static_cast<int>(std::lround(params.candidateSpacing / grid.cellSize())));
 
+  // Pan sectors (fovea's addition, not the paper's; panSectorWidth 0: off): the best-scoring cell
+  // of every sector of the reachable pan range is kept beside the best-K list. The list alone lies
+  // where the weights are high, next to the current gaze, so an area one camera width away never
+  // reached FOVE (docs/gaze.md "Pan sectors").
+  const double panRange = head.panMax - head.panMin;
+  const int sectors = params.panSectorWidth > 0.0 && panRange > 0.0
+                          ? std::max(1, static_cast<int>(std::ceil(panRange / params.panSectorWidth - 1e-9)))
+                          : 0;
+  const double sectorSize = sectors > 0 ? panRange / sectors : 1.0;
+  std::vector<GazeCandidate> sectorBest(static_cast<std::size_t>(sectors));
+  double sectorFloor = 0.0;  // lowest score among the sectors' best, 0 while one is empty
+  auto sectorOf = [&](double pan) {
+    return std::clamp(static_cast<int>(std::floor((pan - head.panMin) / sectorSize)), 0, sectors - 1);
+  };
+
   const fovea::CellIndex low = grid.clamp(grid.cellOf({pose.x - params.maxDistance, pose.y - params.maxDistance}));
   const fovea::CellIndex high = grid.clamp(grid.cellOf({pose.x + params.maxDistance, pose.y + params.maxDistance}));
   // Lattice aligned to the grid origin, so that the sampled cells do not jitter with the robot.
@@ -68,7 +83,8 @@ void findGazeCandidates(const EntropyMap& map, const RobotPose& pose, const Robo
     const double dy = grid.origin().y() + (row + 0.5) * grid.cellSize() - pose.y;
     for (int column = firstColumn; column <= high.x(); column += stride) {
       const double h = map.entropy[grid.index(column, row)];
-      if (!(h > 0.0) || (list.size() == k && h <= list.back().score)) continue;
+      const double listFloor = list.size() == k ? list.back().score : 0.0;
+      if (!(h > 0.0) || h <= std::min(listFloor, sectors > 0 ? sectorFloor : listFloor)) continue;
       const double dx = grid.origin().x() + (column + 0.5) * grid.cellSize() - pose.x;
       const double d2 = dx * dx + dy * dy;
       if (d2 < min2 || d2 > max2) continue;
@@ -88,7 +104,29 @@ void findGazeCandidates(const EntropyMap& map, const RobotPose& pose, const Robo
       candidate.entropy = h;
       candidate.weight = weight;
       candidate.score = weight * h;
+      if (sectors > 0) {
+        GazeCandidate& best = sectorBest[static_cast<std::size_t>(sectorOf(pan))];
+        if (candidate.score > best.score) {
+          best = candidate;
+          sectorFloor = std::min_element(sectorBest.begin(), sectorBest.end(), [](const auto& a, const auto& b) {
+                          return a.score < b.score;
+                        })->score;
+        }
+      }
       insert(list, candidate, k, suppression2);
     }
+  }
+  if (sectors == 0) return;
+  // A sector without a candidate of the list contributes its best cell; the list stays best first.
+  std::vector<bool> represented(static_cast<std::size_t>(sectors), false);
+  for (const GazeCandidate& c : list)
+    represented[static_cast<std::size_t>(
+        sectorOf(fastAtan2(c.relative.y() - head.neckOffset.y(), c.relative.x() - head.neckOffset.x())))] = true;
+  for (int i = 0; i < sectors; ++i) {
+    const GazeCandidate& best = sectorBest[static_cast<std::size_t>(i)];
+    if (represented[static_cast<std::size_t>(i)] || !(best.score > 0.0)) continue;
+    list.insert(
+        std::find_if(list.begin(), list.end(), [&](const GazeCandidate& other) { return other.score < best.score; }),
+        best);
   }
 }
