@@ -1,8 +1,9 @@
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <cereal/types/vector.hpp>
-#include <vector>
 
 #include "fovea/Representation.h"
 
@@ -10,9 +11,9 @@
 struct GazeCandidate {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, field frame
   Eigen::Vector2d relative = Eigen::Vector2d::Zero();  ///< m, robot frame (x forward, y left)
-  double entropy = 0.0;                                ///< bits, H(c_i) of the fused entropy map at the cell
-  double weight = 0.0;                                 ///< w(c_i) = w_space * w_head, equation (5), in [0, 1]
-  double score = 0.0;                                  ///< w(c_i) * H(c_i), the order of equation (6), bits
+  double entropy = 0.0;  ///< bits, H(c_i) of the fused entropy map at the cell
+  double weight = 0.0;   ///< w(c_i) = w_space * w_head, equation (5), in [0, 1]
+  double score = 0.0;    ///< w(c_i) * H(c_i), the order of equation (6), bits
 
   template <class Archive>
   void serialize(Archive& ar) {
@@ -24,7 +25,7 @@ struct GazeCandidate {
 /// distance, and the best cell of each pan sector that has none of them (EntropyMapProvider).
 struct GazeCandidates {
   std::vector<GazeCandidate> candidates;  ///< best first
-  double time = 0.0;                      ///< s, FrameInfo time of the update
+  double time = 0.0;  ///< s, FrameInfo time of the update
 
   template <class Archive>
   void serialize(Archive& ar) {
