@@ -33,8 +33,10 @@
 // fixed-point IK (ActiveGazeControl does the exact one): the weights are coarse triangles anyway.
 //
 // Pan sectors (fovea's addition to equation (6)'s list, panSectorWidth 0 switches it off): the
-// head's pan range is cut into equal sectors no wider than panSectorWidth (1.1 rad, about the
-// camera's 65 deg horizontal field of view: an assumption, not fitted), and a sector that holds no
+// head's pan range is cut into equal sectors no wider than panSectorWidth (1.6 rad: three sectors
+// of 1.57 rad on the +-135 deg head; fitted, chosen over 1.1 rad, about the camera's horizontal
+// field of view, on Table II's ball validity on the calibrated robot and map-quality's recall,
+// seeds 1-5, docs/experiments.md), and a sector that holds no
 // candidate of the best-K list adds its best-scoring cell. The weights still rank the cells inside
 // a sector; the sectors only make sure that the list spans the whole reachable range. Without
 // them all K candidates lay beside the current gaze (the pan-change triangle gives a cell 1 rad

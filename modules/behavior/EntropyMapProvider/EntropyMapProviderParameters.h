@@ -37,5 +37,5 @@ struct EntropyMapProviderParameters {
   double tiltChangeHalfWidth = 1.0;
   double panChangeHalfWidth = 2.0;
   double weightFloor = 0.05;
-  double panSectorWidth = 1.1;
+  double panSectorWidth = 1.6;  // fitted: docs/experiments.md
 };
