@@ -21,8 +21,8 @@ struct GazeCandidate {
   }
 };
 
-/// The best K gaze candidates of the cycle, best first, no two closer than the suppression
-/// distance (EntropyMapProvider).
+/// The best K gaze candidates of the cycle, best first, no two of them closer than the suppression
+/// distance, and the best cell of each pan sector that has none of them (EntropyMapProvider).
 struct GazeCandidates {
   std::vector<GazeCandidate> candidates;  ///< best first
   double time = 0.0;  ///< s, FrameInfo time of the update
