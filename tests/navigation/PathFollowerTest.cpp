@@ -220,4 +220,57 @@ TEST(Navigation, PlannerAndFollowerLetAWalkerCrossingTheWayPass) {
   EXPECT_LT(closestApproachToACrossingWalker(0.0, arrived), 0.24);
 }
 
+// A walker that ignores robots (like the simulator's scripted ones) walks at 0.15 m/s straight
+// through the place where the robot stands at its target, facing across the walker's way. The
+// map shows the walker as a fragment of 0.03 m, as the fused grid often does. With the
+// prediction the robot yields (steps aside off the walker's way) and returns once it has
+// passed; without it (predictionHorizon 0) it stands and is walked into.
+double closestApproachToAWalkerOnACollisionCourse(double horizon, bool& returned) {
+  Platform platform = Platform().clock(&FrameInfo::time);
+  platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
+  platform.provide<TrackedObstacles>();
+  fovea::PipelineConfig config = fovea::testing::makeConfig({{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}});
+  config.parameters["PathPlanner"]["predictionHorizon"] = {YAML::Node(horizon), {}};
+  PipelineHarness h(config, platform);
+  RobotDescription& robot = h.get<RobotDescription>();
+  robot.body.radius = 0.12;
+  robot.walk = walkLimits();
+  const fovea::Pose2 target(0.0, 0.0, 0.0);
+  h.get<NavigationTarget>() = {true, target};
+  ObstacleMap free;
+  free.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+  free.probability.assign(free.geometry.cellCount(), 0.1f);
+  free.known.assign(free.geometry.cellCount(), 1);
+  fovea::Pose2 pose = target;
+  const double dt = 0.033;
+  double nearest = INFINITY;
+  for (int cycle = 0; cycle < 600; ++cycle) {
+    const double t = cycle * dt;
+    const Eigen::Vector2d walker(0.0, -1.5 + 0.15 * t);
+    ObstacleMap& map = h.get<ObstacleMap>();
+    map = free;
+    for (std::size_t i = 0; i < map.probability.size(); ++i)
+      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= 0.03) map.probability[i] = 0.95f;
+    h.get<TrackedObstacles>() = {{{walker, {0.0, 0.15}, 0.03, t, cycle + 1}}, t};
+    RobotPose& estimate = h.get<RobotPose>();
+    estimate.x = pose.x;
+    estimate.y = pose.y;
+    estimate.theta = pose.theta;
+    h.cycle(t);
+    const WalkRequest& walk = h.get<WalkRequest>();
+    if (walk.mode != WalkRequest::Mode::stand) pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
+    nearest = std::min(nearest, (pose.translation() - walker).norm());
+  }
+  // 20 s: the walker is 1.5 m past the target, the robot back on it.
+  returned = (pose.translation() - target.translation()).norm() < 0.05;
+  return nearest;
+}
+
+TEST(Navigation, ARobotYieldsToAWalkerOnACollisionCourseAndReturns) {
+  bool returned = false;
+  EXPECT_GT(closestApproachToAWalkerOnACollisionCourse(3.0, returned), 0.24);  // the two radii
+  EXPECT_TRUE(returned);
+  EXPECT_LT(closestApproachToAWalkerOnACollisionCourse(0.0, returned), 0.24);
+}
+
 }  // namespace

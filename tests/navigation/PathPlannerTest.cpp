@@ -280,6 +280,26 @@ TEST(PathPlanner, AStartInAWalkersLaneStepsOutOfItFirst) {
   EXPECT_GE(std::abs(path.waypoints[1].x() + 2.0), 0.12 + kRadius + 0.05 - 0.036);
 }
 
+TEST(PathPlanner, ARobotInAWalkersWayStepsAsideNotAheadAndTakesAFragmentForARobot) {
+  Planner planner;
+  planner.h.get<RobotDescription>().walk.maxForwardSpeed = 0.25;
+  // The robot stands at its target; a walker 0.5 m behind it on the y axis comes straight at it
+  // at 0.15 m/s, mapped as a fragment of 0.03 m: a walker is taken as wide as the robot (0.15 m),
+  // so the lane blocks 0.15 + 0.15 + 0.05 m round its predicted positions up to y = -0.05 + 0.35.
+  planner.h.get<TrackedObstacles>().obstacles = {{{0.0, -0.5}, {0.0, 0.15}, 0.03, 5.0, 150}};
+  planner.h.get<TrackedObstacles>().time = 1.0;
+  const Path& path = planner.plan(freeMap(), {0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0);
+  ASSERT_TRUE(path.valid);
+  ASSERT_GE(path.waypoints.size(), 2u);
+  EXPECT_FALSE(path.targetReachable);
+  // The nearest passable cell lies ahead (0.3 m along the walker's way); the robot steps aside
+  // instead, out of the strip the walker will walk through (within a cell of its edge), and its
+  // replaced target is aside too.
+  const double strip = 0.15 + kRadius + 0.05 - 0.036;
+  EXPECT_GE(std::abs(path.waypoints[1].x()), strip) << path.waypoints[1].transpose();
+  EXPECT_GE(std::abs(path.target.x), strip) << path.target.translation().transpose();
+}
+
 TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {
   // 200 expansions: enough for the straight line over free field (A* walks it cell by cell),
   // far too few once a costly unknown patch lies across it.

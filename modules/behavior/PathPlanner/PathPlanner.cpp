@@ -20,11 +20,16 @@
 // `movingSpeed` is predicted along its velocity for `predictionHorizon` seconds, and each predicted
 // position the robot could reach by then (at its fastest walk, RobotDescription) counts as an
 // obstacle of the track's radius: the planner keeps out of the lane a walker is about to take, as
-// far ahead as the two could meet, and no further (docs/navigation.md "Moving obstacles").
+// far ahead as the two could meet, and no further (docs/navigation.md "Moving obstacles"). A
+// moving track is a robot: it is predicted at least as wide as this robot's own body, because the
+// map often shows a walker as a fragment of a few cells (its front not yet mapped, its back fading).
+// A robot whose own position lies in a walker's predicted lane yields: it steps out of it to the
+// nearest passable cell that is not further along the walker's way (the lane ends at the
+// horizon, the walker does not), rather than standing in it.
 //
 // A start inside the inflated zone (the robot already too close to an obstacle) starts from the
-// nearest passable cell; a target inside it, or one no path reaches, is replaced by the reachable
-// cell nearest to it, and the Path says so (targetReachable = false).
+// nearest passable cell off every walker's way; a target inside it, or one no path reaches, is replaced by the
+// reachable cell nearest to it, and the Path says so (targetReachable = false).
 
 #include <algorithm>
 #include <cmath>
@@ -129,7 +134,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     fovea::CellIndex start = geometry.cellOf(position);
     const bool startMoved = !grid_.passable(start);
     // The start may lie deep in a walker's predicted lane, not only an inflation inside a zone.
-    if (startMoved && !fovea::nearestPassableCell(grid_, start, kAimSearchRadius, start)) {
+    if (startMoved && !offTheWay(start)) {
       if (!keepIfPassable(path)) path = Path{};
       return;
     }
@@ -138,7 +143,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     // A target in an obstacle's inflated zone: aim at the free cell nearest to it, which lies
     // within the obstacle's reach for anything but a wall; the search then ends at the reachable
     // cell nearest that aim if even it is cut off.
-    if (!goalFree) fovea::nearestPassableCell(grid_, goal, kAimSearchRadius, goal);
+    if (!goalFree) offTheWay(goal);
     const fovea::GridPathResult result =
         fovea::findGridPath(grid_, start, goal, search_, static_cast<std::size_t>(params.maxExpansions), true);
     path.expansions = result.expansions;
@@ -273,7 +278,8 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     for (const TrackedObstacle& track : tracks_->obstacles) {
       const double speed = track.velocity.norm();
       if (!(speed > params.movingSpeed) || !track.position.allFinite() || params.predictionHorizon <= 0.0) continue;
-      const double radius = std::clamp(track.radius, 0.0, kMaxTrackRadius);
+      // A walking obstacle is a robot, taken to be as wide as this one (assumption, not fitted).
+      const double radius = std::clamp(std::max(track.radius, robot_->body.radius), 0.0, kMaxTrackRadius);
       // A step of a cell along the way, so that the stamped discs overlap into a lane.
       const double step = geometry.cellSize() / speed;
       // The track's own time: a list older than this cycle has moved on since.
@@ -286,6 +292,42 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         stamp(predictionKernel_, c.x(), c.y(), static_cast<float>(radius));
       }
     }
+  }
+
+  // Replaces `start` by the passable cell nearest to it (within kAimSearchRadius) that lies on no
+  // moving track's way ahead (a strip of the track's predicted width along its velocity,
+  // unbounded: a walker walks on past the prediction's horizon); without such a cell, by the
+  // nearest passable one. False if there is none.
+  bool offTheWay(fovea::CellIndex& start) {
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    escape_ = grid_;
+    const double elapsed = std::max(0.0, frame_->time - tracks_->time);
+    const int reach = static_cast<int>(std::ceil(kAimSearchRadius / geometry.cellSize()));
+    bool any = false;
+    for (const TrackedObstacle& track : tracks_->obstacles) {
+      const double speed = track.velocity.norm();
+      if (!(speed > params.movingSpeed) || !track.position.allFinite() || params.predictionHorizon <= 0.0) continue;
+      const Eigen::Vector2d along = track.velocity / speed;
+      const Eigen::Vector2d at = track.position + elapsed * track.velocity;
+      const double half = std::clamp(std::max(track.radius, robot_->body.radius), 0.0, kMaxTrackRadius) + inflation_;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        for (int dx = -reach; dx <= reach; ++dx) {
+          const fovea::CellIndex c(start.x() + dx, start.y() + dy);
+          if (c.x() < 0 || c.y() < 0 || c.x() >= geometry.columns() || c.y() >= geometry.rows()) continue;
+          const Eigen::Vector2d d = geometry.centreOf(c) - at;
+          if (d.dot(along) > 0.0 && std::abs(d.x() * along.y() - d.y() * along.x()) < half) {
+            escape_.cost[geometry.index(c.x(), c.y())] = fovea::CostGrid::kBlocked;
+            any = true;
+          }
+        }
+      }
+    }
+    fovea::CellIndex cell = start;
+    if (any && fovea::nearestPassableCell(escape_, cell, kAimSearchRadius, cell)) {
+      start = cell;
+      return true;
+    }
+    return fovea::nearestPassableCell(grid_, start, kAimSearchRadius, start);
   }
 
   // The cell offsets within `reach` of a cell (and within reach + the largest track radius, for
@@ -331,6 +373,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   fovea::GridSearch search_ = fovea::GridSearch::aStar;
   ObstacleMap combined_;
   fovea::CostGrid grid_;
+  fovea::CostGrid escape_;  ///< grid_ with the moving tracks' ways ahead blocked, for offTheWay
   std::vector<float> nearest_;
   std::vector<KernelCell> kernel_;
   std::vector<KernelCell> predictionKernel_;

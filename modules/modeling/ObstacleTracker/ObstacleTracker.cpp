@@ -11,6 +11,11 @@
 // is dropped; only the tracks updated by the latest list are provided. A region that grows at its front while its back
 // fades moves its centroid at a fraction of the walker's speed, so the velocity is an underestimate in the right
 // direction, never a guess at a hidden robot.
+//
+// A walker the map loses at close range is below the robot's camera, not gone: a track lost
+// within `nearRange` of the robot (RobotPose, from the cycle before) that was moving is kept for
+// `nearTimeout` instead of `timeout`, coasting, so that the planner still keeps out of its way
+// while it passes the robot's feet.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -21,6 +26,7 @@
 
 #include "fovea/Module.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TrackedObstacles.h"
 
 struct ObstacleTrackerParameters {
@@ -29,12 +35,20 @@ struct ObstacleTrackerParameters {
   double positionGain = 0.3;   ///< assumption: alpha of the alpha-beta filter
   double velocityGain = 0.05;  ///< assumption: beta, a velocity settling over some 20 maps (0.7 s)
   double timeout = 1.0;        ///< s, assumption: a few map updates without the region
+  /// m, assumption: the ground this near a KidSize robot's centre is below its camera's view at
+  /// the usual tilt, so a region lost here is likely unseen rather than gone.
+  double nearRange = 0.6;
+  /// s, fitted: the value tried once for every track (docs/navigation.md "A longer coasting"),
+  /// which removed the close-range contacts; here only for moving tracks lost near the robot.
+  double nearTimeout = 2.0;
+  double movingSpeed = 0.05;  ///< m/s, assumption: above a standing robot's centroid jitter (PathPlanner's)
 };
 
 class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
  public:
   static void declare(fovea::Declaration& d) {
     d.require(&ObstacleTracker::list_);
+    d.use(&ObstacleTracker::pose_);
     d.provide(&ObstacleTracker::tracked_);
     d.parameter("gate", &Params::gate, "distance beyond the predicted position within which an entry joins a track")
         .withUnit("m")
@@ -47,6 +61,17 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     d.parameter("timeout", &Params::timeout, "time without an entry after which a track is dropped")
         .withUnit("s")
         .range(0.0, 60.0);
+    d.parameter("nearRange", &Params::nearRange,
+                "distance from the robot within which a lost moving track is kept for nearTimeout")
+        .withUnit("m")
+        .range(0.0, 10.0);
+    d.parameter("nearTimeout", &Params::nearTimeout,
+                "time without an entry after which a moving track lost near the robot is dropped")
+        .withUnit("s")
+        .range(0.0, 60.0);
+    d.parameter("movingSpeed", &Params::movingSpeed, "speed above which a track counts as moving")
+        .withUnit("m/s")
+        .range(0.0, 10.0);
   }
 
   void update() override {
@@ -90,7 +115,15 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
       track.updates = 1;
       tracks_.push_back(track);
     }
-    std::erase_if(tracks_, [&](const Track& track) { return now - track.time > params.timeout; });
+    const bool located = pose_.provided() && std::isfinite(pose_->x) && std::isfinite(pose_->y);
+    const Eigen::Vector2d robot = located ? Eigen::Vector2d(pose_->x, pose_->y) : Eigen::Vector2d::Zero();
+    std::erase_if(tracks_, [&](const Track& track) {
+      const double lost = now - track.time;
+      if (lost <= params.timeout) return false;
+      const bool near = located && track.velocity.norm() > params.movingSpeed &&
+                        (track.position + lost * track.velocity - robot).norm() <= params.nearRange;
+      return !near || lost > params.nearTimeout;
+    });
 
     out.time = now;
     out.obstacles.clear();
@@ -135,6 +168,7 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
   }
 
   fovea::In<ObstacleList> list_;
+  fovea::In<RobotPose> pose_;
   fovea::Out<TrackedObstacles> tracked_;
   std::vector<Track> tracks_;
   std::vector<Pair> pairs_;
