@@ -55,6 +55,19 @@ struct Follower {
   }
 };
 
+TEST(PathFollower, AStepOutOfAWalkersLaneIsWalkedAtOnceNotTurnedToFirst) {
+  // The way lies behind the robot, 3 m to the target: normally it turns on the spot first.
+  Path path = straightPath({0.0, 0.0}, {-3.0, 0.0, 0.0});
+  Follower f;
+  EXPECT_NEAR(f.follow(path, {0.0, 0.0, 0.0}).vx, 0.0, 1e-9);
+  // Stepping out of a lane, it walks backwards at once (at the backward limit) while it turns.
+  path.stepOut = true;
+  const WalkRequest& r = f.follow(path, {0.0, 0.0, 0.0});
+  EXPECT_NEAR(r.vx, -0.1, 1e-9);
+  EXPECT_NEAR(r.vy, 0.0, 1e-9);
+  EXPECT_NE(r.vtheta, 0.0);
+}
+
 TEST(PathFollower, WalksForwardAtFullSpeedFacingTheWay) {
   Follower f;
   const WalkRequest& r = f.follow(straightPath({0.0, 0.0}, {3.0, 0.0, 0.0}), {0.0, 0.0, 0.0});

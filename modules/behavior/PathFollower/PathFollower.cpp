@@ -8,6 +8,8 @@
 // with the distance left, so that it arrives lined up (for a kick, the target pose faces along the
 // kick); the last part of the approach is omnidirectional. The speed falls with the distance left
 // (`approachGain`), and the robot stands once within `positionTolerance` and `headingTolerance`.
+// A path whose first segment steps out of an obstacle's zone or a walker's lane (Path::stepOut)
+// is walked at once in any direction, without turning to it first.
 // The velocity is scaled as a whole to the walk's per-axis limits, so the direction is kept.
 
 #include <Eigen/Core>
@@ -83,7 +85,9 @@ class PathFollower : public fovea::Module<PathFollowerParameters> {
     Eigen::Vector2d velocity(c * toCarrot.x() + s * toCarrot.y(), -s * toCarrot.x() + c * toCarrot.y());
     if (velocity.norm() > 1e-9) velocity *= speed / velocity.norm();
     // Far from the target, turn towards the way before walking it; near it, walk in any direction.
-    if (blend == 0.0) velocity *= std::max(0.0, std::cos(error));
+    // A step out of an obstacle's zone or a walker's lane is walked at once, whichever way it
+    // lies: turning first would leave the robot standing in the way.
+    if (blend == 0.0 && !path.stepOut) velocity *= std::max(0.0, std::cos(error));
     const double forwardLimit = velocity.x() >= 0.0 ? limits.maxForwardSpeed : limits.maxBackwardSpeed;
     double scale = 1.0;
     if (std::abs(velocity.x()) > forwardLimit) scale = forwardLimit / std::abs(velocity.x());

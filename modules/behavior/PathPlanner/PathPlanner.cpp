@@ -158,6 +158,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
     goal = result.waypoints.back();
     path.valid = true;
     path.targetReachable = reachable;
+    path.stepOut = startMoved;
     path.target = reachable ? target_->pose : fovea::Pose2(geometry.centreOf(goal), target_->pose.theta);
     path.waypoints.clear();
     path.waypoints.push_back(position);
