@@ -178,11 +178,23 @@ TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
   EXPECT_LT(cycles * dt, 30.0);
 }
 
-// A walker crosses the way at 0.2 m/s, timed to meet the robot half-way: on the map where it is
-// each cycle and in TrackedObstacles with its velocity (the test plays mapper and tracker). The
-// robot walks from (-2, 0) to (2, 0) without its cylinder ever touching the walker's, with the
-// prediction; planned on the map alone (predictionHorizon 0) it walks into it.
-double closestApproachToACrossingWalker(double horizon, bool& arrived) {
+/// A walker that ignores robots (like the simulator's scripted ones) walks a straight line at a
+/// constant velocity; the test plays mapper and tracker: each cycle the map has the cells within
+/// `mapped` of the walker occupied and TrackedObstacles has it with its velocity. The robot,
+/// planner and follower closed round an ideal walk, starts at `start`; the run ends when the
+/// robot stands (if `untilStanding`) or after `cycles`. Returns the closest approach of the two
+/// centres; `end` is the robot's last pose.
+struct WalkerRun {
+  fovea::Pose2 start;
+  fovea::Pose2 target;
+  Eigen::Vector2d walkerStart;
+  Eigen::Vector2d walkerVelocity;
+  double mapped = 0.12;  ///< m, radius of the walker's region on the map
+  int cycles = 1200;
+  bool untilStanding = true;
+};
+
+double closestApproach(const WalkerRun& run, double horizon, fovea::Pose2& end) {
   Platform platform = Platform().clock(&FrameInfo::time);
   platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
   platform.provide<TrackedObstacles>();
@@ -192,24 +204,22 @@ double closestApproachToACrossingWalker(double horizon, bool& arrived) {
   RobotDescription& robot = h.get<RobotDescription>();
   robot.body.radius = 0.12;
   robot.walk = walkLimits();
-  const fovea::Pose2 target(2.0, 0.0, 0.0);
-  h.get<NavigationTarget>() = {true, target};
+  h.get<NavigationTarget>() = {true, run.target};
   ObstacleMap free;
   free.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
   free.probability.assign(free.geometry.cellCount(), 0.1f);
   free.known.assign(free.geometry.cellCount(), 1);
-  fovea::Pose2 pose(-2.0, 0.0, 0.0);
+  fovea::Pose2 pose = run.start;
   const double dt = 0.033;
   double nearest = INFINITY;
-  arrived = false;
-  for (int cycle = 0; cycle < 1200; ++cycle) {
+  for (int cycle = 0; cycle < run.cycles; ++cycle) {
     const double t = cycle * dt;
-    const Eigen::Vector2d walker(0.0, -1.6 + 0.2 * t);
+    const Eigen::Vector2d walker = run.walkerStart + t * run.walkerVelocity;
     ObstacleMap& map = h.get<ObstacleMap>();
     map = free;
     for (std::size_t i = 0; i < map.probability.size(); ++i)
-      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= 0.12) map.probability[i] = 0.95f;
-    h.get<TrackedObstacles>() = {{{walker, {0.0, 0.2}, 0.12, t, cycle + 1}}, t};
+      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= run.mapped) map.probability[i] = 0.95f;
+    h.get<TrackedObstacles>() = {{{walker, run.walkerVelocity, run.mapped, t, cycle + 1}}, t};
     RobotPose& estimate = h.get<RobotPose>();
     estimate.x = pose.x;
     estimate.y = pose.y;
@@ -217,73 +227,38 @@ double closestApproachToACrossingWalker(double horizon, bool& arrived) {
     h.cycle(t);
     const WalkRequest& walk = h.get<WalkRequest>();
     if (walk.mode == WalkRequest::Mode::stand) {
-      arrived = (pose.translation() - target.translation()).norm() < 0.05;
-      break;
+      if (run.untilStanding) break;
+    } else {
+      pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
     }
-    pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
     nearest = std::min(nearest, (pose.translation() - walker).norm());
   }
+  end = pose;
   return nearest;
 }
 
+// A walker crosses the way at 0.2 m/s, timed to meet the robot half-way. The robot walks from
+// (-2, 0) to (2, 0) without its cylinder ever touching the walker's, with the prediction;
+// planned on the map alone (predictionHorizon 0) it walks into it.
 TEST(Navigation, PlannerAndFollowerLetAWalkerCrossingTheWayPass) {
-  bool arrived = false;
-  EXPECT_GT(closestApproachToACrossingWalker(3.0, arrived), 0.24);  // the two radii
-  EXPECT_TRUE(arrived);
-  EXPECT_LT(closestApproachToACrossingWalker(0.0, arrived), 0.24);
+  const WalkerRun crossing{{-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, {0.0, -1.6}, {0.0, 0.2}};
+  fovea::Pose2 end;
+  EXPECT_GT(closestApproach(crossing, 3.0, end), 0.24);  // the two radii
+  EXPECT_LT((end.translation() - crossing.target.translation()).norm(), 0.05);
+  EXPECT_LT(closestApproach(crossing, 0.0, end), 0.24);
 }
 
-// A walker that ignores robots (like the simulator's scripted ones) walks at 0.15 m/s straight
-// through the place where the robot stands at its target, facing across the walker's way. The
-// map shows the walker as a fragment of 0.03 m, as the fused grid often does. With the
-// prediction the robot yields (steps aside off the walker's way) and returns once it has
-// passed; without it (predictionHorizon 0) it stands and is walked into.
-double closestApproachToAWalkerOnACollisionCourse(double horizon, bool& returned) {
-  Platform platform = Platform().clock(&FrameInfo::time);
-  platform.provide<ObstacleMap>().provide<RobotPose>().provide<NavigationTarget>().provide<RobotDescription>();
-  platform.provide<TrackedObstacles>();
-  fovea::PipelineConfig config = fovea::testing::makeConfig({{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}});
-  config.parameters["PathPlanner"]["predictionHorizon"] = {YAML::Node(horizon), {}};
-  PipelineHarness h(config, platform);
-  RobotDescription& robot = h.get<RobotDescription>();
-  robot.body.radius = 0.12;
-  robot.walk = walkLimits();
-  const fovea::Pose2 target(0.0, 0.0, 0.0);
-  h.get<NavigationTarget>() = {true, target};
-  ObstacleMap free;
-  free.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
-  free.probability.assign(free.geometry.cellCount(), 0.1f);
-  free.known.assign(free.geometry.cellCount(), 1);
-  fovea::Pose2 pose = target;
-  const double dt = 0.033;
-  double nearest = INFINITY;
-  for (int cycle = 0; cycle < 600; ++cycle) {
-    const double t = cycle * dt;
-    const Eigen::Vector2d walker(0.0, -1.5 + 0.15 * t);
-    ObstacleMap& map = h.get<ObstacleMap>();
-    map = free;
-    for (std::size_t i = 0; i < map.probability.size(); ++i)
-      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= 0.03) map.probability[i] = 0.95f;
-    h.get<TrackedObstacles>() = {{{walker, {0.0, 0.15}, 0.03, t, cycle + 1}}, t};
-    RobotPose& estimate = h.get<RobotPose>();
-    estimate.x = pose.x;
-    estimate.y = pose.y;
-    estimate.theta = pose.theta;
-    h.cycle(t);
-    const WalkRequest& walk = h.get<WalkRequest>();
-    if (walk.mode != WalkRequest::Mode::stand) pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
-    nearest = std::min(nearest, (pose.translation() - walker).norm());
-  }
-  // 20 s: the walker is 1.5 m past the target, the robot back on it.
-  returned = (pose.translation() - target.translation()).norm() < 0.05;
-  return nearest;
-}
-
+// A walker walks at 0.15 m/s straight through the place where the robot stands at its target,
+// facing across the walker's way, mapped as a fragment of 0.03 m, as the fused grid often shows
+// one. With the prediction the robot yields (steps aside, off the walker's way) and returns once
+// it has passed (after 20 s the walker is 1.5 m beyond); without it (predictionHorizon 0) it
+// stands and is walked into.
 TEST(Navigation, ARobotYieldsToAWalkerOnACollisionCourseAndReturns) {
-  bool returned = false;
-  EXPECT_GT(closestApproachToAWalkerOnACollisionCourse(3.0, returned), 0.24);  // the two radii
-  EXPECT_TRUE(returned);
-  EXPECT_LT(closestApproachToAWalkerOnACollisionCourse(0.0, returned), 0.24);
+  const WalkerRun course{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, -1.5}, {0.0, 0.15}, 0.03, 600, false};
+  fovea::Pose2 end;
+  EXPECT_GT(closestApproach(course, 3.0, end), 0.24);  // the two radii
+  EXPECT_LT((end.translation() - course.target.translation()).norm(), 0.05);
+  EXPECT_LT(closestApproach(course, 0.0, end), 0.24);
 }
 
 }  // namespace
