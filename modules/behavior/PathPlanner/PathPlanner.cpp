@@ -234,6 +234,9 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         stamp(kernel_, column, row, 0.0f);
       }
     }
+    // The stationary obstacles' distances alone: a step out of a walker's lane must not cut
+    // through an obstacle's zone on its way (offTheWay).
+    mapNearest_ = nearest_;
     stampPredictions();
     const auto inflation = static_cast<float>(inflation_);
     const auto width = static_cast<float>(params.proximityWidth);
@@ -323,9 +326,35 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         }
       }
     }
-    fovea::CellIndex cell = start;
-    if (any && fovea::nearestPassableCell(escape_, cell, kAimSearchRadius, cell)) {
-      start = cell;
+    if (!any) return fovea::nearestPassableCell(grid_, start, kAimSearchRadius, start);
+    // The nearest cell passable off the ways ahead whose straight step from the start comes no
+    // nearer any map obstacle than the inflation (or than the start already is, if it is nearer).
+    const Eigen::Vector2d from = geometry.centreOf(start);
+    const float keep = std::min(static_cast<float>(inflation_), mapNearest_[geometry.index(start.x(), start.y())]);
+    auto clear = [&](const fovea::CellIndex& to) {
+      const Eigen::Vector2d d = geometry.centreOf(to) - from;
+      const int steps = static_cast<int>(std::ceil(d.norm() / (0.5 * geometry.cellSize())));
+      for (int k = 1; k <= steps; ++k) {
+        const fovea::CellIndex c = geometry.cellOf(from + d * (static_cast<double>(k) / steps));
+        if (!geometry.contains(geometry.centreOf(c)) || mapNearest_[geometry.index(c.x(), c.y())] < keep) return false;
+      }
+      return true;
+    };
+    double best = std::numeric_limits<double>::infinity();
+    fovea::CellIndex found = start;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const fovea::CellIndex c(start.x() + dx, start.y() + dy);
+        const double distance = std::hypot(dx, dy) * geometry.cellSize();
+        if (distance > kAimSearchRadius || distance >= best || c.x() < 0 || c.y() < 0 || c.x() >= geometry.columns() ||
+            c.y() >= geometry.rows() || !escape_.passable(c) || !clear(c))
+          continue;
+        best = distance;
+        found = c;
+      }
+    }
+    if (std::isfinite(best)) {
+      start = found;
       return true;
     }
     return fovea::nearestPassableCell(grid_, start, kAimSearchRadius, start);
@@ -376,6 +405,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
   fovea::CostGrid grid_;
   fovea::CostGrid escape_;  ///< grid_ with the moving tracks' ways ahead blocked, for offTheWay
   std::vector<float> nearest_;
+  std::vector<float> mapNearest_;  ///< nearest_ before the predictions were stamped
   std::vector<KernelCell> kernel_;
   std::vector<KernelCell> predictionKernel_;
   fovea::GridGeometry kernelGeometry_;
