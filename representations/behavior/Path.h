@@ -22,7 +22,7 @@ struct Path {
   /// true if the robot stands in an obstacle's blocked zone or a walker's predicted lane and the
   /// first segment steps out of it: to be walked at once, in any direction, not turned to first.
   bool stepOut = false;
-  double length = 0.0;           ///< m along the waypoints
+  double length = 0.0;  ///< m along the waypoints
   /// m: the length weighted by the planner's per-cell cost (unknown cells and obstacle
   /// proximity cost more than free space), >= length.
   double cost = 0.0;
@@ -32,8 +32,7 @@ struct Path {
   template <class Archive>
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(valid), CEREAL_NVP(waypoints), CEREAL_NVP(target), CEREAL_NVP(targetReachable), CEREAL_NVP(stepOut),
-       CEREAL_NVP(length),
-       CEREAL_NVP(cost), CEREAL_NVP(time), CEREAL_NVP(expansions));
+       CEREAL_NVP(length), CEREAL_NVP(cost), CEREAL_NVP(time), CEREAL_NVP(expansions));
   }
 };
 FOVEA_REPRESENTATION(Path, 2);
