@@ -25,8 +25,9 @@ struct TrackedObstacle {
 /// The ObstacleList's obstacles with velocities, from ObstacleTracker: what the planner predicts
 /// a walking robot's way from.
 struct TrackedObstacles {
-  /// Every track seen within ObstacleTracker's timeout; one the latest list did not have is
-  /// predicted along its velocity to the list's time.
+  /// Every track seen within ObstacleTracker's timeout (nearTimeout for a moving one lost near
+  /// the robot); one the latest list did not have is predicted along its velocity to the list's
+  /// time.
   std::vector<TrackedObstacle> obstacles;
   double time = 0.0;  ///< s, FrameInfo time of that list
 
