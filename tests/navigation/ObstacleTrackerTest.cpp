@@ -4,6 +4,7 @@
 
 #include "fovea/testing/Harness.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TrackedObstacles.h"
 
 namespace {
@@ -22,7 +23,7 @@ Obstacle region(const Eigen::Vector2d& centre) {
 }
 
 struct Tracker {
-  ModuleHarness h{"ObstacleTracker"};
+  ModuleHarness h{"ObstacleTracker", {}, fovea::testing::Platform().provide<RobotPose>()};
   const TrackedObstacles& see(const std::vector<Obstacle>& obstacles, double time) {
     h.get<ObstacleList>() = {obstacles, time};
     h.cycle();
@@ -62,6 +63,24 @@ TEST(ObstacleTracker, ATrackTheMapLosesCoastsAlongItsVelocityUntilTheTimeout) {
   EXPECT_NEAR(lost.obstacles[0].position.x(), 0.2 * 2.5, 0.02);
   EXPECT_NEAR(lost.obstacles[0].velocity.x(), 0.2, 0.01);
   EXPECT_TRUE(tracker.see({}, 92 / 30.0).obstacles.empty());
+}
+
+TEST(ObstacleTracker, AWalkerLostNearTheRobotIsKeptForTheNearTimeoutOneFarAwayForTheTimeout) {
+  // A walker at 0.2 m/s along +x, seen for 2 s up to x = -0.2, then lost: the robot at `robot`.
+  auto lostFor = [](const Eigen::Vector2d& robot, double lost) {
+    Tracker tracker;
+    tracker.h.get<RobotPose>().x = robot.x();
+    tracker.h.get<RobotPose>().y = robot.y();
+    for (int k = 0; k <= 60; ++k) tracker.see({region({-0.6 + 0.2 * k / 30.0, 0.0})}, k / 30.0);
+    return tracker.see({}, 2.0 + lost).obstacles.size();
+  };
+  // At the robot's feet (coasted to x = 0.1 after 1.5 s, within nearRange 0.6 m): kept up to
+  // nearTimeout (2 s), then dropped.
+  EXPECT_EQ(lostFor({0.0, 0.0}, 1.5), 1u);
+  EXPECT_EQ(lostFor({0.0, 0.0}, 2.1), 0u);
+  // 5 m away: dropped after timeout (1 s).
+  EXPECT_EQ(lostFor({5.0, 5.0}, 0.9), 1u);
+  EXPECT_EQ(lostFor({5.0, 5.0}, 1.5), 0u);
 }
 
 TEST(ObstacleTracker, TwoRegionsPassingEachOtherKeepTheirTracks) {
