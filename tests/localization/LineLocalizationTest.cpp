@@ -161,6 +161,71 @@ TEST(LineLocalization, FeaturesFitTheTruePoseBetterThanAShiftedOne) {
   for (const self_locator::SegmentObservation& s : sensor.segments()) EXPECT_LT(sensor.bestMatch(truth, s).second, 9.0);
 }
 
+namespace {
+
+/// A goal post percept at `bearing` rad and `distance` m, side unknown.
+GoalPostPercept postAt(const std::string& colour, double bearing, double distance) {
+  GoalPostPercept post;
+  post.colour = colour;
+  post.observation.bearing = bearing;
+  post.observation.distance = distance;
+  post.observation.position = distance * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  post.observation.covariance = 0.01 * Eigen::Matrix2d::Identity();
+  post.observation.footVisible = true;
+  return post;
+}
+
+}  // namespace
+
+TEST(LineLocalization, AFalseWhitePostDoesNotMakeTheSetLookLost) {
+  // Seen in the localization-2024 experiment with the head on the ball: a white "post" 0.95 m
+  // away where the field has none (by its place, a piece of the centre circle), beside segments that fit.
+  // On a field whose goals are alike the post cannot tell the halves apart, so it is one
+  // observation among the others: the true pose still explains the cycle (support above
+  // resetLikelihood), where the post's veto made it look lost (0.05) and reset onto a pose 5 m away.
+  const FieldDimensions& field = field2024();
+  self_locator::SensorModel sensor;
+  sensor.setField(field);
+  std::mt19937_64 rng(5);
+  const fovea::Pose2 truth(2.8, 1.6, 0.4);
+  const LinePercept lines = synthetic(sensor.fieldModel(), truth, rng, 0.01);
+  ASSERT_GE(lines.segments.size() + lines.intersections.size(), 3u);
+  LandmarkPercept percept;
+  percept.goalPosts.push_back(postAt("white", 0.5, 0.95));
+  SelfLocatorParameters params;
+  sensor.collect(percept, lines, field, params);
+  ASSERT_EQ(sensor.observations().size(), 1u);
+  EXPECT_GT(sensor.bestMatch(truth, sensor.observations()[0]).second, 100.0);  // no post explains it
+  const double support = sensor.likelihood(truth, field, params.outlierLikelihood).second;
+  EXPECT_GT(support, params.resetLikelihood);
+  // Without the post the same lines explain the cycle better still.
+  sensor.collect(LandmarkPercept{}, lines, field, params);
+  EXPECT_GT(sensor.likelihood(truth, field, params.outlierLikelihood).second, support);
+}
+
+TEST(LineLocalization, APostOfTheWrongColourStillVetoesOnAColouredField) {
+  // On the 2011 field the posts tell the halves apart and the lines do not: a post that only the
+  // mirrored pose explains keeps the true pose's support at the outlier floor, however many lines fit.
+  const FieldDimensions field = fovea::loadField("configs/fields/kidsize-2011.yaml");
+  ASSERT_FALSE(self_locator::halvesLookAlike(field));
+  self_locator::SensorModel sensor;
+  sensor.setField(field);
+  std::mt19937_64 rng(5);
+  const fovea::Pose2 truth(1.0, 0.5, 0.0);
+  const LinePercept lines = synthetic(sensor.fieldModel(), truth, rng, 0.01);
+  ASSERT_GE(lines.segments.size(), 2u);
+  // The own goal's left post (behind the robot) seen ahead: where the opponent's right post is mirrored.
+  const FieldGoal& own = field.goals[0].leftPost.x() < 0.0 ? field.goals[0] : field.goals[1];
+  const fovea::Pose2 mirror = self_locator::mirrored(truth);
+  const Eigen::Vector2d rel = mirror.inverse() * own.leftPost;
+  LandmarkPercept percept;
+  percept.goalPosts.push_back(postAt(own.colour, std::atan2(rel.y(), rel.x()), rel.norm()));
+  SelfLocatorParameters params;
+  sensor.collect(percept, lines, field, params);
+  ASSERT_EQ(sensor.observations().size(), 1u);
+  EXPECT_LT(sensor.likelihood(truth, field, params.outlierLikelihood).second, 1.5 * params.outlierLikelihood);
+}
+
 TEST(LineLocalization, AnIntersectionOfTheWrongTypeIsNotMatched) {
   const FieldDimensions& field = field2024();
   self_locator::SensorModel sensor;

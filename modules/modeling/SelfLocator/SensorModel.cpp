@@ -34,6 +34,7 @@ void SensorModel::setField(const FieldDimensions& field) {
   }
   for (const FieldPole& p : field.poles) landmarks_.push_back(p.position);
   model_ = buildFieldModel(field);
+  halvesLookAlike_ = halvesLookAlike(field);
   intersectionBase_ = static_cast<int>(landmarks_.size());
   circleBase_ = intersectionBase_ + static_cast<int>(model_.intersections.size());
   markBase_ = circleBase_ + 1;
@@ -252,11 +253,19 @@ std::pair<double, double> SensorModel::likelihood(const fovea::Pose2& pose, cons
   if (std::abs(pose.x) > field.carpetHalfLength() || std::abs(pose.y) > field.carpetHalfWidth()) {
     for (double& p : products) p *= std::pow(outlierLikelihood, static_cast<double>(observationCount()));
   }
+  const double product = products[0] * products[1];
+  if (halvesLookAlike_) {
+    // Posts of one colour at both ends tell the halves apart no better than the lines: one post
+    // the pose cannot explain (a false detection, a far post's distance) is one observation among
+    // the others, not a veto that lets the set look lost while every line fits.
+    const std::size_t count = observationCount();
+    return {product, count > 0 ? std::pow(product, 1.0 / static_cast<double>(count)) : 1.0};
+  }
   const std::size_t counts[2] = {observations_.size(), segments_.size() + points_.size()};
   double support = 1.0;
   for (int k = 0; k < 2; ++k)
     if (counts[k] > 0) support = std::min(support, std::pow(products[k], 1.0 / static_cast<double>(counts[k])));
-  return {products[0] * products[1], support};
+  return {product, support};
 }
 
 }  // namespace self_locator

@@ -101,7 +101,8 @@ class SensorModel {
   /// Likelihood of all observations, and how well the pose explains them: the smaller of the
   /// geometric means of the posts and poles and of the line features (comparable across counts;
   /// taken apart so that many line features, which a mirrored pose explains as well, cannot
-  /// outvote a post of the wrong colour).
+  /// outvote a post of the wrong colour). On a field whose halves look alike the posts tell the
+  /// mirror apart no better than the lines: there it is the geometric mean over all observations.
   std::pair<double, double> likelihood(const fovea::Pose2& pose, const FieldDimensions& field,
                                        double outlierLikelihood) const;
 
@@ -116,6 +117,7 @@ class SensorModel {
   int markBase_ = 0;
   int lineBase_ = 0;
   bool fieldSet_ = false;
+  bool halvesLookAlike_ = false;
   double orientationSigma_ = 0.2;  // rad
   std::vector<Observation> observations_;
   std::vector<SegmentObservation> segments_;
