@@ -30,7 +30,9 @@
 // shorter than minSegmentLength are left out. How well the set explains a cycle (the reset
 // criterion) is the smaller of two geometric means, over the posts and poles and over the line
 // features, so that many line features, which the mirrored pose explains as well, cannot outvote
-// a post of the wrong colour.
+// a post of the wrong colour; on a field whose halves look alike the posts tell the mirror apart no
+// better than the lines, and one false post must not make a set look lost whose lines all fit:
+// there it is the geometric mean over all observations.
 //
 // Sensor resetting with maturing. Every cycle with observations, a few candidate poses are
 // generated from them, each generator whose features were seen equally likely: from two
