@@ -179,4 +179,25 @@ TEST(LandmarkPerceptor, NoWhitePostsFromFieldLines) {
   }
 }
 
+// Looking down at the ball at its feet the camera sees carpet up to the image top: a line that
+// leaves the image there (the centre circle) reaches the top as a post would, but not above the
+// field boundary, which lies at the top. The first and last views gave a post before. Not yet:
+// from (0.6, -1.3) facing 1.2 rad at tilt 0.9 the circle touching the image's top-left corner
+// still gives one (the boundary there lies below the line's top).
+TEST(LandmarkPerceptor, NoWhitePostWhereALineLeavesTheImageTop) {
+  for (const auto& [x, y, theta, pan, tilt] :
+       {std::array{0.3, -1.4, 0.9, 0.0, 1.0}, std::array{0.3, -1.4, 0.6, 0.0, 0.9},
+        std::array{1.0, -1.0, 1.9, 0.0, 0.9}, std::array{-0.2, -1.5, 0.3, 0.0, 0.8},
+        std::array{1.2, -0.9, 2.4, 0.0, 1.0}}) {
+    VisionRig::Setup setup;
+    setup.robot = fovea::Pose2(x, y, theta);
+    setup.robotFile = "robots/modern-kidsize.yaml";
+    setup.fieldFile = "configs/fields/kidsize-2024.yaml";
+    VisionRig rig(setup);
+    rig.setHead(pan, tilt);
+    rig.frame();
+    EXPECT_TRUE(rig.landmarks().goalPosts.empty()) << x << " " << y << " " << theta << " " << tilt;
+  }
+}
+
 }  // namespace

@@ -41,6 +41,9 @@ struct LandmarkPerceptorParameters {
 // px of carpet between a post's foot and the field boundary that make the width measurable in
 // front of the carpet: two rows above the goal line's few, and a few rows of post.
 constexpr int kMinCarpetBehindPost = 6;
+// px a white run must reach above the field boundary to stand up from the carpet: more than the
+// boundary's own row, which a line meeting it shares. Chosen, not fitted.
+constexpr int kMinRiseAboveBoundary = 2;
 
 class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
  public:
@@ -102,10 +105,21 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
                                          [c](ColorClass k) { return k == c; });
         landmarkFeet_.push_back({line.u, foot, c, firstFree >= 0});
       }
-      if (whiteGoals && last.colour == ColorClass::white && last.samples >= scanlines_->landmarkRun) {
+      if (whiteGoals && last.colour == ColorClass::white && last.samples >= scanlines_->landmarkRun &&
+          risesAboveCarpet(line.u, last.top)) {
         whiteTops_.push_back({line.u, last.bottom, ColorClass::white, firstFree >= 0});
       }
     }
+  }
+
+  // A post stands up from the carpet into what lies beyond it; a marking ends with the carpet.
+  // Where the image shows carpet up to its top (the camera looking down), a white run reaching
+  // the top is as likely a line as a post: a robot looking at the ball at its feet took the
+  // centre circle leaving the image for a post 1 m away (docs/vision.md). Without a boundary
+  // (no carpet found) the run reaching the horizon is all there is to go by.
+  bool risesAboveCarpet(int column, int runTop) const {
+    if (!boundary_->valid) return true;
+    return runTop < static_cast<int>(boundary_->rowAt(column + 0.5)) - kMinRiseAboveBoundary;
   }
 
   ColorClass classAt(int u, int v) const { return table_->at(image_->image, u, v); }
