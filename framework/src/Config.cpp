@@ -139,10 +139,10 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
     requireMap(providers, name, "providers");
     for (const auto& kv : providers) {
       if (!kv.second.IsScalar()) {
-        throw ConfigError(locationOf(kv.second, name), "provider of '" + kv.first.as<std::string>() +
-                                                           "' must be a module name or 'off'");
+        throw ConfigError(locationOf(kv.second, name),
+                          "provider of '" + kv.first.as<std::string>() + "' must be a module name or 'off'");
       }
-      config.providers[kv.first.as<std::string>()] = {kv.second, locationOf(kv.second, name)};
+      setLocated(config.providers, kv.first.as<std::string>(), {kv.second, locationOf(kv.second, name)});
     }
   }
   if (const YAML::Node parameters = root["parameters"]) {
@@ -153,14 +153,16 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
       requireMap(module.second, name, "parameters." + moduleName);
       auto& target = config.parameters[moduleName];
       config.parameterModules[moduleName] = locationOf(module.first, name);
-      for (const auto& p : module.second) target[p.first.as<std::string>()] = {p.second, locationOf(p.first, name)};
+      for (const auto& p : module.second)
+        setLocated(target, p.first.as<std::string>(), {p.second, locationOf(p.first, name)});
     }
   }
   if (const YAML::Node cycle = root["cycleTime"]) {
     double t = 0;
     if (!cycle.IsScalar() || !YAML::convert<double>::decode(cycle, t) || !(t > 0 && t < 10)) {
       throw ConfigError(locationOf(cycle, name), "'cycleTime' must be a number of seconds in (0, 10), got '" +
-                                                     (cycle.IsScalar() ? cycle.Scalar() : std::string("a collection")) + "'");
+                                                     (cycle.IsScalar() ? cycle.Scalar() : std::string("a collection")) +
+                                                     "'");
     }
     config.cycleTime = t;
   }

@@ -54,17 +54,20 @@ TEST_F(ConfigErrors, SwitchedOffButRequired) {
 }
 
 TEST_F(ConfigErrors, CyclicDependencyWithFullPath) {
-  EXPECT_EQ(configError("cycle.yaml", registry), path("cycle.yaml") + ": cyclic dependency: CycleA.A -> CycleB.B -> CycleA.A");
+  EXPECT_EQ(configError("cycle.yaml", registry),
+            path("cycle.yaml") + ": cyclic dependency: CycleA.A -> CycleB.B -> CycleA.A");
 }
 
 TEST_F(ConfigErrors, UnknownParameterWithSuggestion) {
-  EXPECT_EQ(configError("unknown-parameter.yaml", registry),
-            path("unknown-parameter.yaml") + ":4:5: unknown parameter 'stpe' of module 'Producer' (did you mean 'step'?)");
+  EXPECT_EQ(
+      configError("unknown-parameter.yaml", registry),
+      path("unknown-parameter.yaml") + ":4:5: unknown parameter 'stpe' of module 'Producer' (did you mean 'step'?)");
 }
 
 TEST_F(ConfigErrors, ParametersForUnknownModule) {
   EXPECT_EQ(configError("unknown-parameter-module.yaml", registry),
-            path("unknown-parameter-module.yaml") + ":3:3: parameters for unknown module 'Prodcer' (did you mean 'Producer'?)");
+            path("unknown-parameter-module.yaml") +
+                ":3:3: parameters for unknown module 'Prodcer' (did you mean 'Producer'?)");
 }
 
 TEST_F(ConfigErrors, ParameterOfTheWrongType) {
@@ -80,8 +83,9 @@ TEST_F(ConfigErrors, ParameterOutOfRange) {
 }
 
 TEST_F(ConfigErrors, TypeMismatchBetweenProviderAndReader) {
-  EXPECT_EQ(configError("type-mismatch.yaml", registry),
-            path("type-mismatch.yaml") + ":3:12: 'Raw' is a 'Number' from 'Producer', but 'TextReader' reads it as a 'Text'");
+  EXPECT_EQ(
+      configError("type-mismatch.yaml", registry),
+      path("type-mismatch.yaml") + ":3:12: 'Raw' is a 'Number' from 'Producer', but 'TextReader' reads it as a 'Text'");
 }
 
 TEST_F(ConfigErrors, MissingFile) {
@@ -91,7 +95,8 @@ TEST_F(ConfigErrors, MissingFile) {
 }
 
 TEST_F(ConfigErrors, MalformedYaml) {
-  EXPECT_EQ(configError("malformed.yaml", registry), path("malformed.yaml") + ":4:1: malformed YAML: end of sequence flow not found");
+  EXPECT_EQ(configError("malformed.yaml", registry),
+            path("malformed.yaml") + ":4:1: malformed YAML: end of sequence flow not found");
 }
 
 TEST_F(ConfigErrors, UnknownTopLevelKey) {
@@ -128,7 +133,9 @@ TEST_F(ConfigErrors, RestrictedRepresentationOnlyForItsArea) {
     fovea::Pipeline pipeline(config, registry, platform);
     FAIL() << "no error";
   } catch (const fovea::ConfigError& e) {
-    EXPECT_STREQ(e.what(), "inline.yaml:3:10: module 'Cheater' (modeling) requires 'Truth', which only evaluation modules may read");
+    EXPECT_STREQ(
+        e.what(),
+        "inline.yaml:3:10: module 'Cheater' (modeling) requires 'Truth', which only evaluation modules may read");
   }
 }
 
@@ -169,4 +176,24 @@ TEST(YamlFile, OnlyRegularFilesUpToTheLimitAreRead) {
   fs::resize_file(big, 10);
   EXPECT_EQ(fovea::loadYamlFile(big)["name"].as<std::string>(), "big");
   fs::remove_all(dir);
+}
+
+// Experiments build one configuration per variant from a copy of the pipeline's; a copy shares
+// its YAML nodes with the original. A variant's value set with setLocated stays its own: with
+// `copy.parameters[m][k] = value` instead, the base and every other variant built from it had the
+// value too (the localization experiment's figure-eight runs walked the wing oval's loop).
+TEST(Config, SettingAValueInACopyLeavesTheOriginalAsItWas) {
+  fovea::PipelineConfig base;
+  base.parameters["SelfLocator"]["startPose"] = {YAML::Load("[-3.0, -2.0, 0.588]"), {}};
+  base.providers["HeadMotionRequest"] = {YAML::Node("ActiveGazeControl"), {}};
+  fovea::PipelineConfig wing = base;
+  fovea::setLocated(wing.parameters["SelfLocator"], "startPose", {YAML::Load("[-3.5, 0.0, 0.0]"), {}});
+  fovea::setLocated(wing.providers, "HeadMotionRequest", {YAML::Node("LookAtBall"), {}});
+  fovea::PipelineConfig other = base;
+  for (const fovea::PipelineConfig* c : {&base, &other}) {
+    EXPECT_DOUBLE_EQ(c->parameters.at("SelfLocator").at("startPose").node[0].as<double>(), -3.0);
+    EXPECT_EQ(c->providers.at("HeadMotionRequest").node.as<std::string>(), "ActiveGazeControl");
+  }
+  EXPECT_DOUBLE_EQ(wing.parameters.at("SelfLocator").at("startPose").node[0].as<double>(), -3.5);
+  EXPECT_EQ(wing.providers.at("HeadMotionRequest").node.as<std::string>(), "LookAtBall");
 }

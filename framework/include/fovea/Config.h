@@ -32,6 +32,15 @@ struct Located {
   Location where;
 };
 
+/// Sets `map[key]` to `value` without writing through the entry it replaces. A copied YAML::Node
+/// refers to the same node as its original, and assigning to it rewrites that node: after
+/// `PipelineConfig c = base; c.parameters[m][k] = value;` base (and every other copy of it) would
+/// have the value too. Erasing the entry first leaves the other copies as they were.
+inline void setLocated(std::map<std::string, Located>& map, const std::string& key, Located value) {
+  map.erase(key);
+  map.emplace(key, std::move(value));
+}
+
 /// The top-level keys a pipeline file may have beyond the framework's own. Keys in `pathKeys`
 /// hold file names, resolved against the file that names them.
 struct ConfigSchema {
