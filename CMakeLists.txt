@@ -1,4 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
+# Before project(): enabling the language creates an empty CMAKE_CXX_FLAGS_<TYPE> cache entry for
+# a build type given on the command line (tools/build passes -DCMAKE_BUILD_TYPE=Sanitize), and a
+# cached default set after it would never apply (the Sanitize build compiled at -O0 without line
+# tables until 2026-12-22). -Og compiles the instrumented code in about 60 % of the time -O1 takes
+# and runs the suite as fast; -g1 (line tables) puts file:line into the reports.
+set(CMAKE_CXX_FLAGS_SANITIZE "-Og -g1" CACHE STRING "C++ flags of the Sanitize build type")
+mark_as_advanced(CMAKE_CXX_FLAGS_SANITIZE)
 project(fovea VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -12,10 +19,7 @@ option(FOVEA_BUILD_BENCHMARKS "Build fovea-bench (Google Benchmark)" ON)
 option(FOVEA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (build type Sanitize by default)" OFF)
 
 # Release unless told otherwise: the cycle budget is only meaningful with optimisation. A sanitized
-# build defaults to the Sanitize build type: -Og compiles the instrumented code in about 60 % of the
-# time -O1 takes and runs the suite as fast; -g1 (line tables) puts file:line into the reports.
-set(CMAKE_CXX_FLAGS_SANITIZE "-Og -g1" CACHE STRING "C++ flags of the Sanitize build type")
-mark_as_advanced(CMAKE_CXX_FLAGS_SANITIZE)
+# build defaults to the Sanitize build type.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   if(FOVEA_SANITIZE)
     set(CMAKE_BUILD_TYPE Sanitize CACHE STRING "Build type" FORCE)
@@ -46,6 +50,13 @@ if(FOVEA_SANITIZE)
   # Every UBSan check is fatal (-fno-sanitize-recover); tools/test --sanitize sets the run-time options.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's LeakSanitizer crashes in its exit scan ("Tracer caught signal 11", a dynamic-TLS range
+  # at a bogus address) on libprotobuf's thread-local storage when the TeamCommunication plugin
+  # brings the library in by dlopen, in whichever binary the layout happens to expose it. Loaded at
+  # start-up its TLS is static and the scan passes, so in this build every target links it.
+  find_package(Protobuf REQUIRED)
+  link_libraries(protobuf::libprotobuf)
+  add_link_options(LINKER:--no-as-needed)
 endif()
 # The per-pixel and per-cell loops (the simulator's renderer, the ground projection the vision calls
 # for every scanline point, the entropy map, the Evaluator's coverage grid) are Eigen arithmetic

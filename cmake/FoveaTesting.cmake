@@ -1,22 +1,16 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
-# fovea_add_test(<name> SOURCES <src>... [LIBS <lib>...] [LABELS <label>...] [NO_LEAK_CHECK])
+# fovea_add_test(<name> SOURCES <src>... [LIBS <lib>...] [LABELS <label>...])
 # A test sees the framework, fovea_math and the representations; module folders, the simulator
-# and the network library come through LIBS. NO_LEAK_CHECK appends detect_leaks=0 to
-# ASAN_OPTIONS for the binary's tests (the rest of the sanitizers' checks stay): for a binary
-# whose exit LeakSanitizer cannot scan, say why where it is used.
+# and the network library come through LIBS.
 function(fovea_add_test name)
-  cmake_parse_arguments(ARG "NO_LEAK_CHECK" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fovea::fovea fovea::representations GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_compile_options(${name} PRIVATE ${FOVEA_WARNINGS})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  set(environment "")
-  if(ARG_NO_LEAK_CHECK)
-    set(environment ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
-  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600 ${environment})
+                       PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
 endfunction()

@@ -142,7 +142,7 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
         throw ConfigError(locationOf(kv.second, name),
                           "provider of '" + kv.first.as<std::string>() + "' must be a module name or 'off'");
       }
-      setLocated(config.providers, kv.first.as<std::string>(), {kv.second, locationOf(kv.second, name)});
+      config.providers[kv.first.as<std::string>()] = Located{kv.second, locationOf(kv.second, name)};
     }
   }
   if (const YAML::Node parameters = root["parameters"]) {
@@ -154,7 +154,7 @@ void merge(PipelineConfig& config, const fs::path& file, const ConfigSchema& sch
       auto& target = config.parameters[moduleName];
       config.parameterModules[moduleName] = locationOf(module.first, name);
       for (const auto& p : module.second)
-        setLocated(target, p.first.as<std::string>(), {p.second, locationOf(p.first, name)});
+        target[p.first.as<std::string>()] = Located{p.second, locationOf(p.first, name)};
     }
   }
   if (const YAML::Node cycle = root["cycleTime"]) {

@@ -179,16 +179,17 @@ TEST(YamlFile, OnlyRegularFilesUpToTheLimitAreRead) {
 }
 
 // Experiments build one configuration per variant from a copy of the pipeline's; a copy shares
-// its YAML nodes with the original. A variant's value set with setLocated stays its own: with
-// `copy.parameters[m][k] = value` instead, the base and every other variant built from it had the
-// value too (the localization experiment's figure-eight runs walked the wing oval's loop).
+// its YAML nodes with the original. A value assigned in the copy stays its own: while Located's
+// assignment was YAML::Node's, which writes through, the base and every other variant built from
+// it had the value too (the localization experiment's figure-eight runs walked the wing oval's
+// loop).
 TEST(Config, SettingAValueInACopyLeavesTheOriginalAsItWas) {
   fovea::PipelineConfig base;
   base.parameters["SelfLocator"]["startPose"] = {YAML::Load("[-3.0, -2.0, 0.588]"), {}};
   base.providers["HeadMotionRequest"] = {YAML::Node("ActiveGazeControl"), {}};
   fovea::PipelineConfig wing = base;
-  fovea::setLocated(wing.parameters["SelfLocator"], "startPose", {YAML::Load("[-3.5, 0.0, 0.0]"), {}});
-  fovea::setLocated(wing.providers, "HeadMotionRequest", {YAML::Node("LookAtBall"), {}});
+  wing.parameters["SelfLocator"]["startPose"] = fovea::Located{YAML::Load("[-3.5, 0.0, 0.0]"), {}};
+  wing.providers["HeadMotionRequest"] = fovea::Located{YAML::Node("LookAtBall"), {}};
   fovea::PipelineConfig other = base;
   for (const fovea::PipelineConfig* c : {&base, &other}) {
     EXPECT_DOUBLE_EQ(c->parameters.at("SelfLocator").at("startPose").node[0].as<double>(), -3.0);

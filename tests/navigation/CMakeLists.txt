@@ -8,12 +8,8 @@ add_dependencies(navigation_tests PathPlanner PathFollower Striker ObstacleTrack
 
 # The Evaluator's navigation metrics (compiled in) on hand-built ground truth, and the map sources
 # of the navigation experiment (GroundTruthObstacleMapper, SectorObstacleMapper).
-# NO_LEAK_CHECK: after its plugin tests, LeakSanitizer's exit scan crashes in this binary on a
-# dynamic-TLS entry left by an unloaded library ("Tracer caught signal 11" while reading DTLS at a
-# bogus address), though every test passed; with use_tls=0 it reports leaks reachable from TLS
-# instead. Address and undefined-behaviour checks stay on.
 fovea_add_test(navigation_metrics_tests SOURCES NavigationMetricsTest.cpp
                ${PROJECT_SOURCE_DIR}/modules/evaluation/Evaluator/Navigation.cpp
-               LIBS fovea::representations fovea::testing NO_LEAK_CHECK)
+               LIBS fovea::representations fovea::testing)
 target_include_directories(navigation_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/evaluation/Evaluator)
 add_dependencies(navigation_metrics_tests GroundTruthObstacleMapper SectorObstacleMapper)

@@ -230,12 +230,11 @@ Experiment loadExperiment(const fs::path& path) {
 
 PipelineConfig variantConfig(const PipelineConfig& base, const ExperimentVariant& variant) {
   PipelineConfig c = base;
-  for (const auto& [representation, provider] : variant.providers) setLocated(c.providers, representation, provider);
+  for (const auto& [representation, provider] : variant.providers) c.providers[representation] = provider;
   for (const auto& [module, values] : variant.parameters) {
     c.parameterModules[module] = variant.where;
-    // Not c.parameters[module][name] = value: that would rewrite the base's node, i.e. every
-    // other variant's configuration, where the base sets the parameter (setLocated).
-    for (const auto& [name, value] : values) setLocated(c.parameters[module], name, value);
+    // Located's assignment rebinds the node; it does not rewrite the base's (Config.h).
+    for (const auto& [name, value] : values) c.parameters[module][name] = value;
   }
   return c;
 }

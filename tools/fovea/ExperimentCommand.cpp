@@ -186,10 +186,9 @@ void runExperiment(const std::string& nameOrFile, const ExperimentOptions& o) {
   for (const ExperimentVariant& v : experiment.variants) {
     PipelineConfig config = variantConfig(base, v);
     if (!o.pose.empty())
-      setLocated(config.providers, "RobotPose",
-                 {YAML::Node(o.pose == "known" ? "GroundTruthPose" : "SelfLocator"), {}});
+      config.providers["RobotPose"] = Located{YAML::Node(o.pose == "known" ? "GroundTruthPose" : "SelfLocator"), {}};
     for (const auto& [module, values] : o.parameters)
-      for (const auto& [name, value] : values) setLocated(config.parameters[module], name, {YAML::Node(value), {}});
+      for (const auto& [name, value] : values) config.parameters[module][name] = Located{YAML::Node(value), {}};
     const Scenario edited = variantScenario(scenario, v);
     for (std::uint64_t k = 0; k < experiment.seeds; ++k)
       plans.push_back({v.name, config, edited, o.seed + k, experiment.duration, experiment.report, k == 0});

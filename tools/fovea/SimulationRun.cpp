@@ -125,7 +125,7 @@ void SimulationRun::build(const PipelineConfig& config, const Registry& registry
         throw ConfigError(locationOf(module.second, file), "parameters of '" + name + "' must be a map");
       own.parameterModules[name] = locationOf(module.first, file);
       for (const auto& p : module.second)
-        setLocated(own.parameters[name], p.first.as<std::string>(), {p.second, locationOf(p.first, file)});
+        own.parameters[name][p.first.as<std::string>()] = Located{p.second, locationOf(p.first, file)};
     }
     pipelines_.push_back(std::make_unique<Pipeline>(own, registry, platform));
   }

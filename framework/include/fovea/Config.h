@@ -27,19 +27,23 @@ class ConfigError : public std::runtime_error {
   ConfigError(const Location& where, const std::string& what);
 };
 
+/// A configuration value and where it was written. Assigning one Located to another rebinds the
+/// node: a copied YAML::Node refers to the same node as its original, and YAML::Node's own
+/// assignment rewrites that node, so after `PipelineConfig c = base; c.parameters[m][k] = value;`
+/// base (and every other copy of it) would have had the value too.
 struct Located {
   YAML::Node node;
   Location where;
-};
 
-/// Sets `map[key]` to `value` without writing through the entry it replaces. A copied YAML::Node
-/// refers to the same node as its original, and assigning to it rewrites that node: after
-/// `PipelineConfig c = base; c.parameters[m][k] = value;` base (and every other copy of it) would
-/// have the value too. Erasing the entry first leaves the other copies as they were.
-inline void setLocated(std::map<std::string, Located>& map, const std::string& key, Located value) {
-  map.erase(key);
-  map.emplace(key, std::move(value));
-}
+  Located() = default;
+  Located(YAML::Node n, Location w = {}) : node(std::move(n)), where(std::move(w)) {}
+  Located(const Located&) = default;
+  Located& operator=(const Located& other) {
+    node.reset(other.node);
+    where = other.where;
+    return *this;
+  }
+};
 
 /// The top-level keys a pipeline file may have beyond the framework's own. Keys in `pathKeys`
 /// hold file names, resolved against the file that names them.
