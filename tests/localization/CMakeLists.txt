@@ -12,7 +12,7 @@ add_dependencies(fovea-localization-report CameraMatrixProvider ColorTableProvid
 # Line-based localization: the SelfLocator's field model, line sensor model and candidate pool
 # compiled in, and the module on synthetic LinePercepts.
 set(self_locator_dir ${PROJECT_SOURCE_DIR}/modules/modeling/SelfLocator)
-fovea_add_test(line_localization_tests SOURCES LineLocalizationTest.cpp ${self_locator_dir}/FieldModel.cpp
+fovea_add_test(line_localization_tests SOURCES LineLocalizationTest.cpp
                ${self_locator_dir}/SensorModel.cpp ${self_locator_dir}/CandidatePool.cpp LIBS fovea_sim fovea::testing)
 target_include_directories(line_localization_tests PRIVATE ${self_locator_dir})
 add_dependencies(line_localization_tests SelfLocator)

@@ -1,6 +1,6 @@
-// Line-based self-localization (docs/localization.md): the field model derived from the field
-// file, the line sensor model against geometry, maturing, and SelfLocator on synthetic LinePercepts
-// drawn from the 2024 field's model.
+// Line-based self-localization (docs/localization.md): the line sensor model against geometry,
+// maturing, and SelfLocator on synthetic LinePercepts drawn from the 2024 field's features
+// (FieldFeatures.h, tested in tests/field).
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,6 @@
 
 #include "CandidatePool.h"
 #include "FieldLoader.h"
-#include "FieldModel.h"
 #include "MirrorCheck.h"
 #include "SensorModel.h"
 #include "SimulatedWorld.h"
@@ -30,11 +29,10 @@
 #include "representations/perception/BallPercept.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
+#include "representations/platform/FieldFeatures.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
 
-using self_locator::FieldModel;
-using self_locator::ModelIntersection;
 using Type = LineIntersection::Type;
 
 namespace {
@@ -44,16 +42,10 @@ const FieldDimensions& field2024() {
   return field;
 }
 
-int count(const FieldModel& m, Type t) {
-  int n = 0;
-  for (const ModelIntersection& x : m.intersections) n += x.type == t ? 1 : 0;
-  return n;
-}
-
 /// What a robot at `pose` sees of the field model in a wedge of +-`halfAngle` rad, 0.3 to
 /// `range` m ahead: the visible part of every line, every intersection with its orientation, the
 /// circle if its centre is in view, the marks; positions with Gaussian noise of `sigma` m.
-LinePercept synthetic(const FieldModel& model, const fovea::Pose2& pose, std::mt19937_64& rng, double sigma = 0.02,
+LinePercept synthetic(const FieldFeatures& model, const fovea::Pose2& pose, std::mt19937_64& rng, double sigma = 0.02,
                       double halfAngle = 0.7, double range = 3.5) {
   std::normal_distribution<double> noise(0.0, 1.0);
   const fovea::Pose2 inverse = pose.inverse();
@@ -84,7 +76,7 @@ LinePercept synthetic(const FieldModel& model, const fovea::Pose2& pose, std::mt
     s.toCovariance = covariance(s.to);
     percept.segments.push_back(s);
   }
-  for (const ModelIntersection& x : model.intersections) {
+  for (const FieldIntersection& x : model.intersections) {
     const Eigen::Vector2d rel = inverse * x.position;
     if (!visible(rel)) continue;
     LineIntersection i;
@@ -105,40 +97,6 @@ LinePercept synthetic(const FieldModel& model, const fovea::Pose2& pose, std::mt
 }
 
 }  // namespace
-
-TEST(LineLocalization, FieldModelHasTheIntersectionsOfThe2024Field) {
-  const FieldModel m = self_locator::buildFieldModel(field2024());
-  // 17 lines: touch, goal and halfway lines, three per goal area and per penalty area.
-  EXPECT_EQ(m.lines.size(), 17u);
-  // L: 4 corners, 2 front corners per goal area and per penalty area; T: the halfway line on the
-  // touch lines and the area side lines on the goal lines; no X.
-  EXPECT_EQ(count(m, Type::L), 12);
-  EXPECT_EQ(count(m, Type::T), 10);
-  EXPECT_EQ(count(m, Type::X), 0);
-  ASSERT_GE(m.halfwayLine, 0);
-  const FieldLine& halfway = m.lines[static_cast<std::size_t>(m.halfwayLine)];
-  EXPECT_NEAR(halfway.from.x(), 0.0, 1e-9);
-  EXPECT_NEAR(halfway.to.x(), 0.0, 1e-9);
-  EXPECT_DOUBLE_EQ(m.circleRadius, 0.75);
-  // The opponent's left corner (4.5, 3) opens towards the field's centre: bisector at -3/4 pi.
-  bool corner = false;
-  bool stem = false;
-  for (const ModelIntersection& x : m.intersections) {
-    if ((x.position - Eigen::Vector2d(4.5, 3.0)).norm() < 1e-6) {
-      corner = true;
-      EXPECT_EQ(x.type, Type::L);
-      EXPECT_NEAR(fovea::angleDifference(x.orientation, -0.75 * std::numbers::pi), 0.0, 1e-9);
-    }
-    // The halfway line meets the upper touch line in a T whose stem points down the field (-y).
-    if ((x.position - Eigen::Vector2d(0.0, 3.0)).norm() < 1e-6) {
-      stem = true;
-      EXPECT_EQ(x.type, Type::T);
-      EXPECT_NEAR(fovea::angleDifference(x.orientation, -0.5 * std::numbers::pi), 0.0, 1e-9);
-    }
-  }
-  EXPECT_TRUE(corner);
-  EXPECT_TRUE(stem);
-}
 
 TEST(LineLocalization, FeaturesFitTheTruePoseBetterThanAShiftedOne) {
   const FieldDimensions& field = field2024();
@@ -207,7 +165,7 @@ TEST(LineLocalization, APostOfTheWrongColourStillVetoesOnAColouredField) {
   // On the 2011 field the posts tell the halves apart and the lines do not: a post that only the
   // mirrored pose explains keeps the true pose's support at the outlier floor, however many lines fit.
   const FieldDimensions field = fovea::loadField("configs/fields/kidsize-2011.yaml");
-  ASSERT_FALSE(self_locator::halvesLookAlike(field));
+  ASSERT_FALSE(halvesLookAlike(field));
   self_locator::SensorModel sensor;
   sensor.setField(field);
   std::mt19937_64 rng(5);
@@ -246,7 +204,7 @@ TEST(LineLocalization, AnIntersectionOfTheWrongTypeIsNotMatched) {
     const auto [id, error] = sensor.bestMatch(truth, sensor.points()[0]);
     if (type == Type::L) {
       EXPECT_LT(error, 1.0);
-      const ModelIntersection& m =
+      const FieldIntersection& m =
           sensor.fieldModel().intersections[static_cast<std::size_t>(id - sensor.intersectionId(0))];
       EXPECT_LT((m.position - Eigen::Vector2d(4.5, 3.0)).norm(), 1e-6);
     } else {
@@ -304,7 +262,7 @@ class SyntheticLineRig {
                      .provide<BallPercept>()
                      .provide<TeammateData>()
                      .provide<GameState>()),
-        model_(self_locator::buildFieldModel(world_->field())) {}
+        model_(fieldFeatures(world_->field())) {}
 
   std::optional<Eigen::Vector2d> ball;
   std::optional<Eigen::Vector2d> teammateBall;
@@ -358,7 +316,7 @@ class SyntheticLineRig {
  private:
   std::unique_ptr<fovea::SimulatedWorld> world_;
   fovea::testing::ModuleHarness harness_;
-  FieldModel model_;
+  FieldFeatures model_;
   fovea::Pose2 truth_;
   std::mt19937_64 rng_{11};
   double lastMessage_ = -1.0;  ///< s, the teammate's last message

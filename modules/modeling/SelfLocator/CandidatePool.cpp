@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "FieldModel.h"
 #include "MirrorCheck.h"
 #include "fovea/math/Angle.h"
+#include "representations/platform/FieldFeatures.h"
 
 namespace self_locator {
 
@@ -128,7 +128,7 @@ std::vector<std::size_t> seenIntersections(const SensorModel& sensor) {
 }
 
 /// A random model intersection of the type, -1 if the field has none.
-int randomIntersection(const FieldModel& model, LineIntersection::Type type, Random& random) {
+int randomIntersection(const FieldFeatures& model, LineIntersection::Type type, Random& random) {
   std::vector<int> matching;
   for (std::size_t i = 0; i < model.intersections.size(); ++i)
     if (model.intersections[i].type == type) matching.push_back(static_cast<int>(i));
@@ -137,7 +137,7 @@ int randomIntersection(const FieldModel& model, LineIntersection::Type type, Ran
 }
 
 /// Heading that turns the seen orientation onto the model's (an X's four arms alike).
-double headingFrom(const ModelIntersection& m, double seen, Random& random) {
+double headingFrom(const FieldIntersection& m, double seen, Random& random) {
   double theta = m.orientation - seen;
   if (m.type == LineIntersection::Type::X)
     theta += 0.5 * std::numbers::pi * static_cast<double>(random.uniformIndex(4));
@@ -151,7 +151,7 @@ std::optional<fovea::Pose2> fromIntersection(const SensorModel& sensor, const st
   const PointObservation& p = sensor.points()[seen[random.uniformIndex(seen.size())]];
   const int id = randomIntersection(sensor.fieldModel(), p.type, random);
   if (id < 0) return std::nullopt;
-  const ModelIntersection& m = sensor.fieldModel().intersections[static_cast<std::size_t>(id)];
+  const FieldIntersection& m = sensor.fieldModel().intersections[static_cast<std::size_t>(id)];
   const double orientation = p.orientation + random.gauss(params.intersectionOrientationDeviation);
   return poseFrom(m.position, samplePoint(p.position, p.covariance, random), headingFrom(m, orientation, random));
 }
@@ -165,12 +165,12 @@ std::optional<fovea::Pose2> fromIntersectionPair(const SensorModel& sensor, cons
   if (j >= i) ++j;
   const PointObservation& a = sensor.points()[seen[i]];
   const PointObservation& b = sensor.points()[seen[j]];
-  const FieldModel& model = sensor.fieldModel();
+  const FieldFeatures& model = sensor.fieldModel();
   const int ia = randomIntersection(model, a.type, random);
   const int ib = randomIntersection(model, b.type, random);
   if (ia < 0 || ib < 0 || ia == ib) return std::nullopt;
-  const ModelIntersection& ma = model.intersections[static_cast<std::size_t>(ia)];
-  const ModelIntersection& mb = model.intersections[static_cast<std::size_t>(ib)];
+  const FieldIntersection& ma = model.intersections[static_cast<std::size_t>(ia)];
+  const FieldIntersection& mb = model.intersections[static_cast<std::size_t>(ib)];
   const Eigen::Vector2d pa = samplePoint(a.position, a.covariance, random);
   const Eigen::Vector2d pb = samplePoint(b.position, b.covariance, random);
   const Eigen::Vector2d seenDelta = pb - pa;
@@ -188,7 +188,7 @@ std::optional<fovea::Pose2> fromIntersectionPair(const SensorModel& sensor, cons
 /// the circle, the heading from the line up to a half turn.
 std::optional<fovea::Pose2> fromCircleAndLine(const SensorModel& sensor, const PointObservation& circle, Random& random,
                                               const SelfLocatorParameters& params) {
-  const FieldModel& model = sensor.fieldModel();
+  const FieldFeatures& model = sensor.fieldModel();
   if (model.halfwayLine < 0) return std::nullopt;
   std::vector<const SegmentObservation*> through;
   const double gate = params.consistencyGate * std::sqrt(circle.covariance.trace());

@@ -20,8 +20,9 @@
 // so that one false percept cannot wipe out a correct set.
 //
 // Field lines (LinePercept, docs/localization.md). The line model comes from the field file
-// (FieldDimensions' lines and marks, the centre circle's diameter; FieldModel derives the L, T and
-// X intersections and their orientations). A seen segment's two ends are compared with each model
+// (FieldDimensions' lines and marks, the centre circle's diameter; fieldFeatures, in
+// representations/platform/FieldFeatures.h, derives the L, T and X intersections and their
+// orientations). A seen segment's two ends are compared with each model
 // line (their offset across it and how far they lie beyond its ends) and with the centre circle
 // (a short arc may be fitted straight); an intersection with the model intersections of its type
 // only (position and orientation, an X's orientation modulo a quarter turn); the circle with the
@@ -87,7 +88,6 @@
 
 #include "CandidatePool.h"
 #include "ClusterEstimate.h"
-#include "FieldModel.h"
 #include "MirrorCheck.h"
 #include "Particle.h"
 #include "Random.h"
@@ -103,11 +103,11 @@
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
 #include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FieldFeatures.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/OdometryData.h"
 #include "representations/platform/RobotDescription.h"
 
-using self_locator::halvesLookAlike;
 using self_locator::Particle;
 
 class SelfLocator : public fovea::Module<SelfLocatorParameters> {

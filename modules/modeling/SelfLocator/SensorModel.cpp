@@ -33,7 +33,7 @@ void SensorModel::setField(const FieldDimensions& field) {
     landmarks_.push_back(g.rightPost);
   }
   for (const FieldPole& p : field.poles) landmarks_.push_back(p.position);
-  model_ = buildFieldModel(field);
+  model_ = fieldFeatures(field);
   halvesLookAlike_ = halvesLookAlike(field);
   intersectionBase_ = static_cast<int>(landmarks_.size());
   circleBase_ = intersectionBase_ + static_cast<int>(model_.intersections.size());
@@ -219,7 +219,7 @@ std::pair<int, double> SensorModel::bestMatch(const fovea::Pose2& pose, const Po
   switch (p.kind) {
     case PointObservation::Kind::intersection:
       for (std::size_t i = 0; i < model_.intersections.size(); ++i) {
-        const ModelIntersection& m = model_.intersections[i];
+        const FieldIntersection& m = model_.intersections[i];
         if (m.type != p.type) continue;  // type-matched: an L is never taken for a T
         double dTheta = fovea::angleDifference(p.orientation + pose.theta, m.orientation);
         if (m.type == LineIntersection::Type::X) {

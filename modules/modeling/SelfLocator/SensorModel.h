@@ -6,12 +6,12 @@
 #include <utility>
 #include <vector>
 
-#include "FieldModel.h"
 #include "SelfLocatorParameters.h"
 #include "fovea/math/Pose2.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
 #include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FieldFeatures.h"
 
 namespace self_locator {
 
@@ -69,7 +69,7 @@ class SensorModel {
   bool empty() const { return observationCount() == 0; }
 
   const Eigen::Vector2d& landmark(int id) const { return landmarks_[static_cast<std::size_t>(id)]; }
-  const FieldModel& fieldModel() const { return model_; }
+  const FieldFeatures& fieldModel() const { return model_; }
   int intersectionId(std::size_t i) const { return intersectionBase_ + static_cast<int>(i); }
   int circleId() const { return circleBase_; }
   int lineId(std::size_t i) const { return lineBase_ + static_cast<int>(i); }
@@ -111,7 +111,7 @@ class SensorModel {
   void collectLines(const LinePercept& lines, const SelfLocatorParameters& params);
 
   std::vector<Eigen::Vector2d> landmarks_;  // m, field frame (posts and poles)
-  FieldModel model_;
+  FieldFeatures model_;
   int intersectionBase_ = 0;
   int circleBase_ = 0;
   int markBase_ = 0;
