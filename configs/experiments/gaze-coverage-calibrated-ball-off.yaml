@@ -11,7 +11,7 @@ variants:
   - name: PaperActiveGaze
     providers: { HeadMotionRequest: ActiveGazeControl }
     parameters:
-      EntropyMapProvider: { pathGain: 0.0, ballAgeFull: 0.0, ballMinWeight: 0.0, weightFloor: 0.0, panSectorWidth: 0.0 }
+      EntropyMapProvider: { pathGain: 0.0, ballAgeFull: 0.0, ballMinWeight: 0.0, weightFloor: 0.0, panSectorWidth: 0.0, lineFeatureGain: 0.0 }
       ActiveGazeControl: { maxViewDistance: 5.0, minHoldTime: 0.0, switchMargin: 0.0, maxHoldTime: 0.0 }
       TrajectoryWalker: { x: [2.0, 2.0, -2.0, -2.0], y: [-1.2, 1.2, 1.2, -1.2], face: [0.8, 0.6] }
       SelfLocator: { startPose: [-2.0, -1.2, 0.571] }

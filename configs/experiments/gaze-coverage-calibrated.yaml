@@ -8,7 +8,8 @@
 #      the footprint fovea used before the clip: some limit is needed, as the footprint of a camera
 #      looking near the horizon has none, and 50 m cost 20-35 ms a cycle), the target hysteresis (minHoldTime 0, switchMargin 0: the best FOVE each cycle) and
 #      the target timeout (maxHoldTime 0: never), the pan sectors' candidates (panSectorWidth 0:
-#      the best-K list of equation (6) only). Kept: the ball blob's widening and cap
+#      the best-K list of equation (6) only), the field line features as targets (lineFeatureGain 0:
+#      the paper's static knowledge is the posts and poles). Kept: the ball blob's widening and cap
 #      (ballMinSigma, ballMaxSigma), as its shape is not given by the paper.
 #  - ActiveGazeControl: fovea's method, every addition on (the defaults).
 #  - LookAtBall.
@@ -25,7 +26,7 @@ variants:
   - name: PaperActiveGaze
     providers: { HeadMotionRequest: ActiveGazeControl }
     parameters:
-      EntropyMapProvider: { pathGain: 0.0, ballAgeFull: 0.0, ballMinWeight: 0.0, weightFloor: 0.0, panSectorWidth: 0.0 }
+      EntropyMapProvider: { pathGain: 0.0, ballAgeFull: 0.0, ballMinWeight: 0.0, weightFloor: 0.0, panSectorWidth: 0.0, lineFeatureGain: 0.0 }
       ActiveGazeControl: { maxViewDistance: 5.0, minHoldTime: 0.0, switchMargin: 0.0, maxHoldTime: 0.0 }
     scenario: { file: ../scenarios/gaze-coverage-calibrated.yaml }
     reference: { ballValidity: 79.96, fieldObserved: 75.31, frontObserved: 100.00 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "FieldLoader.h"
 #include "SimulatedWorld.h"
 #include "fovea/math/Angle.h"
 #include "fovea/math/CameraModel.h"
@@ -127,6 +128,98 @@ TEST(EntropyMapProvider, LandmarksAlongTheUncertainAxisWeighMost) {
   h.get<RobotPose>() = pose;
   h.cycle(0.033);
   EXPECT_LT(h.get<EntropyMap>().sources[0].weight, h.get<EntropyMap>().sources[1].weight);
+}
+
+const FieldDimensions& field2024() {
+  static const FieldDimensions field = fovea::loadField("configs/fields/kidsize-2024.yaml");
+  return field;
+}
+
+/// A pose at (x, y) facing +x with position sigmas sx, sy (along the field axes) and heading sigma st.
+RobotPose uncertainPose(double x, double y, double sx, double sy, double st) {
+  RobotPose pose = certainPose(x, y);
+  pose.covariance = Eigen::Vector3d(sx * sx, sy * sy, st * st).asDiagonal();
+  pose.positionEigenvalues = {sx * sx, sy * sy};
+  pose.positionEigenvectors = Eigen::Matrix2d::Identity();
+  return pose;
+}
+
+/// The weight of the source at `at` (-1: none there).
+double sourceAt(const EntropyMap& e, const Eigen::Vector2d& at) {
+  for (const EntropySource& s : e.sources)
+    if ((s.mean - at).norm() < 1e-9) return s.weight;
+  return -1.0;
+}
+
+TEST(EntropyMapProvider, LineIntersectionsAndTheCircleWeighByThePoseUncertainty) {
+  ModuleHarness h("EntropyMapProvider", {{"lineFeatureGain", YAML::Node(1.5)}}, entropyInputs());
+  h.get<ObstacleMap>() = uniformMap(0.0f);  // no occupancy entropy: only the blobs show
+  h.get<FieldDimensions>() = field2024();
+  // Half a metre of position sigma and 0.3 rad of heading: every target weighs fully.
+  h.get<RobotPose>() = uncertainPose(3.0, 1.0, 0.5, 0.5, 0.3);
+  h.cycle(0.0);
+  const EntropyMap& e = h.get<EntropyMap>();
+  const auto at = [&](double x, double y) { return e.entropyAt(e.geometry.cellOf({x, y})); };
+  // The goal area's corner 0.7 m away: the full gain (the cell's centre lies 0.035 m off the corner).
+  EXPECT_NEAR(at(3.5, 1.5), 1.5, 0.03);
+  EXPECT_DOUBLE_EQ(sourceAt(e, {3.5, 1.5}), 1.5);
+  EXPECT_DOUBLE_EQ(sourceAt(e, {4.5, 1.5}), 1.5);  // the T where the goal area meets the goal line
+  // Beyond lineFeatureRange (3 m): the own half's corners, the circle 3.2 m away.
+  EXPECT_EQ(at(-3.5, 1.5), 0.0f);
+  EXPECT_LT(sourceAt(e, {0.0, 0.0}), 0.0);
+  // A line's middle, 0.7 m from the nearest intersection, is no target.
+  EXPECT_EQ(at(2.0, 3.0), 0.0f);
+
+  // Near the centre the circle is one.
+  h.get<RobotPose>() = uncertainPose(-1.0, 0.5, 0.5, 0.5, 0.3);
+  h.cycle(0.033);
+  EXPECT_NEAR(h.get<EntropyMap>().entropyAt(h.get<EntropyMap>().geometry.cellOf({0.0, 0.0})), 1.5, 0.03);
+
+  // A well-localized robot (1 cm, 0.01 rad) gets little from them: 1.5 * (0.01 / 0.3 + 0.01 / 0.3).
+  h.get<RobotPose>() = uncertainPose(3.0, 1.0, 0.01, 0.01, 0.01);
+  h.cycle(0.066);
+  EXPECT_NEAR(sourceAt(h.get<EntropyMap>(), {3.5, 1.5}), 0.1, 1e-9);
+}
+
+TEST(EntropyMapProvider, AnIntersectionFixesBothAxesAPostOnlyItsDirection) {
+  ModuleHarness h("EntropyMapProvider", {{"lineFeatureGain", YAML::Node(1.5)}, {"landmarkGain", YAML::Node(1.5)}},
+                  entropyInputs());
+  h.get<ObstacleMap>() = uniformMap(0.0f);
+  h.get<FieldDimensions>() = field2024();
+  // Uncertain across the field (0.4 m along y), certain along it (0.05 m) and in heading; the
+  // post (4.5, 1.35) straight ahead mostly tells the distance along x, which is known.
+  h.get<RobotPose>() = uncertainPose(3.0, 1.35, 0.05, 0.4, 0.01);
+  h.cycle(0.0);
+  const EntropyMap& e = h.get<EntropyMap>();
+  const double post = sourceAt(e, {4.5, 1.35});
+  const double corner = sourceAt(e, {3.5, 1.5});
+  ASSERT_GT(post, 0.0);
+  EXPECT_DOUBLE_EQ(corner, 1.5);
+  EXPECT_GT(corner, 3.0 * post);
+}
+
+TEST(EntropyMapProvider, LineFeatureGainZeroLeavesTheMapAsWithoutLines) {
+  FieldDimensions bare = field2024();
+  bare.lines.clear();
+  bare.centreCircleDiameter = 0.0;
+  const RobotPose pose = uncertainPose(3.0, 1.0, 0.5, 0.5, 0.3);
+  std::vector<float> withoutLines;
+  {
+    ModuleHarness h("EntropyMapProvider", {}, entropyInputs());
+    h.get<ObstacleMap>() = uniformMap(0.3f);
+    h.get<FieldDimensions>() = bare;
+    h.get<RobotPose>() = pose;
+    h.cycle(0.0);
+    withoutLines = h.get<EntropyMap>().entropy;
+    EXPECT_EQ(h.get<EntropyMap>().sources.size(), 4u);  // the four goal posts
+  }
+  ModuleHarness h("EntropyMapProvider", {{"lineFeatureGain", YAML::Node(0.0)}}, entropyInputs());
+  h.get<ObstacleMap>() = uniformMap(0.3f);
+  h.get<FieldDimensions>() = field2024();
+  h.get<RobotPose>() = pose;
+  h.cycle(0.0);
+  EXPECT_EQ(h.get<EntropyMap>().sources.size(), 4u);
+  EXPECT_EQ(h.get<EntropyMap>().entropy, withoutLines);
 }
 
 /// A ball just seen at (1, 0.5) with a 0.1 m position sigma.

@@ -10,7 +10,25 @@
 // u the unit vector from the robot to the landmark and P the position covariance from RobotPose's
 // principal axes (u^T P u = sum_k lambda_k (u . e_k)^2): a landmark seen along the most uncertain
 // direction constrains the pose where it is least known, so it weighs most; heading uncertainty
-// makes every landmark worth seeing. Dynamic knowledge: the ball's position covariance widened by
+// makes every landmark worth seeing. Field line features (FieldFeatures.h: every L, T and X
+// intersection and the centre circle, within lineFeatureRange of the robot and not nearer than
+// minDistance) get blobs of the same shape, of height
+//   f_landmark * lineFeatureGain * min(1, sqrt(lambda_max) / poseSigmaFull + sigma_theta / headingSigmaFull),
+// lambda_max the largest eigenvalue of P. What a feature is worth differs from a post's: a post
+// seen from the robot is one point whose distance is the least certain part of its percept, so
+// it is weighed by the uncertainty along its direction; an intersection fixes the position along
+// both of its lines, and the circle with the halfway line through its centre fixes it along any
+// direction, so they are weighed by the position's most uncertain axis wherever they lie; an L's
+// or T's orientation (and the halfway line across the circle) gives the heading as well. A
+// straight line without an end in view fixes only the offset across it and the heading modulo a
+// half turn; lines are not targets of their own: the robot sees some line wherever it looks on
+// the field, and the intersections are where the lines meet. The penalty and centre marks are
+// left out: a 10 cm cross that LinePerceptor finds in about half the views within 3 m
+// (docs/vision.md), where the circle round the centre mark is found in two of three.
+// lineFeatureRange (3 m) is where that table's found share of intersections falls from 90 % to
+// about 60 % and their position error grows from 0.015 to 0.06-0.09 m. lineFeatureGain 0 switches
+// the features off (the paper's method, whose static knowledge is the posts and poles). Dynamic
+// knowledge: the ball's position covariance widened by
 // ballMinSigma (so a fresh, precise ball is still a target, not a single cell) and shrunk to at
 // most ballMaxSigma (an unknown ball must not paint the whole field), of height
 //   f_ball * ballGain * max(ballMinWeight, min(1, age / ballAgeFull), min(1, sigma_max / ballSigmaFull)),
@@ -76,6 +94,7 @@
 #include "representations/perception/CameraMatrix.h"
 #include "representations/platform/CameraInfo.h"
 #include "representations/platform/FieldDimensions.h"
+#include "representations/platform/FieldFeatures.h"
 #include "representations/platform/FrameInfo.h"
 #include "representations/platform/JointAngles.h"
 #include "representations/platform/RobotDescription.h"
@@ -116,6 +135,14 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     d.parameter("headingSigmaFull", &Params::headingSigmaFull, "heading sigma at which every landmark weighs fully")
         .withUnit("rad")
         .range(1e-3, 10.0);
+    d.parameter("lineFeatureGain", &Params::lineFeatureGain,
+                "blob height of a line intersection or the centre circle at full pose uncertainty (0: off)")
+        .withUnit("bit")
+        .range(0.0, 100.0);
+    d.parameter("lineFeatureRange", &Params::lineFeatureRange,
+                "farthest line intersection or centre circle, from the robot, that gets a blob")
+        .withUnit("m")
+        .range(0.0, 20.0);
     d.parameter("ballGain", &Params::ballGain, "ball blob height at full ball uncertainty")
         .withUnit("bit")
         .range(0.0, 100.0);
@@ -246,8 +273,16 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
     const double headingSigma = std::sqrt(std::max(0.0, pose.covariance(2, 2)));
     const double headingTerm = std::isfinite(headingSigma) ? headingSigma / params.headingSigmaFull : 1.0;
     const Eigen::Matrix2d cov = Eigen::Matrix2d::Identity() * (params.landmarkSigma * params.landmarkSigma);
-    auto add = [&](const Eigen::Vector2d& position) {
-      const Eigen::Vector2d toLandmark = position - Eigen::Vector2d(pose.x, pose.y);
+    const Eigen::Vector2d robot(pose.x, pose.y);
+    // positionSigma: m, the pose's position uncertainty that seeing the target would reduce.
+    auto add = [&](const Eigen::Vector2d& position, double gain, double positionSigma) {
+      double uncertainty = positionSigma / params.poseSigmaFull + headingTerm;
+      if (!std::isfinite(uncertainty)) uncertainty = 1.0;
+      const double weight = factor * gain * std::min(1.0, uncertainty);
+      if (weight > 0.0) out.sources.push_back({EntropySource::Kind::landmark, position, cov, weight});
+    };
+    auto addPost = [&](const Eigen::Vector2d& position) {
+      const Eigen::Vector2d toLandmark = position - robot;
       const double distance = toLandmark.norm();
       double along = 0.0;  // m^2, u^T P u
       if (distance > 1e-6) {
@@ -257,16 +292,26 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
           along += std::max(0.0, pose.positionEigenvalues[k]) * projection * projection;
         }
       }
-      double uncertainty = std::sqrt(along) / params.poseSigmaFull + headingTerm;
-      if (!std::isfinite(uncertainty)) uncertainty = 1.0;
-      const double weight = factor * params.landmarkGain * std::min(1.0, uncertainty);
-      if (weight > 0.0) out.sources.push_back({EntropySource::Kind::landmark, position, cov, weight});
+      add(position, params.landmarkGain, std::sqrt(along));
     };
     for (const FieldGoal& goal : field.goals) {
-      add(goal.leftPost);
-      add(goal.rightPost);
+      addPost(goal.leftPost);
+      addPost(goal.rightPost);
     }
-    for (const FieldPole& pole : field.poles) add(pole.position);
+    for (const FieldPole& pole : field.poles) addPost(pole.position);
+
+    if (!(params.lineFeatureGain > 0.0)) return;
+    const Eigen::Vector2d& lambda = pose.positionEigenvalues;  // m^2
+    const double positionSigma =
+        lambda.allFinite() ? std::sqrt(std::max({0.0, lambda[0], lambda[1]})) : params.poseSigmaFull;
+    auto addFeature = [&](const Eigen::Vector2d& position) {
+      const double distance = (position - robot).norm();
+      if (distance >= params.minDistance && distance <= params.lineFeatureRange)
+        add(position, params.lineFeatureGain, positionSigma);
+    };
+    const FieldFeatures features = fieldFeatures(field);
+    for (const FieldIntersection& x : features.intersections) addFeature(x.position);
+    if (features.hasCircle()) addFeature(features.circleCentre);
   }
 
   void addBall(EntropyMap& out, double factor) const {

@@ -15,6 +15,8 @@ struct EntropyMapProviderParameters {
   double landmarkSigma = 0.25;
   double poseSigmaFull = 0.3;
   double headingSigmaFull = 0.3;
+  double lineFeatureGain = 1.0;
+  double lineFeatureRange = 3.0;
   double ballGain = 8.0;
   double ballMinSigma = 0.2;
   double ballMaxSigma = 0.75;
