@@ -24,7 +24,7 @@ inline double shannonEntropy(double p) {
 /// cell centre, laid on the cells within EntropyMap::stampSigmas.
 struct EntropySource {
   enum class Kind : std::uint8_t {
-    landmark = 0,  ///< a goal post or landmark pole (static knowledge, self-localization)
+    landmark = 0,  ///< a goal post, pole, line intersection or the centre circle (static knowledge, localization)
     ball = 1,      ///< the ball estimate (dynamic knowledge)
   };
   Kind kind = Kind::landmark;
@@ -48,7 +48,7 @@ struct EntropySource {
 struct EntropyMap {
   fovea::GridGeometry geometry;  ///< the ObstacleMap's geometry, field frame
   std::vector<float> entropy;    ///< fused entropy per cell, row-major, bits
-  std::vector<EntropySource> sources;  ///< the landmark and ball blobs merged this cycle
+  std::vector<EntropySource> sources;  ///< the landmark (posts, poles, line features) and ball blobs merged this cycle
   double occupancyFactor = 1.0;  ///< role factor applied to the occupancy entropy, dimensionless
   double stampSigmas = 3.0;      ///< Mahalanobis radius up to which a source is laid on the map
   std::string role;              ///< the role whose factors were applied

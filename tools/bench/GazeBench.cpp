@@ -10,16 +10,21 @@
 //                                                 the path term (camera footprint recorded; a
 //                                                 planned path of 2.6 m with one corner),
 //                                                 candidates (K = 8) over the feasible disc
+//  EntropyMapProvider/field:9x6/res:5cm/lines:<0|1>  the same on configs/fields/kidsize-2024.yaml
+//                                                 (its lines and centre circle; run from the
+//                                                 repository root), line features off (0) or on (1)
 //  ActiveGazeControl/field:9x6/res:5cm/K:<k>     FOVE (equation (7)) of K candidates and the current
 //                                                 target, from the provider's EntropyMap and candidates
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <random>
 #include <string>
 
+#include "FieldLoader.h"
 #include "fovea/Pipeline.h"
 #include "fovea/Registry.h"
 #include "fovea/math/HeadKinematics.h"
@@ -91,7 +96,8 @@ FieldDimensions field2024() {
 }
 
 /// A pipeline over EntropyMapProvider (and optionally ActiveGazeControl), the inputs written once.
-std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider, bool withControl) {
+std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider, bool withControl,
+                                              double lineFeatureGain = 1.0) {
   fovea::PipelineConfig config;
   config.file = "bench";
   fovea::PlatformSpec platform;
@@ -100,6 +106,7 @@ std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider,
   if (withProvider) {
     config.providers["EntropyMap"] = {YAML::Node("EntropyMapProvider"), {}};
     config.parameters["EntropyMapProvider"]["candidates"] = {YAML::Node(candidates), {}};
+    config.parameters["EntropyMapProvider"]["lineFeatureGain"] = {YAML::Node(lineFeatureGain), {}};
     for (const auto& d : {platformEntry<ObstacleMap>("ObstacleMap"), platformEntry<FieldDimensions>("FieldDimensions"),
                           platformEntry<JointAngles>("JointAngles"), platformEntry<BallModel>("BallModel"),
                           platformEntry<CameraMatrix>("CameraMatrix"), platformEntry<Path>("Path")})
@@ -156,6 +163,18 @@ void entropyMapProvider(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(pipeline->blackboard().get<GazeCandidates>().candidates.size());
 }
 
+void entropyMapProviderOnTheFieldFile(benchmark::State& state) {
+  auto pipeline = gazePipeline(8, true, false, state.range(0) != 0 ? 1.0 : 0.0);
+  try {
+    pipeline->blackboard().get<FieldDimensions>() = fovea::loadField("configs/fields/kidsize-2024.yaml");
+  } catch (const std::exception&) {
+    state.SkipWithError("run fovea-bench from the repository root: configs/fields/kidsize-2024.yaml not found");
+    return;
+  }
+  runCycles(state, *pipeline);
+  state.counters["sources"] = static_cast<double>(pipeline->blackboard().get<EntropyMap>().sources.size());
+}
+
 void activeGazeControl(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   auto source = gazePipeline(k, true, false);
@@ -170,6 +189,12 @@ void activeGazeControl(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(entropyMapProvider)->Name("EntropyMapProvider/field:9x6/res:5cm")->Unit(benchmark::kMicrosecond);
+BENCHMARK(entropyMapProviderOnTheFieldFile)
+    ->Name("EntropyMapProvider/field:9x6/res:5cm")
+    ->ArgName("lines")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(activeGazeControl)
     ->Name("ActiveGazeControl/field:9x6/res:5cm")
     ->ArgName("K")
