@@ -97,7 +97,7 @@ FieldDimensions field2024() {
 
 /// A pipeline over EntropyMapProvider (and optionally ActiveGazeControl), the inputs written once.
 std::unique_ptr<fovea::Pipeline> gazePipeline(int candidates, bool withProvider, bool withControl,
-                                              double lineFeatureGain = 1.0) {
+                                              double lineFeatureGain = 0.0) {
   fovea::PipelineConfig config;
   config.file = "bench";
   fovea::PlatformSpec platform;

@@ -27,8 +27,10 @@
 // (docs/vision.md), where the circle round the centre mark is found in two of three.
 // lineFeatureRange (3 m) is where that table's found share of intersections falls from 90 % to
 // about 60 % and their position error grows from 0.015 to 0.06-0.09 m. lineFeatureGain 0 switches
-// the features off (the paper's method, whose static knowledge is the posts and poles). Dynamic
-// knowledge: the ball's position covariance widened by
+// the features off, and is the default: at 0.5 and 1 bit no localization figure improved on the
+// 2024 loops, the calibrated Table II or an uncertain start, while Table II's front lost 0.3
+// points (fitted, docs/gaze.md "Line features, measured"). The paper's method keeps them off in
+// any case: its static knowledge is the posts and poles. Dynamic knowledge: the ball's position covariance widened by
 // ballMinSigma (so a fresh, precise ball is still a target, not a single cell) and shrunk to at
 // most ballMaxSigma (an unknown ball must not paint the whole field), of height
 //   f_ball * ballGain * max(ballMinWeight, min(1, age / ballAgeFull), min(1, sigma_max / ballSigmaFull)),

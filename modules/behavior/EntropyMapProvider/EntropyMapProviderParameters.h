@@ -15,7 +15,7 @@ struct EntropyMapProviderParameters {
   double landmarkSigma = 0.25;
   double poseSigmaFull = 0.3;
   double headingSigmaFull = 0.3;
-  double lineFeatureGain = 1.0;
+  double lineFeatureGain = 0.0;  // fitted (off: 0.5 and 1 bit measured no gain): docs/experiments.md
   double lineFeatureRange = 3.0;
   double ballGain = 8.0;
   double ballMinSigma = 0.2;
