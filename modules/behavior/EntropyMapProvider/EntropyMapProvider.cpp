@@ -30,9 +30,10 @@
 // the features off, and is the default: at 0.5 and 1 bit no localization figure improved on the
 // 2024 loops, the calibrated Table II or an uncertain start, while Table II's front lost 0.3
 // points (fitted, docs/gaze.md "Line features, measured"). The paper's method keeps them off in
-// any case: its static knowledge is the posts and poles. Dynamic knowledge: the ball's position covariance widened by
-// ballMinSigma (so a fresh, precise ball is still a target, not a single cell) and shrunk to at
-// most ballMaxSigma (an unknown ball must not paint the whole field), of height
+// any case: its static knowledge is the posts and poles.
+// Dynamic knowledge: the ball's position covariance widened by ballMinSigma (so a fresh, precise
+// ball is still a target, not a single cell) and shrunk to at most ballMaxSigma (an unknown ball
+// must not paint the whole field), of height
 //   f_ball * ballGain * max(ballMinWeight, min(1, age / ballAgeFull), min(1, sigma_max / ballSigmaFull)),
 // so the ball pulls the gaze back as its estimate ages or spreads. A ball never seen adds nothing:
 // the occupancy entropy already drives the search. The role factors (f_occ, f_landmark, f_ball)
@@ -69,6 +70,8 @@
 // and the Fig. 5 panels), the blobs' few thousand cells, and the feasible disc at candidateSpacing
 // (about 6000 cells at 4.5 m and 0.1 m), where a cell is rejected by one comparison when its H
 // cannot beat the K-th score (w <= 1). Nothing is done per cell outside the grid or the disc.
+// With line features on, the field's features are derived again each cycle (about 140 line pairs
+// on the 2024 field; the field may change between cycles and this costs less than one blob).
 
 #include <Eigen/Core>
 #include <algorithm>
