@@ -26,10 +26,11 @@ providers:
   HeadJointRequest: HeadMotionController
   EvaluationMetrics: Evaluator
 parameters:
-  # coreThreshold: one obstacle per core of a region, so that two robots whose stamps touch are
-  # listed apart (docs/mapping.md "The shadow phantoms"). Fitted on seed 1 of the map-quality
-  # scenes: side-by-side recall 0.88 -> 0.96, the others within 0.5 points (docs/experiments.md).
-  ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer], coreThreshold: 0.9 }
+  # separateLayers: a post's cells never join the vision evidence of a robot beside it; coreDepth:
+  # a region is split by its occupancy maxima, so that two robots whose stamps touch are listed
+  # apart (docs/mapping.md "Neighbours listed apart"). coreDepth fitted on seed 1 of the map-quality
+  # scenes (docs/experiments.md).
+  ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer], separateLayers: [StaticObstacleLayer], coreDepth: 0.08 }
   # Per-cell forgetting (docs/mapping.md "Map quality"): with unlimited evidence a cell seen free
   # for seconds cannot turn occupied while a robot walks over it (the walking-robot scene's walker
   # was mapped in 0 % of cycles). Fitted on walking-robot and fig2, seed 1, looking at the map

@@ -359,24 +359,51 @@ TEST(Evaluator, MapScoresPerDistanceBandAndKind) {
 TEST(Evaluator, MapErrorsAreClassifiedByCause) {
   Harness h({"ObstacleList"}, {{"warmup", YAML::Node(0.0)}, {"errorSamples", YAML::Node(true)}});
   h.truth().robotPose = {0.0, 0.0, 0.0};
-  // Two robots 0.4 m apart, the map has one obstacle between them, nearer the first: the second
-  // is merged into it. The camera looks up, so nothing else is in view.
+  // Two robots 0.4 m apart, the map has one obstacle between them, nearer the first, whose
+  // region covers both: the second is merged into it. A third robot 0.5 m beside that obstacle,
+  // outside its region, is not merged: it was not seen. The camera looks up, so nothing else is in
+  // view.
   h.truth().robots = {{"a", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true},
                       {"b", {1.0, 0.4}, 0.0, 0.12, 0.6, false, true},
-                      {"c", {-1.0, -1.0}, 0.0, 0.12, 0.6, false, true}};
+                      {"c", {-1.0, -1.0}, 0.0, 0.12, 0.6, false, true},
+                      {"d", {1.5, 0.1}, 0.0, 0.12, 0.6, false, true}};
+  Obstacle both = reportedAt({1.0, 0.1});
+  both.min = {0.85, -0.15};
+  both.max = {1.15, 0.55};
   // Beyond the side line (the default field is 6 x 4 m): the field boundary; 0.45 m from the
   // matched first robot, on its other side: a split.
-  h.get<ObstacleList>().obstacles = {reportedAt({1.0, 0.1}), reportedAt({0.5, 2.3}), reportedAt({1.0, -0.45})};
+  h.get<ObstacleList>().obstacles = {both, reportedAt({0.5, 2.3}), reportedAt({1.0, -0.45})};
   h.step(0.0);
   const MapMetrics& map = h.metrics().map;
   EXPECT_EQ(map.falsePositives.entries.at("fieldBoundary"), 1u);
   EXPECT_EQ(map.falsePositives.entries.at("split"), 1u);
   EXPECT_EQ(map.misses.entries.at("merged"), 1u);
-  EXPECT_EQ(map.misses.entries.at("notInView"), 1u);
-  ASSERT_EQ(map.errors.size(), 4u);
+  EXPECT_EQ(map.misses.entries.at("notInView"), 2u);
+  ASSERT_EQ(map.errors.size(), 5u);
   EXPECT_TRUE(map.errors[3].miss);
   EXPECT_DOUBLE_EQ(map.errors[3].x, -1.0);
   EXPECT_EQ(map.errors[3].cause, "notInView");
+  EXPECT_DOUBLE_EQ(map.errors[4].x, 1.5);
+  EXPECT_EQ(map.errors[4].cause, "notInView");
+}
+
+TEST(Evaluator, AMissTheMapLetGoWhileTheCameraLookedAwayHasFaded) {
+  Harness h({"ObstacleList"}, {{"warmup", YAML::Node(0.0)}});
+  h.truth().robotPose = {0.0, 0.0, 0.0};
+  // Both robots under a camera looking down at them; the list reports only the first.
+  h.truth().robots = {{"a", {1.0, 0.0}, 0.0, 0.12, 0.6, false, true}, {"b", {1.0, 0.25}, 0.0, 0.12, 0.6, false, true}};
+  const fovea::Pose3 up = h.truth().cameraPose;
+  h.truth().cameraPose = downwardCamera({1.0, 0.1}, 1.0);
+  h.get<ObstacleList>().obstacles = {reportedAt({1.0, 0.0})};
+  h.step(0.0);
+  EXPECT_EQ(h.metrics().map.misses.entries.at("other"), 1u);  // b: seen, not mapped
+  // The camera turns away and the list forgets the first: it faded; the second was never mapped.
+  h.truth().cameraPose = up;
+  h.get<ObstacleList>().obstacles.clear();
+  h.step(0.1);
+  const MapMetrics& map = h.metrics().map;
+  EXPECT_EQ(map.misses.entries.at("faded"), 1u);
+  EXPECT_EQ(map.misses.entries.at("other"), 2u);
 }
 
 TEST(Evaluator, TrailIsHowFarBehindAMovingRobotTheMapStaysOccupied) {

@@ -6,7 +6,9 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "fovea/testing/Harness.h"
 #include "representations/modeling/ObstacleList.h"
@@ -358,33 +360,143 @@ TEST(ObstacleMapFusion, ExtractsConnectedObstacles) {
   EXPECT_EQ(found, 2);
 }
 
-TEST(ObstacleMapFusion, CoresSplitNeighboursWhoseStampsTouch) {
-  // Two obstacle points 0.25 m apart with 0.1 m sigma: p = 0.5 + w / 2 exceeds 0.7 out to 1.35
-  // sigma, so the stamps form one region; p > 0.9 only within 0.67 sigma of each point.
-  const Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;
-  const std::vector<Eigen::Vector2d> points = {{1.5, 0.125}, {1.5, -0.125}};
-  auto run = [&](double coreThreshold) {
-    Harness h(kFused, {{"ObstacleMapFusion", {{"coreThreshold", YAML::Node(coreThreshold)}}}});
-    for (const Eigen::Vector2d& p : points) h.percept().scanlines.push_back(scanline({0.2, 0.0}, p, true, covariance));
-    for (int k = 0; k < 5; ++k) h.cycle(1.0 + 0.033 * k);
-    std::vector<Obstacle> near;
-    for (const Obstacle& o : h.get<ObstacleList>().obstacles)
-      if (std::abs(o.centroid.x() - 1.5) < 0.3 && std::abs(o.centroid.y()) < 0.4) near.push_back(o);
-    return near;
-  };
-  const std::vector<Obstacle> merged = run(1.0);
-  ASSERT_EQ(merged.size(), 1u);
-  EXPECT_NEAR(merged[0].centroid.y(), 0.0, 0.01);
-  const std::vector<Obstacle> split = run(0.9);
-  ASSERT_EQ(split.size(), 2u);
-  for (const Eigen::Vector2d& p : points) {
-    const auto nearest = std::min_element(split.begin(), split.end(), [&](const Obstacle& a, const Obstacle& b) {
-      return (a.centroid - p).norm() < (b.centroid - p).norm();
-    });
-    EXPECT_LT((nearest->centroid - p).norm(), 0.05) << nearest->centroid.transpose();
+// What the camera reports of a robot (radius 0.12 m) whose centre is `centre` in the robot frame,
+// seen from the origin: scanlines every 0.02 m across it, ending on the body's near side with the
+// covariance of the camera's angular uncertainty (REFERENCE: a camera 0.55 m up, 0.02 rad of tilt,
+// 0.04 rad of pan). The outer 0.04 m on either side end free there: ObstaclePerceptor's side
+// probe takes a column that meets the body's steep side for a side, not a foot. With `noise`, the
+// frame's camera error moves the ends: one draw per call, shared by all scanlines, of a quarter of
+// those sigmas (0.005 rad of tilt: about 2 px at 640 px over 80 degrees; the simulated dd2010's
+// camera pose is exact but for the foot row's pixel jitter). Frame-to-frame errors of a whole
+// sigma give a robot 2 m away two hills in the map as deep as a neighbour's (docs/mapping.md).
+std::vector<ObstacleScanline> robotSeenFromOrigin(const Eigen::Vector2d& centre, std::mt19937* noise = nullptr) {
+  constexpr double kRadius = 0.12;
+  constexpr double kHeight = 0.55;
+  constexpr double kTilt = 0.02;
+  constexpr double kPan = 0.04;
+  const double d = centre.norm();
+  const double bearing = std::atan2(centre.y(), centre.x());
+  const double radial = kHeight / std::tan(std::atan(kHeight / d) - kTilt) - d;
+  const double lateral = std::tan(kPan) * d;
+  std::normal_distribution<double> gauss;
+  const double tiltError = noise ? 0.25 * gauss(*noise) : 0.0;  // in sigmas
+  const double panError = noise ? 0.25 * kPan * gauss(*noise) : 0.0;
+  std::vector<ObstacleScanline> out;
+  for (double offset = -kRadius + 0.01; offset < kRadius; offset += 0.02) {
+    const double angle = bearing + std::asin(offset / d);
+    const Eigen::Vector2d ray(std::cos(angle), std::sin(angle));
+    const double along = ray.dot(centre);
+    const double across2 = centre.squaredNorm() - along * along;
+    const double reach = along - std::sqrt(kRadius * kRadius - across2);
+    const Eigen::Vector2d seen(std::cos(angle + panError), std::sin(angle + panError));
+    const Eigen::Vector2d end = (reach + radial * tiltError) * seen;
+    Eigen::Matrix2d rotation;
+    rotation << ray.x(), -ray.y(), ray.y(), ray.x();
+    const Eigen::Matrix2d covariance =
+        rotation * Eigen::Vector2d(radial * radial, lateral * lateral).asDiagonal() * rotation.transpose();
+    out.push_back(scanline(0.2 * seen, end, std::abs(offset) < kRadius - 0.04, covariance));
   }
-  // The parts share the region's cells: none lost, none counted twice.
-  EXPECT_EQ(split[0].cellCount + split[1].cellCount, merged[0].cellCount);
+  return out;
+}
+
+// configs/default.yaml's fusion settings, with `changes` on top.
+Parameters defaultFusion(std::map<std::string, YAML::Node> changes = {}) {
+  std::map<std::string, YAML::Node> fusion = {{"separateLayers", YAML::Load("[StaticObstacleLayer]")},
+                                              {"coreDepth", YAML::Node(0.08)}};
+  for (const auto& [key, value] : changes) fusion[key] = value;
+  return {{"ObstacleMapFusion", fusion}, {"VisionObstacleMapper", {{"evidenceLimit", YAML::Node(10.0)}}}};
+}
+
+// The obstacles whose centroids lie within `radius` of `point`.
+std::vector<Obstacle> obstaclesNear(const ObstacleList& list, const Eigen::Vector2d& point, double radius) {
+  std::vector<Obstacle> near;
+  for (const Obstacle& o : list.obstacles)
+    if ((o.centroid - point).norm() < radius) near.push_back(o);
+  return near;
+}
+
+TEST(ObstacleMapFusion, TwoRobotsSideBySideAreTwoObstaclesWhereTheyStand) {
+  for (const double gap : {0.3, 0.4, 0.5}) {
+    SCOPED_TRACE(gap);
+    const std::vector<Eigen::Vector2d> robots = {{1.5, 0.5 * gap}, {1.5, -0.5 * gap}};
+    auto run = [&](double coreDepth) {
+      Harness h(kFused, defaultFusion({{"coreDepth", YAML::Node(coreDepth)}}));
+      for (const Eigen::Vector2d& r : robots)
+        for (const ObstacleScanline& s : robotSeenFromOrigin(r)) h.percept().scanlines.push_back(s);
+      for (int k = 0; k < 10; ++k) h.cycle(1.0 + 0.033 * k);
+      return obstaclesNear(h.get<ObstacleList>(), {1.5, 0.0}, 0.6);
+    };
+    // At 0.3 m the stamps form one region: with one obstacle per region the pair is one obstacle
+    // between them.
+    if (gap < 0.35) ASSERT_EQ(run(0.0).size(), 1u);
+    const std::vector<Obstacle> split = run(0.08);
+    ASSERT_EQ(split.size(), 2u);
+    for (const Eigen::Vector2d& r : robots) {
+      const auto nearest = std::min_element(split.begin(), split.end(), [&](const Obstacle& a, const Obstacle& b) {
+        return (a.centroid - r).norm() < (b.centroid - r).norm();
+      });
+      // Across the line of sight within a cell of the centre; along it on the near side the
+      // camera sees, within the body's radius.
+      EXPECT_NEAR(nearest->centroid.y(), r.y(), 0.05) << nearest->centroid.transpose();
+      EXPECT_LT((nearest->centroid - r).norm(), 0.12 + 0.05) << nearest->centroid.transpose();
+    }
+  }
+}
+
+TEST(ObstacleMapFusion, OneRobotStaysOneObstacle) {
+  // Near and far, the endpoints drawn anew every cycle from their covariance: the bumps of a
+  // noisy stamp never split it.
+  std::mt19937 noise(7);
+  for (const Eigen::Vector2d robot :
+       {Eigen::Vector2d(1.0, 0.3), Eigen::Vector2d(2.0, -0.5), Eigen::Vector2d(2.7, 0.0)}) {
+    SCOPED_TRACE(robot.transpose());
+    Harness h(kFused, defaultFusion());
+    for (int k = 0; k < 60; ++k) {
+      h.percept().scanlines = robotSeenFromOrigin(robot, &noise);
+      h.cycle(1.0 + 0.033 * k);
+      const std::vector<Obstacle> near = obstaclesNear(h.get<ObstacleList>(), robot, 0.6);
+      ASSERT_EQ(near.size(), 1u) << "cycle " << k;
+      EXPECT_LT((near[0].centroid - robot).norm(), 0.3);
+    }
+  }
+}
+
+TEST(ObstacleMapFusion, ARobotBesideAPostIsAnObstacleOfItsOwn) {
+  // The robot's side 0.04 m from the post at (3, 0.75): the stamps of its near side, 2.9 m away,
+  // reach over the post.
+  const Eigen::Vector2d post(3.0, 0.75);
+  const Eigen::Vector2d robot(2.88, 0.87);
+  auto run = [&](const char* separate) {
+    Harness h(kFused, defaultFusion({{"separateLayers", YAML::Load(separate)}}));
+    h.percept().scanlines = robotSeenFromOrigin(robot);
+    for (int k = 0; k < 10; ++k) h.cycle(1.0 + 0.033 * k);
+    return obstaclesNear(h.get<ObstacleList>(), post, 0.6);
+  };
+  const std::vector<Obstacle> joined = run("[]");
+  ASSERT_EQ(joined.size(), 1u);
+  const std::vector<Obstacle> apart = run("[StaticObstacleLayer]");
+  ASSERT_EQ(apart.size(), 2u);
+  const auto postFirst = (apart[0].centroid - post).norm() < (apart[1].centroid - post).norm();
+  const Obstacle& atPost = apart[postFirst ? 0 : 1];
+  const Obstacle& atRobot = apart[postFirst ? 1 : 0];
+  // The post exactly as the field has it, its four cells; the robot within its radius (plus a cell).
+  EXPECT_LT((atPost.centroid - post).norm(), 1e-9) << atPost.centroid.transpose();
+  EXPECT_EQ(atPost.cellCount, 4);
+  EXPECT_LT((atRobot.centroid - robot).norm(), 0.12 + 0.05) << atRobot.centroid.transpose();
+  EXPECT_EQ(atPost.cellCount + atRobot.cellCount, joined[0].cellCount);
+}
+
+TEST(ObstacleMapFusion, SeparateLayersMustBeFused) {
+  try {
+    Harness h(kFused, {{"ObstacleMapFusion", {{"separateLayers", YAML::Load("[TeammateObstacleLayer]")}}}});
+    h.cycle(0.0);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("'separateLayers' names 'TeammateObstacleLayer', which 'layers' does not fuse"),
+        std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ObstacleMapFusion, RequiresOneGeometry) {

@@ -65,9 +65,10 @@ struct Rig {
     c.providers["ObstacleMap"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.providers["ObstacleList"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.parameters["ObstacleMapFusion"]["layers"] = {names, {}};
-    // As configs/default.yaml: per-cell forgetting and one obstacle per core.
+    // As configs/default.yaml: per-cell forgetting, posts apart, regions split by their maxima.
     c.parameters["VisionObstacleMapper"]["evidenceLimit"] = {YAML::Node(10.0), {}};
-    c.parameters["ObstacleMapFusion"]["coreThreshold"] = {YAML::Node(0.9), {}};
+    c.parameters["ObstacleMapFusion"]["separateLayers"] = {YAML::Load("[StaticObstacleLayer]"), {}};
+    c.parameters["ObstacleMapFusion"]["coreDepth"] = {YAML::Node(0.08), {}};
     pipeline = std::make_unique<fovea::Pipeline>(c, registry(), platform);
 
     fovea::Blackboard& bb = pipeline->blackboard();

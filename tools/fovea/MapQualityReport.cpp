@@ -27,7 +27,7 @@ cv::Scalar causeColour(const std::string& cause) {
       {"fieldBoundary", {0, 0, 230}}, {"trail", {230, 0, 230}},     {"split", {0, 160, 255}},
       {"hiddenFoot", {255, 120, 0}},  {"misplaced", {0, 220, 220}}, {"imageBorder", {255, 255, 0}},
       {"farStamp", {120, 60, 0}},     {"merged", {0, 100, 0}},      {"notInView", {200, 200, 200}},
-      {"other", {60, 60, 60}}};
+      {"faded", {180, 0, 120}},       {"other", {60, 60, 60}}};
   const auto it = colours.find(cause);
   return it == colours.end() ? cv::Scalar(128, 128, 128) : it->second;
 }

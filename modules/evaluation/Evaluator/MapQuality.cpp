@@ -123,7 +123,12 @@ const char* MapQuality::missCause(std::size_t t, const std::vector<Obstacle>& re
   bool misplaced = false;
   for (std::size_t r = 0; r < reported.size(); ++r) {
     if ((reported[r].centroid - p).norm() > settings_.nearRadius) continue;
-    (matching.reportedTo[r] != Matching::kUnmatched ? merged : misplaced) = true;
+    if (matching.reportedTo[r] == Matching::kUnmatched) {
+      misplaced = true;
+    } else {
+      // Merged only if the other's region covers this one: a matched neighbour beside it is not.
+      merged = merged || ((p.array() >= reported[r].min.array()).all() && (p.array() <= reported[r].max.array()).all());
+    }
   }
   if (merged) return "merged";
   if (misplaced) return "misplaced";
@@ -133,6 +138,8 @@ const char* MapQuality::missCause(std::size_t t, const std::vector<Obstacle>& re
     return "imageBorder";
   if (!seen && now - seen_[t].inView <= settings_.seenWindow) return "hiddenFoot";
   if (!seen) return "notInView";
+  // Out of view now, and mapped after its foot was last seen: the map let it go unwatched.
+  if (seen_[t].inView < now && seen_[t].found >= seen_[t].visible) return "faded";
   return "other";
 }
 
@@ -214,6 +221,7 @@ void MapQuality::score(const std::vector<Obstacle>& reported, const std::vector<
     if (found) {
       ++b.found;
       ++k.found;
+      seen_[t].found = now;
       continue;
     }
     const char* cause = missCause(t, reported, objects, matching, now);

@@ -53,6 +53,7 @@ class MapQuality {
   struct Seen {
     double inView = -std::numeric_limits<double>::infinity();   ///< s, foot inside the view
     double visible = -std::numeric_limits<double>::infinity();  ///< s, foot inside the view and unoccluded
+    double found = -std::numeric_limits<double>::infinity();    ///< s, matched by a reported obstacle
   };
   struct PathPoint {
     double time;

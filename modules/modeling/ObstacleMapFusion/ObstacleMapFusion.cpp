@@ -13,10 +13,22 @@
 // ObstacleList: the 8-connected components of known cells with p > obstacleThreshold, each
 // reported with its probability-weighted centroid, bounding box, covariance and cell count;
 // regions smaller than minCells are dropped. Fusion and extraction cost the map's area.
-// With coreThreshold below 1, a region holding several cores (8-connected groups of cells with
-// p > coreThreshold) is one obstacle per core: every cell of the region goes to the core that
-// reaches it first in a breadth-first growth from all cores at once (ties: the lower core, in
-// cell order), so two robots whose stamps touch are listed apart.
+//
+// Two kinds of neighbours touch in the map and must still be listed apart:
+// - A robot beside a goal post. The layers named in separateLayers (StaticObstacleLayer in
+//   configs/default.yaml) hold objects whose place is known exactly; vision never maps them
+//   (ObstaclePerceptor ends a scanline free at a post's foot), so evidence of another layer that
+//   touches such an object is something else. A cell such a layer claims (knows with
+//   p > obstacleThreshold) only connects with cells that layer claims too, and the rest of the
+//   region with the rest: the post and the robot beside it are two obstacles.
+// - Two robots side by side, whose stamps form one region. With coreDepth > 0 a region is split
+//   by its occupancy maxima: flooded from the top down, a maximum whose peak rises at least
+//   coreDepth above the saddle where it meets a higher one is an obstacle of its own, a lower
+//   bump on a flank joins its higher neighbour; each cell goes to the part it is flooded from (a
+//   cell between two parts to the one with the higher peak; ties: the lower cell index). A depth
+//   rather than an absolute core threshold: a far robot's stamp is a flat hill that may not reach
+//   a fixed level at all, and a near pair's two hills may both exceed it joined by a saddle just
+//   below, where a small bump of one stamp is just as deep.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -47,7 +59,10 @@ struct ObstacleMapFusionParameters {
   std::vector<std::string> layers = {"VisionObstacleLayer", "StaticObstacleLayer"};
   double obstacleThreshold = 0.7;  ///< p above which a cell belongs to an obstacle
   int minCells = 1;
-  double coreThreshold = 1.0;  ///< p above which a cell is a core of its own obstacle; 1: no splitting
+  std::vector<std::string> separateLayers;  ///< layers of exactly placed objects, never joined to other evidence
+  /// Depth of an occupancy maximum below its peak at which it is an obstacle of its own; 0: no splitting.
+  /// 0.08 in configs/default.yaml, fitted (docs/experiments.md).
+  double coreDepth = 0.0;
 };
 
 class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
@@ -60,14 +75,23 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     d.parameter("obstacleThreshold", &Params::obstacleThreshold, "p above which a known cell belongs to an obstacle")
         .range(0.5, 1.0);
     d.parameter("minCells", &Params::minCells, "smallest region reported as an obstacle").range(1, 1000000);
-    d.parameter("coreThreshold", &Params::coreThreshold,
-                "p above which connected cells form a core; a region with several cores is one obstacle per core (1: "
-                "no splitting)")
-        .range(0.5, 1.0);
+    d.parameter("separateLayers", &Params::separateLayers,
+                "fused layers of exactly placed objects (posts): their cells never join other layers' evidence");
+    d.parameter("coreDepth", &Params::coreDepth,
+                "an occupancy maximum rising this far above the saddle to a higher one is an obstacle of its own (0: "
+                "one obstacle per region)")
+        .range(0.0, 0.5);
   }
 
   void initialize() override {
     if (params.layers.empty()) throw std::invalid_argument("'layers' names no OccupancyLayer to fuse");
+    separate_.assign(params.layers.size(), 0);
+    for (const std::string& name : params.separateLayers) {
+      const auto it = std::find(params.layers.begin(), params.layers.end(), name);
+      if (it == params.layers.end())
+        throw std::invalid_argument("'separateLayers' names '" + name + "', which 'layers' does not fuse");
+      separate_[static_cast<std::size_t>(it - params.layers.begin())] = 1;
+    }
   }
 
   void update() override {
@@ -89,14 +113,17 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
       map.known.assign(grid.cellCount(), 0);
     }
     const std::size_t n = grid.cellCount();
+    claimed_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       double p = 0.5;
       bool known = false;
-      for (const OccupancyLayer* layer : layers_) {
-        if (!layer->known(i, now)) continue;
-        const double q = layer->probability(i, now);
+      for (std::size_t k = 0; k < layers_.size(); ++k) {
+        const OccupancyLayer& layer = layers_[k];
+        if (!layer.known(i, now)) continue;
+        const double q = layer.probability(i, now);
         p = known ? std::max(p, q) : q;
         known = true;
+        if (separate_[k] && q > params.obstacleThreshold) claimed_[i] = 1;
       }
       map.probability[i] = static_cast<float>(p);
       map.known[i] = known ? 1 : 0;
@@ -123,20 +150,15 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
       region_.assign(1, seed);
       visited_[seed] = 1;
       for (std::size_t head = 0; head < region_.size(); ++head) {
-        const fovea::CellIndex c = grid.cellAt(region_[head]);
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const fovea::CellIndex nb(c.x() + dx, c.y() + dy);
-            if (!grid.contains(nb)) continue;
-            const std::size_t j = grid.index(nb);
-            if (visited_[j] || !map.known[j] || !(map.probability[j] > threshold)) continue;
-            visited_[j] = 1;
-            region_.push_back(j);
-          }
-        }
+        forEachNeighbour(grid, region_[head], [&](std::size_t j) {
+          if (visited_[j] || !map.known[j] || !(map.probability[j] > threshold) || claimed_[j] != claimed_[seed])
+            return;
+          visited_[j] = 1;
+          region_.push_back(j);
+        });
       }
       if (static_cast<int>(region_.size()) < params.minCells) continue;
-      if (params.coreThreshold >= 1.0 || !splitIntoCores(map)) {
+      if (!(params.coreDepth > 0.0) || !splitByMaxima(map)) {
         list.obstacles.push_back(describeRegion(map, region_));
         continue;
       }
@@ -145,44 +167,58 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     }
   }
 
-  /// Splits region_ into parts_, one per core; false (parts_ unused) if it has fewer than two.
-  bool splitIntoCores(const ObstacleMap& map) {
+  /// Splits region_ into parts_, one per maximum at least coreDepth deep; false (parts_ unused)
+  /// if it has fewer than two.
+  bool splitByMaxima(const ObstacleMap& map) {
     const fovea::GridGeometry& grid = map.geometry;
-    const float core = static_cast<float>(params.coreThreshold);
+    const float depth = static_cast<float>(params.coreDepth);
+    order_ = region_;
+    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+      return map.probability[a] > map.probability[b] || (map.probability[a] == map.probability[b] && a < b);
+    });
     label_.resize(grid.cellCount(), kOutside);
     for (const std::size_t i : region_) label_[i] = kUnassigned;
-    // Cores: flood fills over the region's cells above the core threshold.
-    queue_.clear();
-    int cores = 0;
-    for (const std::size_t seed : region_) {
-      if (label_[seed] != kUnassigned || !(map.probability[seed] > core)) continue;
-      const std::size_t first = queue_.size();
-      label_[seed] = cores;
-      queue_.push_back(seed);
-      for (std::size_t head = first; head < queue_.size(); ++head) {
-        forEachNeighbour(grid, queue_[head], [&](std::size_t j) {
-          if (label_[j] != kUnassigned || !(map.probability[j] > core)) return;
-          label_[j] = cores;
-          queue_.push_back(j);
-        });
+    parent_.clear();
+    peak_.clear();
+    for (const std::size_t i : order_) {
+      const float level = map.probability[i];
+      // The flooded parts around the cell, by their roots.
+      roots_.clear();
+      forEachNeighbour(grid, i, [&](std::size_t j) {
+        if (label_[j] < 0) return;
+        const int r = root(label_[j]);
+        if (std::find(roots_.begin(), roots_.end(), r) == roots_.end()) roots_.push_back(r);
+      });
+      if (roots_.empty()) {
+        label_[i] = static_cast<int>(parent_.size());
+        parent_.push_back(label_[i]);
+        peak_.push_back(level);
+        continue;
       }
-      ++cores;
+      int highest = roots_.front();
+      for (const int r : roots_)
+        if (peak_[r] > peak_[highest] || (peak_[r] == peak_[highest] && r < highest)) highest = r;
+      // A maximum less than coreDepth above this saddle is a bump on the higher one's flank.
+      for (const int r : roots_)
+        if (r != highest && peak_[r] - level < depth) parent_[r] = highest;
+      label_[i] = highest;
     }
-    if (cores >= 2) {
-      // The rest of the region grows from all cores at once.
-      for (std::size_t head = 0; head < queue_.size(); ++head) {
-        const int owner = label_[queue_[head]];
-        forEachNeighbour(grid, queue_[head], [&](std::size_t j) {
-          if (label_[j] != kUnassigned) return;
-          label_[j] = owner;
-          queue_.push_back(j);
-        });
-      }
-      parts_.assign(static_cast<std::size_t>(cores), {});
-      for (const std::size_t i : region_) parts_[static_cast<std::size_t>(label_[i])].push_back(i);
+    // Parts: the roots left, numbered in the order they were flooded (their peaks' order).
+    int parts = 0;
+    part_.assign(parent_.size(), 0);
+    for (std::size_t c = 0; c < parent_.size(); ++c)
+      if (parent_[c] == static_cast<int>(c)) part_[c] = parts++;
+    if (parts >= 2) {
+      parts_.assign(static_cast<std::size_t>(parts), {});
+      for (const std::size_t i : region_) parts_[static_cast<std::size_t>(part_[root(label_[i])])].push_back(i);
     }
     for (const std::size_t i : region_) label_[i] = kOutside;
-    return cores >= 2;
+    return parts >= 2;
+  }
+
+  int root(int c) {
+    while (parent_[c] != c) c = parent_[c] = parent_[parent_[c]];
+    return c;
   }
 
   template <class Visit>
@@ -223,9 +259,15 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   }
 
   static constexpr int kOutside = -1;     ///< label_: not in the region being split
-  static constexpr int kUnassigned = -2;  ///< label_: in the region, no core yet
-  std::vector<int> label_;
-  std::vector<std::size_t> queue_;
+  static constexpr int kUnassigned = -2;  ///< label_: in the region, not flooded yet
+  std::vector<std::uint8_t> separate_;    ///< per entry of layers: named in separateLayers
+  std::vector<std::uint8_t> claimed_;     ///< per cell: a separate layer holds it above obstacleThreshold
+  std::vector<int> label_;                ///< per cell: the flooded part (see kOutside, kUnassigned)
+  std::vector<int> parent_;               ///< per flooded part: the part it joined (itself: a root)
+  std::vector<float> peak_;               ///< per flooded part: its highest p
+  std::vector<int> part_;                 ///< per root: its number among the parts
+  std::vector<int> roots_;
+  std::vector<std::size_t> order_;
   std::vector<std::vector<std::size_t>> parts_;
   std::vector<std::uint8_t> visited_;
   std::vector<std::size_t> region_;
