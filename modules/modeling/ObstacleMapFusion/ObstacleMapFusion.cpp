@@ -35,6 +35,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fovea/Module.h"
@@ -172,16 +173,32 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   bool splitByMaxima(const ObstacleMap& map) {
     const fovea::GridGeometry& grid = map.geometry;
     const float depth = static_cast<float>(params.coreDepth);
-    order_ = region_;
-    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-      return map.probability[a] > map.probability[b] || (map.probability[a] == map.probability[b] && a < b);
-    });
     label_.resize(grid.cellCount(), kOutside);
     for (const std::size_t i : region_) label_[i] = kUnassigned;
+    // A part's peak is a local maximum of the region at least coreDepth above obstacleThreshold
+    // (its saddle lies above it); with fewer than two such cells there is nothing to split, which
+    // spares most regions the sort.
+    const float lowestPeak = static_cast<float>(params.obstacleThreshold) + depth;
+    int peaks = 0;
+    for (const std::size_t i : region_) {
+      const float p = map.probability[i];
+      if (!(p > lowestPeak)) continue;
+      bool highest = true;
+      forEachNeighbour(grid, i,
+                       [&](std::size_t j) { highest = highest && (label_[j] == kOutside || map.probability[j] <= p); });
+      if (highest && ++peaks >= 2) break;
+    }
+    if (peaks < 2) {
+      for (const std::size_t i : region_) label_[i] = kOutside;
+      return false;
+    }
+    order_.clear();
+    for (const std::size_t i : region_) order_.push_back({-map.probability[i], i});
+    std::sort(order_.begin(), order_.end());
     parent_.clear();
     peak_.clear();
-    for (const std::size_t i : order_) {
-      const float level = map.probability[i];
+    for (const auto& [negated, i] : order_) {
+      const float level = -negated;
       // The flooded parts around the cell, by their roots.
       roots_.clear();
       forEachNeighbour(grid, i, [&](std::size_t j) {
@@ -267,7 +284,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   std::vector<float> peak_;               ///< per flooded part: its highest p
   std::vector<int> part_;                 ///< per root: its number among the parts
   std::vector<int> roots_;
-  std::vector<std::size_t> order_;
+  std::vector<std::pair<float, std::size_t>> order_;  ///< the region's cells by falling p (-p, cell)
   std::vector<std::vector<std::size_t>> parts_;
   std::vector<std::uint8_t> visited_;
   std::vector<std::size_t> region_;
