@@ -428,7 +428,9 @@ TEST(ObstacleMapFusion, TwoRobotsSideBySideAreTwoObstaclesWhereTheyStand) {
     };
     // At 0.3 m the stamps form one region: with one obstacle per region the pair is one obstacle
     // between them.
-    if (gap < 0.35) ASSERT_EQ(run(0.0).size(), 1u);
+    if (gap < 0.35) {
+      ASSERT_EQ(run(0.0).size(), 1u);
+    }
     const std::vector<Obstacle> split = run(0.08);
     ASSERT_EQ(split.size(), 2u);
     for (const Eigen::Vector2d& r : robots) {
@@ -447,7 +449,7 @@ TEST(ObstacleMapFusion, OneRobotStaysOneObstacle) {
   // Near and far, the endpoints drawn anew every cycle from their covariance: the bumps of a
   // noisy stamp never split it.
   std::mt19937 noise(7);
-  for (const Eigen::Vector2d robot :
+  for (const Eigen::Vector2d& robot :
        {Eigen::Vector2d(1.0, 0.3), Eigen::Vector2d(2.0, -0.5), Eigen::Vector2d(2.7, 0.0)}) {
     SCOPED_TRACE(robot.transpose());
     Harness h(kFused, defaultFusion());
