@@ -200,4 +200,53 @@ TEST(LandmarkPerceptor, NoWhitePostWhereALineLeavesTheImageTop) {
   }
 }
 
+// In the sports hall (fovea-vision-report --posts, hall seeds 2 and 3) the wall or a white door
+// just above the carpet's far edge, a few px of floor between it and the carpet, was taken for a
+// post with its foot hidden, and its width (95-151 px) put it 0.3-0.5 m away on the carpet. A post
+// that near would hide the carpet seen right below it.
+TEST(LandmarkPerceptor, NoWhitePostOnTheHallsWallAboveTheCarpetsEdge) {
+  for (const auto& [x, y, theta, pan, tilt, seed] : {std::array{-0.5948, -1.8166, -0.8382, 0.4325, 0.3871, 2004.0},
+                                                     std::array{-0.5715, -0.5508, -0.5050, -0.0594, 0.1739, 2067.0},
+                                                     std::array{-1.6025, -0.6589, -1.0014, 0.3944, 0.2580, 3046.0}}) {
+    VisionRig::Setup setup = hall2024Setup(fovea::Pose2(x, y, theta));
+    setup.seed = static_cast<std::uint64_t>(seed);
+    VisionRig rig(setup);
+    rig.setHead(pan, tilt);
+    rig.frame();
+    for (const auto& p : rig.landmarks().goalPosts) {
+      const Eigen::Vector2d at = rig.world().robotPose(0) * p.observation.position;
+      double off = 1e9;
+      for (const auto& g : rig.world().field().goals)
+        off = std::min({off, (at - g.leftPost).norm(), (at - g.rightPost).norm()});
+      EXPECT_LT(off, 0.3 + 0.15 * p.observation.distance) << x << " " << y << " at " << at.transpose();
+    }
+  }
+}
+
+// The ball lying just in front of a white post in the hall hides the post's foot, and in the
+// shade only 2 of the post's 9 px are white: from its width the post stood 19 m away, beyond the
+// hall's wall. Its foot cannot lie above its lowest pixel seen, so it is no farther than that
+// pixel's ground point, on its goal line.
+TEST(LandmarkPerceptor, WhitePostBehindTheBallStaysOnItsGoalLine) {
+  VisionRig::Setup setup = hall2024Setup(fovea::Pose2(-0.5037, -0.1988, -2.6978));
+  setup.ball = {-3.6041, -1.0607};
+  setup.seed = 2003;
+  VisionRig rig(setup);
+  rig.setHead(-0.1822, 0.1889);
+  rig.frame();
+  // The post at (-4.5, -1.3): the own goal's, on the negative y side.
+  const FieldGoal& goal = rig.world().field().goals[0];
+  ASSERT_LT(goal.leftPost.x(), 0.0);
+  const Eigen::Vector2d hidden = goal.leftPost.y() < goal.rightPost.y() ? goal.leftPost : goal.rightPost;
+  const auto& posts = rig.landmarks().goalPosts;
+  ASSERT_FALSE(posts.empty());
+  bool found = false;
+  for (const auto& p : posts) {
+    const Eigen::Vector2d at = rig.world().robotPose(0) * p.observation.position;
+    EXPECT_LT(std::abs(at.x()), rig.world().field().carpetHalfLength()) << at.transpose();
+    found = found || (at - hidden).norm() < 0.3 + 0.15 * p.observation.distance;
+  }
+  EXPECT_TRUE(found);
+}
+
 }  // namespace

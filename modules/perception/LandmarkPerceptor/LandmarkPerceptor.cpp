@@ -10,7 +10,8 @@
 // overlap are one object; the most complete is kept. A post's side comes from the order of two
 // same-coloured posts as far apart as a goal's, else from the crossbar's direction near its top.
 // A goal post stands on the carpet: one whose foot lies above the FieldBoundary (a white door
-// frame, a pillar in the hall) is none.
+// frame, a pillar in the hall) is none. A post whose foot is hidden stands between the carpet seen
+// below its lowest pixel and that pixel's ground point, whatever its width says.
 
 #include <algorithm>
 #include <cmath>
@@ -123,6 +124,14 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
   }
 
   ColorClass classAt(int u, int v) const { return table_->at(image_->image, u, v); }
+
+  // px, the first row at or below v in column u where the carpet shows (two green pixels, so that
+  // a stray one in a robot or a shadow does not count), if any.
+  std::optional<int> carpetBelow(int u, int v) const {
+    for (; v + 1 < camera_.height(); ++v)
+      if (classAt(u, v) == ColorClass::green && classAt(u, v + 1) == ColorClass::green) return v;
+    return std::nullopt;
+  }
 
   template <class Is>
   std::pair<int, int> extent(int u, int v, bool horizontal, int maxLength, Is is) const {
@@ -283,8 +292,27 @@ class LandmarkPerceptor : public fovea::Module<LandmarkPerceptorParameters> {
     if (!observeLandmark(camera_, *matrix_, footColumn + 0.5, foot + 1.0, widthPx, diameter, footVisible, obs))
       return std::nullopt;
     // A post is as wide as its diameter at its range; a white area much wider is something else.
-    const double expected = camera_.focalLength() * diameter / std::max(obs.distance, 1e-3);
-    if (obs.footVisible && (widthPx > 2.0 * expected + 2.0 || widthPx < 0.4 * expected - 1.0)) return std::nullopt;
+    const auto expectedAt = [&](double range) { return camera_.focalLength() * diameter / std::max(range, 1e-3); };
+    const auto tooWide = [&](double range) { return widthPx > 2.0 * expectedAt(range) + 2.0; };
+    if (obs.footVisible && (tooWide(obs.distance) || widthPx < 0.4 * expectedAt(obs.distance) - 1.0))
+      return std::nullopt;
+    if (!obs.footVisible) {
+      // The foot is hidden (a ball or a robot in front of it, or the image ends), so the range came
+      // from the width. The post stands no farther than the ground point of its lowest pixel seen,
+      // whatever the width says: in the hall's shade 2 of a post's 9 px were white, and a post
+      // behind the ball was put 19 m away, beyond the wall (docs/vision.md).
+      const auto lowest = fovea::imageToGround(camera_, pose_, {footColumn + 0.5, foot + 1.0});
+      if (lowest && obs.distance > lowest->norm()) {
+        if (!observeLandmark(camera_, *matrix_, footColumn + 0.5, foot + 1.0, widthPx, diameter, true, obs))
+          return std::nullopt;
+        obs.footVisible = false;
+      } else if (const auto carpet = carpetBelow(footColumn, foot + 1)) {
+        // And no nearer than carpet seen below it, which it would hide: a white wall or door above
+        // the carpet's edge, a few px of floor below it, was 95-151 px wide and put 0.3-0.5 m away.
+        const auto ground = fovea::imageToGround(camera_, pose_, {footColumn + 0.5, *carpet + 0.5});
+        if (ground && tooWide(ground->norm())) return std::nullopt;
+      }
+    }
     LandmarkCandidate c;
     c.left = l;
     c.right = r + 1.0;
