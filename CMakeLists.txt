@@ -53,10 +53,11 @@ if(FOVEA_SANITIZE)
   # GCC 12's LeakSanitizer crashes in its exit scan ("Tracer caught signal 11", a dynamic-TLS range
   # at a bogus address) on libprotobuf's thread-local storage when the TeamCommunication plugin
   # brings the library in by dlopen, in whichever binary the layout happens to expose it. Loaded at
-  # start-up its TLS is static and the scan passes, so in this build every target links it.
+  # start-up its TLS is static and the scan passes, so in this build every executable and shared
+  # library links it: a link option, not a link library, so that the installed SDK's targets do not
+  # name protobuf in their link interface.
   find_package(Protobuf REQUIRED)
-  link_libraries(protobuf::libprotobuf)
-  add_link_options(LINKER:--no-as-needed)
+  add_link_options(LINKER:--no-as-needed ${Protobuf_LIBRARIES})
 endif()
 # The per-pixel and per-cell loops (the simulator's renderer, the ground projection the vision calls
 # for every scanline point, the entropy map, the Evaluator's coverage grid) are Eigen arithmetic
