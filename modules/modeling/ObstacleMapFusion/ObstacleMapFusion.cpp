@@ -32,10 +32,14 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <boost/sort/spreadsort/integer_sort.hpp>
+#include <cstdint>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "fovea/Module.h"
@@ -115,19 +119,27 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     }
     const std::size_t n = grid.cellCount();
     claimed_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      double p = 0.5;
-      bool known = false;
-      for (std::size_t k = 0; k < layers_.size(); ++k) {
-        const OccupancyLayer& layer = layers_[k];
-        if (!layer.known(i, now)) continue;
+    std::fill(map.probability.begin(), map.probability.end(), 0.5f);
+    std::fill(map.known.begin(), map.known.end(), std::uint8_t{0});
+    // Layer by layer through raw pointers: most cells of a layer were never observed, and the
+    // byte stores into `known` would otherwise make the compiler reload every vector's data
+    // pointer per cell (a char may alias anything).
+    float* probability = map.probability.data();
+    std::uint8_t* known = map.known.data();
+    std::uint8_t* claimed = claimed_.data();
+    for (std::size_t k = 0; k < layers_.size(); ++k) {
+      const OccupancyLayer& layer = layers_[k];
+      const OccupancyCell* cells = layer.cells.data();
+      const bool separate = separate_[k] != 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(cells[i].free + cells[i].occupied > 0.0f) || !layer.known(i, now)) continue;  // no say
         const double q = layer.probability(i, now);
-        p = known ? std::max(p, q) : q;
-        known = true;
-        if (separate_[k] && q > params.obstacleThreshold) claimed_[i] = 1;
+        // max() of the floats is the float of the max: rounding to float keeps the order.
+        const float p = static_cast<float>(q);
+        probability[i] = known[i] ? std::max(probability[i], p) : p;
+        known[i] = 1;
+        if (separate && q > params.obstacleThreshold) claimed[i] = 1;
       }
-      map.probability[i] = static_cast<float>(p);
-      map.known[i] = known ? 1 : 0;
     }
     extract(map, *list_);
   }
@@ -142,21 +154,29 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     const fovea::GridGeometry& grid = map.geometry;
     const std::size_t n = grid.cellCount();
     const float threshold = static_cast<float>(params.obstacleThreshold);
+    Neighbours around;
     list.time = map.time;
     list.obstacles.clear();
-    visited_.assign(n, 0);
+    // visited_: 0 a cell still to flood, 1 flooded or not an obstacle cell (raw pointers: see update()).
+    visited_.resize(n);
+    std::uint8_t* visited = visited_.data();
+    const std::uint8_t* known = map.known.data();
+    const float* probability = map.probability.data();
+    const std::uint8_t* claimed = claimed_.data();
+    for (std::size_t i = 0; i < n; ++i) visited[i] = known[i] && probability[i] > threshold ? 0 : 1;
     for (std::size_t seed = 0; seed < n; ++seed) {
-      if (visited_[seed] || !map.known[seed] || !(map.probability[seed] > threshold)) continue;
+      if (visited[seed]) continue;
       // Breadth-first flood fill over the 8-neighbourhood.
       region_.assign(1, seed);
-      visited_[seed] = 1;
+      visited[seed] = 1;
       for (std::size_t head = 0; head < region_.size(); ++head) {
-        forEachNeighbour(grid, region_[head], [&](std::size_t j) {
-          if (visited_[j] || !map.known[j] || !(map.probability[j] > threshold) || claimed_[j] != claimed_[seed])
-            return;
-          visited_[j] = 1;
+        const int count = neighbours(grid, region_[head], around);
+        for (int k = 0; k < count; ++k) {
+          const std::size_t j = around[static_cast<std::size_t>(k)];
+          if (visited[j] || claimed[j] != claimed[seed]) continue;
+          visited[j] = 1;
           region_.push_back(j);
-        });
+        }
       }
       if (static_cast<int>(region_.size()) < params.minCells) continue;
       if (!(params.coreDepth > 0.0) || !splitByMaxima(map)) {
@@ -173,6 +193,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   bool splitByMaxima(const ObstacleMap& map) {
     const fovea::GridGeometry& grid = map.geometry;
     const float depth = static_cast<float>(params.coreDepth);
+    Neighbours around;
     label_.resize(grid.cellCount(), kOutside);
     for (const std::size_t i : region_) label_[i] = kUnassigned;
     // A part's peak is a local maximum of the region at least coreDepth above obstacleThreshold
@@ -184,39 +205,53 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
       const float p = map.probability[i];
       if (!(p > lowestPeak)) continue;
       bool highest = true;
-      forEachNeighbour(grid, i,
-                       [&](std::size_t j) { highest = highest && (label_[j] == kOutside || map.probability[j] <= p); });
+      const int count = neighbours(grid, i, around);
+      for (int k = 0; k < count && highest; ++k) {
+        const std::size_t j = around[static_cast<std::size_t>(k)];
+        highest = label_[j] == kOutside || map.probability[j] <= p;
+      }
       if (highest && ++peaks >= 2) break;
     }
     if (peaks < 2) {
       for (const std::size_t i : region_) label_[i] = kOutside;
       return false;
     }
+    // By falling p, ties by rising cell index, as one integer key each: a positive float's bits
+    // order as the float does, so the complement of p's bits above the index sorts as the pair
+    // (-p, i) would, and integer keys can be radix sorted (spreadsort: half std::sort's time
+    // on the benchmark's regions). A grid has fewer than 2^32 cells.
     order_.clear();
-    for (const std::size_t i : region_) order_.push_back({-map.probability[i], i});
-    std::sort(order_.begin(), order_.end());
+    for (const std::size_t i : region_)
+      order_.push_back((std::uint64_t{0xffffffffu - std::bit_cast<std::uint32_t>(map.probability[i])} << 32) | i);
+    boost::sort::spreadsort::integer_sort(order_.begin(), order_.end());
     parent_.clear();
     peak_.clear();
-    for (const auto& [negated, i] : order_) {
-      const float level = -negated;
+    for (const std::uint64_t key : order_) {
+      const std::size_t i = key & 0xffffffffu;
+      const float level = map.probability[i];
       // The flooded parts around the cell, by their roots.
-      roots_.clear();
-      forEachNeighbour(grid, i, [&](std::size_t j) {
-        if (label_[j] < 0) return;
-        const int r = root(label_[j]);
-        if (std::find(roots_.begin(), roots_.end(), r) == roots_.end()) roots_.push_back(r);
-      });
-      if (roots_.empty()) {
+      std::array<int, 8> roots;
+      int rootCount = 0;
+      const int count = neighbours(grid, i, around);
+      for (int k = 0; k < count; ++k) {
+        const int label = label_[around[static_cast<std::size_t>(k)]];
+        if (label < 0) continue;
+        const int r = root(label);
+        if (std::find(roots.begin(), roots.begin() + rootCount, r) == roots.begin() + rootCount)
+          roots[static_cast<std::size_t>(rootCount++)] = r;
+      }
+      if (rootCount == 0) {
         label_[i] = static_cast<int>(parent_.size());
         parent_.push_back(label_[i]);
         peak_.push_back(level);
         continue;
       }
-      int highest = roots_.front();
-      for (const int r : roots_)
+      const auto flooded = std::span(roots).first(static_cast<std::size_t>(rootCount));
+      int highest = flooded.front();
+      for (const int r : flooded)
         if (peak_[r] > peak_[highest] || (peak_[r] == peak_[highest] && r < highest)) highest = r;
       // A maximum less than coreDepth above this saddle is a bump on the higher one's flank.
-      for (const int r : roots_)
+      for (const int r : flooded)
         if (r != highest && peak_[r] - level < depth) parent_[r] = highest;
       label_[i] = highest;
     }
@@ -238,15 +273,27 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     return c;
   }
 
-  template <class Visit>
-  static void forEachNeighbour(const fovea::GridGeometry& grid, std::size_t i, Visit&& visit) {
+  using Neighbours = std::array<std::size_t, 8>;
+
+  /// The 8-neighbours of cell i inside the grid into `out`, in row-major order; their count. An
+  /// array the caller loops over rather than a visitor: the loops stay inline in the hot paths.
+  static int neighbours(const fovea::GridGeometry& grid, std::size_t i, Neighbours& out) {
     const fovea::CellIndex c = grid.cellAt(i);
+    const std::size_t columns = static_cast<std::size_t>(grid.columns());
+    if (c.x() > 0 && c.y() > 0 && c.x() + 1 < grid.columns() && c.y() + 1 < grid.rows()) {
+      // Interior cell (nearly all): index offsets, no bounds checks.
+      out = {i - columns - 1, i - columns,     i - columns + 1, i - 1,
+             i + 1,           i + columns - 1, i + columns,     i + columns + 1};
+      return 8;
+    }
+    int count = 0;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const fovea::CellIndex nb(c.x() + dx, c.y() + dy);
-        if ((dx || dy) && grid.contains(nb)) visit(grid.index(nb));
+        if ((dx || dy) && grid.contains(nb)) out[static_cast<std::size_t>(count++)] = grid.index(nb);
       }
     }
+    return count;
   }
 
   static Obstacle describeRegion(const ObstacleMap& map, const std::vector<std::size_t>& region) {
@@ -283,8 +330,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   std::vector<int> parent_;               ///< per flooded part: the part it joined (itself: a root)
   std::vector<float> peak_;               ///< per flooded part: its highest p
   std::vector<int> part_;                 ///< per root: its number among the parts
-  std::vector<int> roots_;
-  std::vector<std::pair<float, std::size_t>> order_;  ///< the region's cells by falling p (-p, cell)
+  std::vector<std::uint64_t> order_;      ///< the region's cells by falling p, ties by index (see splitByMaxima)
   std::vector<std::vector<std::size_t>> parts_;
   std::vector<std::uint8_t> visited_;
   std::vector<std::size_t> region_;
