@@ -9,6 +9,7 @@
 
 #include "VisionRig.h"
 #include "representations/perception/LinePercept.h"
+#include "representations/platform/FieldFeatures.h"
 
 /// Line perception against the field's true markings on rendered 2024-field images, per
 /// distance band; shared by the tests and fovea-vision-report, so that the figures the report
@@ -50,32 +51,19 @@ inline double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
   return (a + t * d - p).norm();
 }
 
+/// The field's intersections as FieldFeatures derives them (the localization's and the gaze's
+/// model), each with the directions of the line arms that leave it.
 inline std::vector<TrueIntersection> trueIntersections(const FieldDimensions& f) {
+  const FieldFeatures features = fieldFeatures(f);
   std::vector<TrueIntersection> out;
-  for (std::size_t i = 0; i < f.lines.size(); ++i) {
-    for (std::size_t j = i + 1; j < f.lines.size(); ++j) {
-      const Eigen::Vector2d a = f.lines[i].from, da = f.lines[i].to - a;
-      const Eigen::Vector2d b = f.lines[j].from, db = f.lines[j].to - b;
-      const double cross = da.x() * db.y() - da.y() * db.x();
-      if (std::abs(cross) < 1e-9) continue;
-      const Eigen::Vector2d w = b - a;
-      const double s = (w.x() * db.y() - w.y() * db.x()) / cross;
-      const double t = (w.x() * da.y() - w.y() * da.x()) / cross;
-      const double eps = 1e-6;
-      if (s < -eps || s > 1 + eps || t < -eps || t > 1 + eps) continue;
-      TrueIntersection x;
-      x.position = a + s * da;
-      const auto arms = [&](double f0, const Eigen::Vector2d& d) {
-        if (f0 > eps) x.arms.push_back(-d.normalized());
-        if (f0 < 1 - eps) x.arms.push_back(d.normalized());
-      };
-      arms(s, da);
-      arms(t, db);
-      x.type = x.arms.size() == 2   ? LineIntersection::Type::L
-               : x.arms.size() == 3 ? LineIntersection::Type::T
-                                    : LineIntersection::Type::X;
-      out.push_back(x);
+  for (const FieldIntersection& fx : features.intersections) {
+    TrueIntersection x{fx.type, fx.position, {}};
+    for (const int index : {fx.first, fx.second}) {
+      const FieldLine& line = features.lines[static_cast<std::size_t>(index)];
+      for (const Eigen::Vector2d& end : {line.from, line.to})
+        if ((end - fx.position).norm() > 1e-6) x.arms.push_back((end - fx.position).normalized());
     }
+    out.push_back(x);
   }
   return out;
 }

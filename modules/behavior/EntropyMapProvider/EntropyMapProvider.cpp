@@ -81,6 +81,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -272,7 +273,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
   }
 
  private:
-  void addLandmarks(EntropyMap& out, double factor) const {
+  void addLandmarks(EntropyMap& out, double factor) {
     const RobotPose& pose = *pose_;
     const FieldDimensions& field = *field_;
     if (!(factor > 0.0) || !std::isfinite(pose.x) || !std::isfinite(pose.y)) return;
@@ -315,9 +316,10 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
       if (distance >= params.minDistance && distance <= params.lineFeatureRange)
         add(position, params.lineFeatureGain, positionSigma);
     };
-    const FieldFeatures features = fieldFeatures(field);
-    for (const FieldIntersection& x : features.intersections) addFeature(x.position);
-    if (features.hasCircle()) addFeature(features.circleCentre);
+    // The field file does not change during a run: its features are derived once.
+    if (!features_) features_ = fieldFeatures(field);
+    for (const FieldIntersection& x : features_->intersections) addFeature(x.position);
+    if (features_->hasCircle()) addFeature(features_->circleCentre);
   }
 
   void addBall(EntropyMap& out, double factor) const {
@@ -352,6 +354,7 @@ class EntropyMapProvider : public fovea::Module<EntropyMapProviderParameters> {
   fovea::In<ObstacleMap> obstacleMap_;
   fovea::In<RobotPose> pose_;
   fovea::In<FieldDimensions> field_;
+  std::optional<FieldFeatures> features_;  ///< fieldFeatures(*field_), on first use
   fovea::In<RobotDescription> robot_;
   fovea::In<JointAngles> joints_;
   fovea::In<FrameInfo> frame_;
