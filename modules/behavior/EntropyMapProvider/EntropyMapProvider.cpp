@@ -70,9 +70,9 @@
 // and the Fig. 5 panels), the blobs' few thousand cells, and the feasible disc at candidateSpacing
 // (about 6000 cells at 4.5 m and 0.1 m), where a cell is rejected by one comparison when its H
 // cannot beat the K-th score (w <= 1). Nothing is done per cell outside the grid or the disc.
-// With line features on, the field's features are derived again each cycle (136 line pairs on
-// the 2024 field; the field may change between cycles): with their blobs about 6 us
-// (GazeBench's lines:1 against lines:0, docs/gaze.md).
+// With line features on, the field's features are derived on the first cycle and kept (the field
+// file does not change during a run; SelfLocator keeps its model the same way); their blobs cost
+// a few microseconds (GazeBench's lines:1 against lines:0, docs/gaze.md).
 
 #include <Eigen/Core>
 #include <algorithm>
