@@ -154,7 +154,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     const fovea::GridGeometry& grid = map.geometry;
     const std::size_t n = grid.cellCount();
     const float threshold = static_cast<float>(params.obstacleThreshold);
-    Neighbours around;
+    Neighbours around{};
     list.time = map.time;
     list.obstacles.clear();
     // visited_: 0 a cell still to flood, 1 flooded or not an obstacle cell (raw pointers: see update()).
@@ -193,7 +193,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
   bool splitByMaxima(const ObstacleMap& map) {
     const fovea::GridGeometry& grid = map.geometry;
     const float depth = static_cast<float>(params.coreDepth);
-    Neighbours around;
+    Neighbours around{};
     label_.resize(grid.cellCount(), kOutside);
     for (const std::size_t i : region_) label_[i] = kUnassigned;
     // A part's peak is a local maximum of the region at least coreDepth above obstacleThreshold
@@ -230,7 +230,7 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
       const std::size_t i = key & 0xffffffffu;
       const float level = map.probability[i];
       // The flooded parts around the cell, by their roots.
-      std::array<int, 8> roots;
+      std::array<int, 8> roots{};
       int rootCount = 0;
       const int count = neighbours(grid, i, around);
       for (int k = 0; k < count; ++k) {
