@@ -89,7 +89,7 @@ TEST(LitRenderer, WithoutLightingTheCarpetIsFlat) {
   world->setHeadAngles(0, 0.0, 0.5);
   const cv::Mat m = image(*world);
   const FieldColour carpet = world->field().colour("carpet");
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(-1.2, 0.4, 0.0), Eigen::Vector3d(-0.8, -0.6, 0.0)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(-1.2, 0.4, 0.0), Eigen::Vector3d(-0.8, -0.6, 0.0)}) {
     const cv::Vec3b c = at(*world, m, p);
     EXPECT_EQ(c, cv::Vec3b(carpet.b, carpet.g, carpet.r));
   }

@@ -148,7 +148,9 @@ TEST(Renderer, PixelNoiseHasTheConfiguredSpreadAndBlurSmearsEdges) {
   // A tilt at 3 rad/s during a 10 ms exposure smears by 3 * 0.01 * f = 15 px vertically.
   const fovea::Renderer& r = world->renderer(0);
   std::mt19937_64 rng(1);
-  fovea::RenderSettings blurOnly{0.0, 0.01, 0.01};
+  fovea::RenderSettings blurOnly;
+  blurOnly.exposureTime = 0.01;
+  blurOnly.textureResolution = 0.01;
   fovea::Renderer blurring(world->field(), r.camera(), blurOnly, rng);
   cv::Mat still, moving;
   blurring.render(world->cameraPose(0), world->dynamicScene(0), {0.0, 0.0}, still, rng);
