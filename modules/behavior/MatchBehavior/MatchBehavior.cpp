@@ -14,7 +14,8 @@
 //   where the line from the goal centre to the ball crosses it, facing the ball, and clears the
 //   ball like a striker when it lies inside the goal area; defender (supporter): holds the point
 //   `supportShare` of the way from the own goal centre to the ball, `supportOffset` to the side of
-//   that line nearer the field's long axis, out of the striker's way to the ball.
+//   that line nearer the field's long axis, out of the striker's way to the ball; without a ball,
+//   that point for a ball on the centre mark (so does the goalie).
 //
 // The striker's line-up is the same rule as the Striker module's (which remains the navigation
 // experiments' behaviour without a game): the Striker knows no kick and no game state.
@@ -119,10 +120,11 @@ class MatchBehavior : public fovea::Module<MatchBehaviorParameters> {
         }
         break;
       case RobotRole::Role::defender:
-        if (known) {
-          target.active = true;
-          target.pose = supportPose(ball.position);
-        }
+        // Without a ball the defender holds its place for a ball on the centre mark, where the
+        // rules put it, rather than stand wherever it is: after a kick-off that may be the
+        // striker's line-up pose, where a ball at its feet is below its camera.
+        target.active = true;
+        target.pose = supportPose(known ? ball.position : Eigen::Vector2d(0.0, 0.0));
         break;
     }
   }
