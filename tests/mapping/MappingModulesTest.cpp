@@ -201,6 +201,41 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
   EXPECT_FLOAT_EQ(layer.cells[obstacle].free + layer.cells[obstacle].occupied, 2.0f);
 }
 
+// A walker's feet below the image: the scanline says "an obstacle between the robot's body
+// (0.12 m) and the bottom row's ground (0.52 m)". The evidence lies along that segment, peaked in
+// its middle, frees nothing on it, and claims nothing beyond its ends.
+TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
+  Harness h(kVisionOnly);
+  ObstacleScanline s = scanline({0.525, 0.025}, {0.525, 0.025}, true, Eigen::Vector2d(4e-4, 1e-4).asDiagonal());
+  s.footBelowImage = true;
+  s.groundNear = {0.125, 0.025};
+  h.percept().scanlines = {s};
+  h.cycle(1.0);
+  const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
+  const fovea::GridGeometry& g = layer.geometry;
+  // The segment's middle, 0.325 m, is certain; its ends are undecided evidence, nothing is free.
+  EXPECT_NEAR(probabilityAt(layer, {0.325, 0.025}, 1.0), 1.0, 1e-3);
+  for (double x = 0.125; x < 0.53; x += 0.05) {
+    const std::size_t i = g.index(g.cellOf(Eigen::Vector2d(x, 0.025)));
+    EXPECT_TRUE(layer.known(i, 1.0)) << x;
+    EXPECT_GE(layer.probability(i, 1.0), 0.5) << x;
+  }
+  EXPECT_GT(probabilityAt(layer, {0.325, 0.025}, 1.0), probabilityAt(layer, {0.525, 0.025}, 1.0) + 0.2);
+  EXPECT_GT(probabilityAt(layer, {0.225, 0.025}, 1.0), 0.7);  // a planner keeps out of it
+  EXPECT_GT(probabilityAt(layer, {0.425, 0.025}, 1.0), 0.7);
+  // Nothing beyond the ends: the Gaussian's tails along the line of sight are cut off there.
+  for (const double x : {0.025, 0.075, 0.575, 0.625})
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(x, 0.025))), 1.0)) << x;
+  // The same scanline with its foot seen (the old reading of it) is stamped at the bottom row.
+  Harness seen(kVisionOnly);
+  s.footBelowImage = false;
+  s.groundNear = s.groundEnd;
+  seen.percept().scanlines = {s};
+  seen.cycle(1.0);
+  EXPECT_NEAR(probabilityAt(seen.layer("VisionObstacleLayer"), {0.525, 0.025}, 1.0), 1.0, 1e-3);
+  EXPECT_FALSE(seen.layer("VisionObstacleLayer").known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.0));
+}
+
 TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {
   Harness h(kVisionOnly);
   const double nan = std::nan("");

@@ -2,13 +2,13 @@
 fovea_add_test(perception_tests
   SOURCES GroundProjectionTest.cpp CameraMatrixProviderTest.cpp ColorTableProviderTest.cpp ColorScanlineProviderTest.cpp
           ObstaclePerceptorTest.cpp BallPerceptorTest.cpp LandmarkPerceptorTest.cpp VisionDebugImageProviderTest.cpp
-          FieldBoundaryProviderTest.cpp LinePerceptorTest.cpp ColorAdaptationTest.cpp
+          FieldBoundaryProviderTest.cpp LinePerceptorTest.cpp ColorAdaptationTest.cpp FootBelowImageTest.cpp
           ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider/ColorClassifier.cpp
-  LIBS fovea_sim)
+  LIBS fovea_sim fovea::testing)
 target_include_directories(perception_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/perception/ColorTableProvider)
 set(FOVEA_VISION_CHAIN CameraMatrixProvider ColorTableProvider ColorScanlineProvider FieldBoundaryProvider ObstaclePerceptor BallPerceptor LandmarkPerceptor LinePerceptor
     VisionDebugImageProvider)
-add_dependencies(perception_tests ${FOVEA_VISION_CHAIN})
+add_dependencies(perception_tests ${FOVEA_VISION_CHAIN} VisionObstacleMapper ObstacleMapFusion)
 
 # Detection figures on a rendered test set: build/bin/fovea-vision-report [--json].
 add_executable(fovea-vision-report PerceptionReport.cpp)

@@ -6,7 +6,14 @@
 //    endpoint (GaussianStamp, out to `stampSigmas`); a cell at Mahalanobis distance d gets the
 //    weight w = exp(-d^2 / 2) and the evidence (c_o, c_f) += (0.5 + w / 2, 0.5 - w / 2): certain
 //    occupancy at the mean, an undecided observation at the rim, never evidence for free space;
-//  - every scanline marks the cells of its Bresenham line from start to end free, (c_f) += 1.
+//  - a scanline whose obstacle fills the image's bottom row (footBelowImage) says only that the
+//    foot lies somewhere on the ground between groundNear (the robot's body) and groundEnd (the
+//    bottom row): its Gaussian is the moment match of a foot spread uniformly over that segment,
+//    centred on the segment's middle with the segment's variance L^2 / 12 added along it, and
+//    laid only on cells whose centres lie alongside the segment. The middle is at most L / 2 off
+//    wherever the foot is; the far end, where such a scanline used to be stamped, up to L;
+//  - every other scanline marks the cells of its Bresenham line from start to end free,
+//    (c_f) += 1 (a foot below the image saw no ground free).
 // Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
 // keeps a per-cell stamp (the number of the cycle that last touched the cell): the Gaussians are
 // laid first and record the largest weight per cell; a ray then frees only cells not yet
@@ -142,7 +149,8 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     rays_.clear();
     stamped_.clear();
     for (const ObstacleScanline& s : percept_->scanlines) {
-      if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() || (s.endsOnObstacle && !s.endCovariance.allFinite())) {
+      if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() || (s.endsOnObstacle && !s.endCovariance.allFinite()) ||
+          (s.footBelowImage && !s.groundNear.allFinite())) {
         ++layer.rejectedObservations;
         continue;
       }
@@ -158,20 +166,32 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
           continue;
         }
       }
-      const Eigen::Vector2d start = position + r * s.groundStart;
-      const Eigen::Vector2d end = position + r * s.groundEnd;
-      rays_.push_back({start, end});
+      const bool segment = s.endsOnObstacle && s.footBelowImage;
+      if (!segment) rays_.push_back({position + r * s.groundStart, position + r * s.groundEnd});
       if (!s.endsOnObstacle) continue;
-      Eigen::Matrix2d covariance = r * s.endCovariance * r.transpose() + cellSpread;
+      Eigen::Vector2d foot = s.groundEnd;  // robot frame
+      Eigen::Matrix2d footCovariance = s.endCovariance;
+      const Eigen::Vector2d along = s.groundEnd - s.groundNear;
+      if (segment) {
+        foot = 0.5 * (s.groundNear + s.groundEnd);
+        footCovariance += along * along.transpose() / 12.0;
+      }
+      const Eigen::Vector2d end = position + r * foot;
+      Eigen::Matrix2d covariance = r * footCovariance * r.transpose() + cellSpread;
       if (params.usePoseCovariance) {
         // J Sigma_pose J^T with J = [I | j], written out: the position block, the two
         // position-heading cross terms and the heading variance along j.
-        const Eigen::Vector2d j = r * Eigen::Vector2d(-s.groundEnd.y(), s.groundEnd.x());
+        const Eigen::Vector2d j = r * Eigen::Vector2d(-foot.y(), foot.x());
         const Eigen::Matrix3d& p = pose.covariance;
         covariance += p.topLeftCorner<2, 2>() + p.block<2, 1>(0, 2) * j.transpose() + j * p.block<1, 2>(2, 0) +
                       p(2, 2) * (j * j.transpose());
       }
+      // The segment in the field frame, as its middle and its half length along a unit direction;
+      // a cell alongside it projects within half a cell beyond its ends.
+      const Eigen::Vector2d direction = along.norm() > 0.0 ? Eigen::Vector2d(r * along.normalized()) : Eigen::Vector2d::Zero();
+      const double reach = 0.5 * along.norm() + 0.5 * grid.cellSize();
       fovea::GaussianStamp(end, covariance, params.stampSigmas).visit(grid, [&](int column, int row, double w, double) {
+        if (segment && std::abs((grid.centreOf({column, row}) - end).dot(direction)) > reach) return;
         const std::size_t i = index(column, row);
         if (stamp[i] != cycle) {
           stamp[i] = cycle;

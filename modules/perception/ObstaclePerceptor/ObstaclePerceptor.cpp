@@ -8,8 +8,16 @@
 // scanlines that start on the ground (a free first sample) are reported, except coarsest ones that
 // start at the image bottom already on black: an obstacle at the robot's feet. Both ends are
 // projected onto the ground, the end with the covariance of the camera's angular uncertainty.
+//
+// A scanline on black from the bottom row up does not show the foot: it is below the image,
+// anywhere on the line of sight's ground trace between the bottom row's ground point and the
+// robot's own body (RobotDescription's body radius: nothing else stands there). The percept says
+// so (footBelowImage, groundNear .. groundEnd) instead of putting the foot at the bottom row, the
+// far end of that interval: a walker 0.3 m away would be mapped 0.3 m too far along the line of
+// sight (docs/navigation.md "Feet below the image").
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "fovea/Module.h"
@@ -22,12 +30,14 @@
 #include "representations/perception/ObstaclePercept.h"
 #include "representations/platform/CameraImage.h"
 #include "representations/platform/CameraInfo.h"
+#include "representations/platform/RobotDescription.h"
 
 class ObstaclePerceptor : public fovea::Module<> {
  public:
   static void declare(fovea::Declaration& d) {
     d.require(&ObstaclePerceptor::scanlines_).require(&ObstaclePerceptor::image_).require(&ObstaclePerceptor::info_);
     d.require(&ObstaclePerceptor::matrix_).require(&ObstaclePerceptor::table_).require(&ObstaclePerceptor::boundary_);
+    d.require(&ObstaclePerceptor::robot_);
     d.provide(&ObstaclePerceptor::percept_);
   }
 
@@ -71,17 +81,32 @@ class ObstaclePerceptor : public fovea::Module<> {
         continue;
       }
       s.endsOnObstacle = obstacle;
+      s.footBelowImage = firstFree < 0;
       const auto start = fovea::imageToGround(camera, pose, s.imageStart);
       const auto end = fovea::imageToGround(camera, pose, s.imageEnd);
       if (!start || !end) continue;
       s.groundStart = *start;
       s.groundEnd = *end;
+      s.groundNear = s.footBelowImage ? leavingBody(pose.translation.head<2>(), *end) : *end;
       s.endCovariance = fovea::groundPointCovariance(pose, *end, matrix_->sigmaTilt, matrix_->sigmaPan);
       out.scanlines.push_back(s);
     }
   }
 
  private:
+  /// Where the ground segment from the camera's foot point `from` to `to` (robot frame) leaves the
+  /// robot's body cylinder: the nearest ground another obstacle's foot can lie at along it.
+  Eigen::Vector2d leavingBody(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
+    const double radius = robot_->body.radius;
+    const Eigen::Vector2d d = to - from;
+    const double a = d.squaredNorm();
+    const double b = from.dot(d);
+    const double c = from.squaredNorm() - radius * radius;
+    if (c >= 0.0 || a <= 0.0) return from;                 // the camera's foot outside the body
+    if (to.squaredNorm() <= radius * radius) return to;  // the whole trace inside it
+    return from + ((-b + std::sqrt(b * b - a * c)) / a) * d;
+  }
+
   bool blackBelow(const fovea::CameraModel& camera, int u, int footRow) const {
     const int v = footRow + kSideProbeRows;
     if (v >= camera.height()) return false;
@@ -112,6 +137,7 @@ class ObstaclePerceptor : public fovea::Module<> {
   fovea::In<CameraMatrix> matrix_;
   fovea::In<ColorTable> table_;
   fovea::In<FieldBoundary> boundary_;
+  fovea::In<RobotDescription> robot_;
   fovea::Out<ObstaclePercept> percept_;
 };
 
