@@ -1,9 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <cereal/types/vector.hpp>
+#include <vector>
 
 #include "fovea/Representation.h"
 
@@ -39,7 +38,7 @@ struct ObstacleScanline {
 
 /// What the obstacle detection saw in one camera image (ObstaclePerceptor).
 struct ObstaclePercept {
-  double time = 0.0;  ///< s, FrameInfo time at which the image was taken
+  double time = 0.0;                        ///< s, FrameInfo time at which the image was taken
   std::vector<ObstacleScanline> scanlines;  ///< every processed scanline whose start lies on the ground
 
   template <class Archive>

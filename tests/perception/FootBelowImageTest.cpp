@@ -30,15 +30,47 @@ std::optional<double> entering(const Eigen::Vector2d& from, const Eigen::Vector2
 }
 
 struct Figures {
-  int scanlines = 0;        ///< on the obstacle (ending on it), over all frames
-  int footBelowImage = 0;   ///< of those, flagged as a foot below the image
-  int holdingTheFoot = 0;   ///< of the flagged, those whose interval holds the true foot (+- 2 cm)
-  double farEndError = 0.0; ///< m, mean of groundEnd's distance beyond the true foot (flagged lines)
-  double mapDistance = std::numeric_limits<double>::quiet_NaN();  ///< m, nearest ObstacleList centroid from the robot
+  int scanlines = 0;         ///< ending on the obstacle, over all frames
+  int footBelowImage = 0;    ///< of those, flagged as a foot below the image
+  int holdingTheFoot = 0;    ///< of the flagged, those whose interval holds the true foot (+- 2 cm)
+  int nearIsEnd = 0;         ///< of the unflagged, those whose groundNear is groundEnd
+  double farEndError = 0.0;  ///< m, mean distance of groundEnd beyond the true foot (flagged lines)
+  double mapped = std::numeric_limits<double>::quiet_NaN();     ///< m, the map's obstacle from the robot
+  double farMapped = std::numeric_limits<double>::quiet_NaN();  ///< m, the same when every foot is read as seen
 };
 
-// A robot-sized black obstacle `distance` m straight ahead (its axis) of a robot standing at the
-// centre circle, the head looking at the ground 1 m ahead (as at a ball there); 20 frames.
+// The distance from the robot of the ObstacleList centroid nearest to `truth` (robot frame).
+double mappedDistance(fovea::testing::PipelineHarness& mapping, const Eigen::Vector2d& truth) {
+  double best = std::numeric_limits<double>::infinity();
+  double distance = std::numeric_limits<double>::quiet_NaN();
+  for (const Obstacle& o : mapping.get<ObstacleList>().obstacles) {
+    if ((o.centroid - truth).norm() >= best) continue;
+    best = (o.centroid - truth).norm();
+    distance = o.centroid.norm();
+  }
+  return distance;
+}
+
+// The vision layer and the fusion on a percept, with the true pose (the robot stands at the
+// field's centre facing +x, so the robot frame is the field frame).
+fovea::testing::PipelineHarness mappingPipeline() {
+  fovea::testing::PipelineHarness mapping(
+      fovea::testing::makeConfig(
+          {{"VisionObstacleLayer", "VisionObstacleMapper"}, {"ObstacleMap", "ObstacleMapFusion"}},
+          {{"ObstacleMapFusion", {{"layers", YAML::Load("[VisionObstacleLayer]")}}}}),
+      fovea::testing::Platform()
+          .clock(&FrameInfo::time)
+          .provide<FieldDimensions>()
+          .provide<ObstaclePercept>()
+          .provide<RobotPose>());
+  mapping.get<RobotPose>().valid = true;
+  mapping.get<RobotPose>().covariance.setZero();
+  return mapping;
+}
+
+// A robot-sized black obstacle whose axis is `distance` m straight ahead of a robot standing at
+// the centre circle, the head looking at the ground 1 m ahead (as at a ball there); 20 frames.
+// The bottom row sees the ground about 0.44 m ahead.
 Figures measure(double distance) {
   VisionRig::Setup setup;
   fovea::ScenarioObstacle walker;
@@ -48,58 +80,81 @@ Figures measure(double distance) {
   setup.obstacles = {walker};
   VisionRig rig(setup);
   rig.setHead(0.0, tiltToLookAt(1.0));
-
-  fovea::testing::PipelineHarness mapping(
-      fovea::testing::makeConfig({{"VisionObstacleLayer", "VisionObstacleMapper"}, {"ObstacleMap", "ObstacleMapFusion"}},
-                                 {{"ObstacleMapFusion", {{"layers", YAML::Load("[VisionObstacleLayer]")}}}}),
-      fovea::testing::Platform()
-          .clock(&FrameInfo::time)
-          .provide<FieldDimensions>()
-          .provide<ObstaclePercept>()
-          .provide<RobotPose>());
-  RobotPose& pose = mapping.get<RobotPose>();
-  pose.valid = true;
-  pose.covariance.setZero();
+  fovea::testing::PipelineHarness mapping = mappingPipeline();
+  fovea::testing::PipelineHarness farMapping = mappingPipeline();
 
   Figures f;
   double farEnd = 0.0;
-  const Eigen::Vector2d centre(distance, 0.0);
+  const Eigen::Vector2d axis(distance, 0.0);
   for (int i = 0; i < 20; ++i) {
     rig.world().step(1.0 / 30.0);
     rig.frame();
-    const Eigen::Vector2d foot = rig.cameraMatrix().cameraInRobot.translation.head<2>();
-    for (const ObstacleScanline& s : rig.obstacles().scanlines) {
+    const Eigen::Vector2d cameraFoot = rig.cameraMatrix().cameraInRobot.translation.head<2>();
+    ObstaclePercept asSeen = rig.obstacles();
+    for (ObstacleScanline& s : asSeen.scanlines) {
       if (!s.endsOnObstacle) continue;
       ++f.scanlines;
-      if (!s.footBelowImage) continue;
+      if (!s.footBelowImage) {
+        if (s.groundNear == s.groundEnd) ++f.nearIsEnd;
+        continue;
+      }
       ++f.footBelowImage;
-      const Eigen::Vector2d direction = (s.groundEnd - foot).normalized();
-      const auto trueFoot = entering(foot, direction, centre, kRadius);
-      if (!trueFoot) continue;
-      farEnd += (s.groundEnd - foot).norm() - *trueFoot;
-      if ((s.groundNear - foot).norm() <= *trueFoot + 0.02 && *trueFoot <= (s.groundEnd - foot).norm() + 0.02)
-        ++f.holdingTheFoot;
+      const double far = (s.groundEnd - cameraFoot).norm();
+      const auto foot = entering(cameraFoot, (s.groundEnd - cameraFoot) / far, axis, kRadius);
+      if (foot) {
+        farEnd += far - *foot;
+        if ((s.groundNear - cameraFoot).norm() <= *foot + 0.02 && *foot <= far + 0.02) ++f.holdingTheFoot;
+      }
+      // What the percept said before it had the interval: a foot at the bottom row.
+      s.footBelowImage = false;
+      s.groundNear = s.groundEnd;
     }
-    mapping.get<FieldDimensions>() = rig.blackboard().get<FieldDimensions>();
-    mapping.get<ObstaclePercept>() = rig.obstacles();
-    mapping.cycle(rig.blackboard().get<FrameInfo>().time);
+    const double now = rig.blackboard().get<FrameInfo>().time;
+    const auto feed = [&](fovea::testing::PipelineHarness& harness, const ObstaclePercept& percept) {
+      harness.get<FieldDimensions>() = rig.blackboard().get<FieldDimensions>();
+      harness.get<ObstaclePercept>() = percept;
+      harness.cycle(now);
+    };
+    feed(mapping, rig.obstacles());
+    feed(farMapping, asSeen);
   }
   if (f.footBelowImage > 0) f.farEndError = farEnd / f.footBelowImage;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const Obstacle& o : mapping.get<ObstacleList>().obstacles) {
-    if ((o.centroid - centre).norm() < (nearest - distance)) {}
-    if (std::abs(o.centroid.norm() - distance) < std::abs(nearest - distance)) nearest = o.centroid.norm();
-  }
-  f.mapDistance = nearest;
+  f.mapped = mappedDistance(mapping, axis);
+  f.farMapped = mappedDistance(farMapping, axis);
   return f;
 }
 
-TEST(FootBelowImage, Measure) {
-  for (const double d : {0.3, 0.4, 1.0}) {
+// A walker 0.3 and 0.4 m from the robot, its front (the foot the camera would see) 0.18 and
+// 0.28 m away, its feet below the image: every scanline on it is flagged and its interval holds
+// the true foot. The map has the walker on the near half of its body, within 0.12 m of its front
+// (0.11 and 0.01 m here: the middle of what the scanlines allow). Read as a foot at the bottom
+// row, as before, the map had it 0.25 and 0.15 m beyond its front, 0.43 m from the robot, where
+// a planner inflating the map by the robot's radius saw nothing in its way.
+TEST(FootBelowImage, ANearRobotIsMappedAtItsFront) {
+  for (const double d : {0.3, 0.4}) {
     const Figures f = measure(d);
-    std::printf("d %.2f lines %d below %d holding %d farEndErr %.3f map %.3f\n", d, f.scanlines, f.footBelowImage,
-                f.holdingTheFoot, f.farEndError, f.mapDistance);
+    const double front = d - kRadius;
+    EXPECT_GT(f.scanlines, 200) << d;
+    EXPECT_EQ(f.footBelowImage, f.scanlines) << d;
+    EXPECT_GE(f.holdingTheFoot, 0.95 * f.footBelowImage) << d;
+    EXPECT_GT(f.farEndError, 0.1) << d;  // the bottom row lies well beyond the foot
+    EXPECT_GE(f.mapped, front - 0.02) << d;
+    EXPECT_LE(f.mapped, d) << d;
+    EXPECT_LE(f.mapped - front, 0.12) << d;
+    EXPECT_GT(f.farMapped - front, 0.14) << d;  // the old reading
+    EXPECT_LT(f.mapped - front, f.farMapped - front - 0.1) << d;
   }
+}
+
+// Feet in view (the walker 1 m away): nothing is flagged, every interval is the foot itself, and
+// the map has the walker at its front, as before.
+TEST(FootBelowImage, AVisibleFootIsUnchanged) {
+  const Figures f = measure(1.0);
+  EXPECT_GT(f.scanlines, 100);
+  EXPECT_EQ(f.footBelowImage, 0);
+  EXPECT_EQ(f.nearIsEnd, f.scanlines);
+  EXPECT_NEAR(f.mapped, 1.0 - kRadius, 0.03);
+  EXPECT_DOUBLE_EQ(f.mapped, f.farMapped);
 }
 
 }  // namespace

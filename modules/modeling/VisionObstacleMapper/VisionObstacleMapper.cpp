@@ -34,15 +34,14 @@
 // endpoint covariance wider than maxEndpointSigma, is skipped and counted in the layer's
 // rejectedObservations; a cycle with an invalid or non-finite pose changes nothing.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "fovea/Module.h"
 #include "fovea/math/Bresenham.h"
@@ -61,17 +60,17 @@ float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 }  // namespace
 
 struct VisionObstacleMapperParameters {
-  double cellSize = 0.05;            ///< m
-  double reliabilityTimeout = 4.0;   ///< s
+  double cellSize = 0.05;           ///< m
+  double reliabilityTimeout = 4.0;  ///< s
   std::string updateRule = "counting";
-  double stampSigmas = 3.0;          ///< Mahalanobis radius of the endpoint Gaussian
-  double evidenceLimit = 0.0;        ///< largest c_f + c_o per cell, 0: unlimited
-  double maxEndpointSigma = 1.0;     ///< m
+  double stampSigmas = 3.0;       ///< Mahalanobis radius of the endpoint Gaussian
+  double evidenceLimit = 0.0;     ///< largest c_f + c_o per cell, 0: unlimited
+  double maxEndpointSigma = 1.0;  ///< m
   bool usePoseCovariance = true;
-  double hitProbability = 0.7;       ///< octomap rule
-  double missProbability = 0.4;      ///< octomap rule
-  double clampMin = 0.12;            ///< octomap rule
-  double clampMax = 0.97;            ///< octomap rule
+  double hitProbability = 0.7;   ///< octomap rule
+  double missProbability = 0.4;  ///< octomap rule
+  double clampMin = 0.12;        ///< octomap rule
+  double clampMax = 0.97;        ///< octomap rule
 };
 
 class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters> {
@@ -81,12 +80,14 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     d.require(&VisionObstacleMapper::frame_).require(&VisionObstacleMapper::field_);
     d.provide(&VisionObstacleMapper::layer_, "VisionObstacleLayer");
     d.parameter("cellSize", &Params::cellSize, "grid resolution").withUnit("m").range(0.005, 0.5);
-    d.parameter("reliabilityTimeout", &Params::reliabilityTimeout,
-                "time without observation after which a cell is unknown again (linear decay of the reliability); 0: never")
+    d.parameter(
+         "reliabilityTimeout", &Params::reliabilityTimeout,
+         "time without observation after which a cell is unknown again (linear decay of the reliability); 0: never")
         .withUnit("s")
         .range(0.0, 3600.0);
     d.parameter("updateRule", &Params::updateRule, "'counting' (the paper's model) or 'octomap' (clamped log-odds)");
-    d.parameter("stampSigmas", &Params::stampSigmas, "Mahalanobis radius out to which an obstacle endpoint adds evidence")
+    d.parameter("stampSigmas", &Params::stampSigmas,
+                "Mahalanobis radius out to which an obstacle endpoint adds evidence")
         .range(1.0, 5.0);
     d.parameter("evidenceLimit", &Params::evidenceLimit,
                 "counting rule: largest c_f + c_o per cell, older evidence is scaled down beyond it; 0: unlimited")
@@ -108,7 +109,8 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     } else if (params.updateRule == "octomap") {
       model_ = OccupancyLayer::Model::logOdds;
     } else {
-      throw std::invalid_argument("updateRule '" + params.updateRule + "' is unknown (expected 'counting' or 'octomap')");
+      throw std::invalid_argument("updateRule '" + params.updateRule +
+                                  "' is unknown (expected 'counting' or 'octomap')");
     }
     hitLogOdds_ = logit(params.hitProbability);
     missLogOdds_ = logit(params.missProbability);
@@ -149,8 +151,8 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     rays_.clear();
     stamped_.clear();
     for (const ObstacleScanline& s : percept_->scanlines) {
-      if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() || (s.endsOnObstacle && !s.endCovariance.allFinite()) ||
-          (s.footBelowImage && !s.groundNear.allFinite())) {
+      if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() ||
+          (s.endsOnObstacle && !s.endCovariance.allFinite()) || (s.footBelowImage && !s.groundNear.allFinite())) {
         ++layer.rejectedObservations;
         continue;
       }
@@ -188,7 +190,8 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       }
       // The segment in the field frame, as its middle and its half length along a unit direction;
       // a cell alongside it projects within half a cell beyond its ends.
-      const Eigen::Vector2d direction = along.norm() > 0.0 ? Eigen::Vector2d(r * along.normalized()) : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d direction =
+          along.norm() > 0.0 ? Eigen::Vector2d(r * along.normalized()) : Eigen::Vector2d::Zero();
       const double reach = 0.5 * along.norm() + 0.5 * grid.cellSize();
       fovea::GaussianStamp(end, covariance, params.stampSigmas).visit(grid, [&](int column, int row, double w, double) {
         if (segment && std::abs((grid.centreOf({column, row}) - end).dot(direction)) > reach) return;

@@ -102,7 +102,7 @@ class ObstaclePerceptor : public fovea::Module<> {
     const double a = d.squaredNorm();
     const double b = from.dot(d);
     const double c = from.squaredNorm() - radius * radius;
-    if (c >= 0.0 || a <= 0.0) return from;                 // the camera's foot outside the body
+    if (c >= 0.0 || a <= 0.0) return from;               // the camera's foot outside the body
     if (to.squaredNorm() <= radius * radius) return to;  // the whole trace inside it
     return from + ((-b + std::sqrt(b * b - a * c)) / a) * d;
   }
