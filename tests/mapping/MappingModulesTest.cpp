@@ -228,12 +228,21 @@ TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
     EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(x, 0.025))), 1.0)) << x;
   // The same scanline with its foot seen (the old reading of it) is stamped at the bottom row.
   Harness seen(kVisionOnly);
-  s.footBelowImage = false;
-  s.groundNear = s.groundEnd;
-  seen.percept().scanlines = {s};
+  ObstacleScanline foot = s;
+  foot.footBelowImage = false;
+  foot.groundNear = foot.groundEnd;
+  seen.percept().scanlines = {foot};
   seen.cycle(1.0);
-  EXPECT_NEAR(probabilityAt(seen.layer("VisionObstacleLayer"), {0.525, 0.025}, 1.0), 1.0, 1e-3);
-  EXPECT_FALSE(seen.layer("VisionObstacleLayer").known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.0));
+  const OccupancyLayer& seenLayer = seen.layer("VisionObstacleLayer");
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.0), 1.0, 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.0));
+  // The foot, once seen there, then below the image: the segment's rim does not wear it down
+  // (ten rim updates of (0.62, 0.38) would take it to 0.65, below a planner's 0.7); it only fades
+  // with the time since it was seen.
+  seen.percept().scanlines = {s};
+  for (int k = 1; k <= 10; ++k) seen.cycle(1.0 + 0.033 * k);
+  EXPECT_GT(probabilityAt(seenLayer, {0.525, 0.025}, 1.33), 0.95);
+  EXPECT_GT(probabilityAt(seenLayer, {0.325, 0.025}, 1.33), 0.95);
 }
 
 TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {

@@ -141,6 +141,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     // the grid's int sizes and the cycle counter and force their reload on every cell.
     std::uint32_t* const stamp = stamp_.data();
     float* const weight = weight_.data();
+    std::uint8_t* const footSeen = footSeen_.data();
     const std::uint32_t cycle = cycle_;
     const std::size_t columns = static_cast<std::size_t>(grid.columns());
     auto index = [columns](int column, int row) {
@@ -199,9 +200,11 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         if (stamp[i] != cycle) {
           stamp[i] = cycle;
           weight[i] = static_cast<float>(w);
+          footSeen[i] = segment ? 0 : 1;
           stamped_.push_back(i);
         } else {
           weight[i] = std::max(weight[i], static_cast<float>(w));
+          if (!segment) footSeen[i] = 1;
         }
       });
     }
@@ -218,9 +221,16 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       });
     }
 
-    // 3. One occupied update per stamped cell, with its largest weight.
+    // 3. One occupied update per stamped cell, with its largest weight. A segment's evidence
+    // never lowers a cell's occupancy: where the foot is below the image nothing was seen free,
+    // and its undecided rim, (0.5 + w/2, 0.5 - w/2) with a small w, would otherwise wear down the
+    // obstacle mapped there while its foot was in view (a pole the robot passes was eroded
+    // below the planner's threshold and walked into).
     for (const std::size_t i : stamped_) {
       const float w = weight[i];
+      if (!footSeen[i] && model_ == OccupancyLayer::Model::counting && layer.known(i, now) &&
+          layer.cells[i].occupied >= (0.5f + 0.5f * w) * (layer.cells[i].occupied + layer.cells[i].free))
+        continue;
       observe(i, 0.5f + 0.5f * w, 0.5f - 0.5f * w, w * hitLogOdds_);
     }
   }
@@ -251,15 +261,17 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     layer.reset(grid);
     stamp_.assign(grid.cellCount(), 0u);
     weight_.assign(grid.cellCount(), 0.0f);
+    footSeen_.assign(grid.cellCount(), 0);
     cycle_ = 0;
   }
 
   OccupancyLayer::Model model_ = OccupancyLayer::Model::counting;
   float hitLogOdds_ = 0.0f;
   float missLogOdds_ = 0.0f;
-  std::vector<std::uint32_t> stamp_;  ///< per cell: the cycle that last touched it
-  std::vector<float> weight_;         ///< per cell: largest Gaussian weight of the stamping cycle
-  std::vector<std::size_t> stamped_;  ///< cells stamped by a Gaussian this cycle
+  std::vector<std::uint32_t> stamp_;    ///< per cell: the cycle that last touched it
+  std::vector<float> weight_;           ///< per cell: largest Gaussian weight of the stamping cycle
+  std::vector<std::uint8_t> footSeen_;  ///< per cell: 1 if a seen foot's Gaussian, not only a segment, stamped it
+  std::vector<std::size_t> stamped_;    ///< cells stamped by a Gaussian this cycle
   std::vector<Ray> rays_;
   std::uint32_t cycle_ = 0;
 };
