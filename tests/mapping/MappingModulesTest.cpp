@@ -236,13 +236,23 @@ TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
   const OccupancyLayer& seenLayer = seen.layer("VisionObstacleLayer");
   EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.0), 1.0, 1e-3);
   EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.0));
-  // The foot, once seen there, then below the image: the segment's rim does not wear it down
-  // (ten rim updates of (0.62, 0.38) would take it to 0.65, below a planner's 0.7); it only fades
-  // with the time since it was seen.
+  // The foot, once seen there, then below the image: the obstacle mapped on the segment explains
+  // it, nothing is added (the cell only fades with the time since it was seen) and no phantom
+  // appears between it and the robot.
   seen.percept().scanlines = {s};
   for (int k = 1; k <= 10; ++k) seen.cycle(1.0 + 0.033 * k);
-  EXPECT_GT(probabilityAt(seenLayer, {0.525, 0.025}, 1.33), 0.95);
-  EXPECT_GT(probabilityAt(seenLayer, {0.325, 0.025}, 1.33), 0.95);
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.33), 0.5 + 0.5 * (1.0 - 0.33 / 4.0), 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.33));
+  // Without that rule the segment is stamped, and still its undecided rim does not wear the foot
+  // down (ten rim updates of (0.62, 0.38) would take it to 0.65, below a planner's 0.7).
+  Harness always(kVisionOnly, {{"VisionObstacleMapper", {{"explainedOccupancy", YAML::Node(1.0)}}}});
+  always.percept().scanlines = {foot};
+  always.cycle(1.0);
+  always.percept().scanlines = {s};
+  for (int k = 1; k <= 10; ++k) always.cycle(1.0 + 0.033 * k);
+  const OccupancyLayer& alwaysLayer = always.layer("VisionObstacleLayer");
+  EXPECT_GT(probabilityAt(alwaysLayer, {0.525, 0.025}, 1.33), 0.95);
+  EXPECT_GT(probabilityAt(alwaysLayer, {0.325, 0.025}, 1.33), 0.95);
 }
 
 TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {

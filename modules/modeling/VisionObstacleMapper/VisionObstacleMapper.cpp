@@ -11,7 +11,10 @@
 //    bottom row): its Gaussian is the moment match of a foot spread uniformly over that segment,
 //    centred on the segment's middle with the segment's variance L^2 / 12 added along it, and
 //    laid only on cells whose centres lie alongside the segment. The middle is at most L / 2 off
-//    wherever the foot is; the far end, where such a scanline used to be stamped, up to L;
+//    wherever the foot is; the far end, where such a scanline used to be stamped, up to L. Where
+//    a cell on the segment is already occupied (explainedOccupancy), that obstacle, mapped while
+//    its foot was in view, is the one below the image: nothing is added, so that no phantom
+//    appears between it and the robot;
 //  - every other scanline marks the cells of its Bresenham line from start to end free,
 //    (c_f) += 1 (a foot below the image saw no ground free).
 // Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
@@ -63,7 +66,10 @@ struct VisionObstacleMapperParameters {
   double cellSize = 0.05;           ///< m
   double reliabilityTimeout = 4.0;  ///< s
   std::string updateRule = "counting";
-  double stampSigmas = 3.0;       ///< Mahalanobis radius of the endpoint Gaussian
+  double stampSigmas = 3.0;  ///< Mahalanobis radius of the endpoint Gaussian
+  /// Assumption: p above which a cell is an obstacle (ObstacleMapFusion's and PathPlanner's
+  /// default threshold), here one that explains a foot below the image.
+  double explainedOccupancy = 0.7;
   double evidenceLimit = 0.0;     ///< largest c_f + c_o per cell, 0: unlimited
   double maxEndpointSigma = 1.0;  ///< m
   bool usePoseCovariance = true;
@@ -86,6 +92,10 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         .withUnit("s")
         .range(0.0, 3600.0);
     d.parameter("updateRule", &Params::updateRule, "'counting' (the paper's model) or 'octomap' (clamped log-odds)");
+    d.parameter(
+         "explainedOccupancy", &Params::explainedOccupancy,
+         "a foot below the image adds nothing where a cell on its segment is above this occupancy; 1: always adds")
+        .range(0.5, 1.0);
     d.parameter("stampSigmas", &Params::stampSigmas,
                 "Mahalanobis radius out to which an obstacle endpoint adds evidence")
         .range(1.0, 5.0);
@@ -172,6 +182,9 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       const bool segment = s.endsOnObstacle && s.footBelowImage;
       if (!segment) rays_.push_back({position + r * s.groundStart, position + r * s.groundEnd});
       if (!s.endsOnObstacle) continue;
+      if (segment && params.explainedOccupancy < 1.0 &&
+          explained(layer, position + r * s.groundNear, position + r * s.groundEnd, now))
+        continue;
       Eigen::Vector2d foot = s.groundEnd;  // robot frame
       Eigen::Matrix2d footCovariance = s.endCovariance;
       const Eigen::Vector2d along = s.groundEnd - s.groundNear;
@@ -236,6 +249,18 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   }
 
  private:
+  /// True if a cell on the segment from `near` to `far` (field frame) is already mapped occupied
+  /// (p above explainedOccupancy at `now`): "an obstacle somewhere on the segment" is then the
+  /// obstacle mapped there while its foot was in view, and says nothing new about any cell.
+  bool explained(const OccupancyLayer& layer, const Eigen::Vector2d& near, const Eigen::Vector2d& far,
+                 double now) const {
+    bool found = false;
+    fovea::bresenhamLine(layer.geometry, near, far, [&](int column, int row) {
+      if (!found && layer.probability(layer.geometry.index(column, row), now) > params.explainedOccupancy) found = true;
+    });
+    return found;
+  }
+
   fovea::In<ObstaclePercept> percept_;
   fovea::In<RobotPose> pose_;
   fovea::In<FrameInfo> frame_;
