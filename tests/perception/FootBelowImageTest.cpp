@@ -127,7 +127,7 @@ Figures measure(double distance) {
 // A walker 0.3 and 0.4 m from the robot, its front (the foot the camera would see) 0.18 and
 // 0.28 m away, its feet below the image: every scanline on it is flagged and its interval holds
 // the true foot. The map has the walker on the near half of its body, within 0.12 m of its front
-// (0.11 and 0.01 m here: the middle of what the scanlines allow). Read as a foot at the bottom
+// (0.11 and 0.02 m here: the middle of what the scanlines allow). Read as a foot at the bottom
 // row, as before, the map had it 0.25 and 0.15 m beyond its front, 0.43 m from the robot, where
 // a planner inflating the map by the robot's radius saw nothing in its way.
 TEST(FootBelowImage, ANearRobotIsMappedAtItsFront) {
