@@ -67,8 +67,9 @@ struct VisionObstacleMapperParameters {
   double reliabilityTimeout = 4.0;  ///< s
   std::string updateRule = "counting";
   double stampSigmas = 3.0;  ///< Mahalanobis radius of the endpoint Gaussian
-  /// Assumption: p above which a cell is an obstacle (ObstacleMapFusion's and PathPlanner's
-  /// default threshold), here one that explains a foot below the image.
+  /// p above which a cell is an obstacle that explains a foot below the image: ObstacleMapFusion's
+  /// and PathPlanner's default threshold, not varied; the rule was added looking at the
+  /// navigation figures (fitted-values list, docs/experiments.md).
   double explainedOccupancy = 0.7;
   double evidenceLimit = 0.0;     ///< largest c_f + c_o per cell, 0: unlimited
   double maxEndpointSigma = 1.0;  ///< m
