@@ -13,7 +13,7 @@
 // anywhere on the line of sight's ground trace between the bottom row's ground point and the
 // robot's own body (RobotDescription's body radius: nothing else stands there). The percept says
 // so (footBelowImage, groundNear .. groundEnd) instead of putting the foot at the bottom row, the
-// far end of that interval: a walker 0.3 m away would be mapped 0.3 m too far along the line of
+// far end of that interval: a walker 0.3 m away would be mapped about 0.25 m too far along the line of
 // sight (docs/navigation.md "Feet below the image").
 
 #include <algorithm>
