@@ -14,7 +14,9 @@
 //    wherever the foot is; the far end, where such a scanline used to be stamped, up to L. Where
 //    a cell on the segment is already occupied (explainedOccupancy), that obstacle, mapped while
 //    its foot was in view, is the one below the image: nothing is added, so that no phantom
-//    appears between it and the robot;
+//    appears between it and the robot. The same holds for every scanline of a run of neighbouring
+//    such columns one of which is explained: they are one body, and its sides' lines of sight
+//    pass beside the front arc the map holds (markExplainedRuns);
 //  - every other scanline marks the cells of its Bresenham line from start to end free,
 //    (c_f) += 1 (a foot below the image saw no ground free).
 // Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
@@ -162,7 +164,10 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     // 1. Accept or reject each scanline; lay the Gaussians of those ending on an obstacle.
     rays_.clear();
     stamped_.clear();
-    for (const ObstacleScanline& s : percept_->scanlines) {
+    const std::vector<ObstacleScanline>& scanlines = percept_->scanlines;
+    markExplainedRuns(layer, scanlines, position, r, now);
+    for (std::size_t k = 0; k < scanlines.size(); ++k) {
+      const ObstacleScanline& s = scanlines[k];
       if (!s.groundStart.allFinite() || !s.groundEnd.allFinite() ||
           (s.endsOnObstacle && !s.endCovariance.allFinite()) || (s.footBelowImage && !s.groundNear.allFinite())) {
         ++layer.rejectedObservations;
@@ -183,9 +188,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       const bool segment = s.endsOnObstacle && s.footBelowImage;
       if (!segment) rays_.push_back({position + r * s.groundStart, position + r * s.groundEnd});
       if (!s.endsOnObstacle) continue;
-      if (segment && params.explainedOccupancy < 1.0 &&
-          explained(layer, position + r * s.groundNear, position + r * s.groundEnd, now))
-        continue;
+      if (segment && explainedRun_[k]) continue;
       Eigen::Vector2d foot = s.groundEnd;  // robot frame
       Eigen::Matrix2d footCovariance = s.endCovariance;
       const Eigen::Vector2d along = s.groundEnd - s.groundNear;
@@ -250,6 +253,38 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   }
 
  private:
+  /// Marks in explainedRun_ every scanline of a run of consecutive foot-below-image scanlines
+  /// (neighbouring image columns, left to right, each filled by black from the bottom row up with
+  /// no column between them that saw the ground) of which at least one is explained. Such a run
+  /// is one body filling the bottom of the image (or bodies overlapping in view, nothing between
+  /// them seen): where its middle columns meet the obstacle mapped while its foot was in view, its
+  /// outer columns are the same body's sides, whose lines of sight pass beside the mapped front
+  /// arc (the map holds the foot points seen, not the hidden back and sides). Stamped on their
+  /// own, their segments' middles were a phantom between that obstacle and the robot.
+  void markExplainedRuns(const OccupancyLayer& layer, const std::vector<ObstacleScanline>& scanlines,
+                         const Eigen::Vector2d& position, const Eigen::Matrix2d& r, double now) {
+    explainedRun_.assign(scanlines.size(), 0);
+    if (params.explainedOccupancy >= 1.0) return;
+    auto belowImage = [](const ObstacleScanline& s) {
+      return s.endsOnObstacle && s.footBelowImage && s.groundNear.allFinite() && s.groundEnd.allFinite();
+    };
+    for (std::size_t k = 0; k < scanlines.size();) {
+      if (!belowImage(scanlines[k])) {
+        ++k;
+        continue;
+      }
+      std::size_t e = k;
+      bool found = false;
+      for (; e < scanlines.size() && belowImage(scanlines[e]); ++e)
+        found = found ||
+                explained(layer, position + r * scanlines[e].groundNear, position + r * scanlines[e].groundEnd, now);
+      if (found)
+        std::fill(explainedRun_.begin() + static_cast<std::ptrdiff_t>(k),
+                  explainedRun_.begin() + static_cast<std::ptrdiff_t>(e), 1);
+      k = e;
+    }
+  }
+
   /// True if a cell on the segment from `near` to `far` (field frame) is already mapped occupied
   /// (p above explainedOccupancy at `now`): "an obstacle somewhere on the segment" is then the
   /// obstacle mapped there while its foot was in view, and says nothing new about any cell.
@@ -294,10 +329,11 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   OccupancyLayer::Model model_ = OccupancyLayer::Model::counting;
   float hitLogOdds_ = 0.0f;
   float missLogOdds_ = 0.0f;
-  std::vector<std::uint32_t> stamp_;    ///< per cell: the cycle that last touched it
-  std::vector<float> weight_;           ///< per cell: largest Gaussian weight of the stamping cycle
-  std::vector<std::uint8_t> footSeen_;  ///< per cell: 1 if a seen foot's Gaussian, not only a segment, stamped it
-  std::vector<std::size_t> stamped_;    ///< cells stamped by a Gaussian this cycle
+  std::vector<std::uint32_t> stamp_;        ///< per cell: the cycle that last touched it
+  std::vector<float> weight_;               ///< per cell: largest Gaussian weight of the stamping cycle
+  std::vector<std::uint8_t> footSeen_;      ///< per cell: 1 if a seen foot's Gaussian, not only a segment, stamped it
+  std::vector<std::size_t> stamped_;        ///< cells stamped by a Gaussian this cycle
+  std::vector<std::uint8_t> explainedRun_;  ///< per scanline of the percept: 1 if in an explained run
   std::vector<Ray> rays_;
   std::uint32_t cycle_ = 0;
 };
