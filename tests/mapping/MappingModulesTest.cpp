@@ -255,6 +255,44 @@ TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
   EXPECT_GT(probabilityAt(alwaysLayer, {0.325, 0.025}, 1.33), 0.95);
 }
 
+// A body 0.4 m ahead, its front mapped while its foot was in view, then filling the bottom of the
+// image over three neighbouring columns: the middle column's segment meets the mapped front, the
+// outer ones (the body's sides) pass beside it. The run is one body: nothing is stamped on the
+// sides' segments, whose middles would be a phantom between it and the robot. A column between
+// them that saw the ground splits the run, and the outer segments are then stamped.
+TEST(VisionObstacleMapper, ARunOfFeetBelowTheImageIsExplainedByTheBodyItsMiddleMeets) {
+  const Eigen::Matrix2d covariance = Eigen::Vector2d(4e-4, 1e-4).asDiagonal();
+  auto below = [&](Eigen::Vector2d end) {
+    ObstacleScanline s = scanline(end, end, true, covariance);
+    s.footBelowImage = true;
+    s.groundNear = {0.125, 0.025};
+    return s;
+  };
+  const std::vector<ObstacleScanline> run = {below({0.525, 0.175}), below({0.525, 0.025}), below({0.525, -0.125})};
+  const Eigen::Vector2d leftMiddle(0.325, 0.1);
+  const Eigen::Vector2d rightMiddle(0.325, -0.05);
+  for (const bool split : {false, true}) {
+    Harness h(kVisionOnly);
+    h.percept().scanlines = {scanline({0.125, 0.025}, {0.425, 0.025}, true, covariance)};
+    h.cycle(1.0);
+    const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
+    const fovea::GridGeometry& g = layer.geometry;
+    ASSERT_GT(probabilityAt(layer, {0.425, 0.025}, 1.0), 0.95);
+    ASSERT_FALSE(layer.known(g.index(g.cellOf(leftMiddle)), 1.0));
+    std::vector<ObstacleScanline> percept = run;
+    // A column between the middle and the left side that saw the carpet up to a foot beyond.
+    if (split) percept.insert(percept.begin() + 1, scanline({0.6, 0.12}, {0.9, 0.2}, true, covariance));
+    h.percept().scanlines = percept;
+    h.cycle(1.033);
+    EXPECT_EQ(layer.known(g.index(g.cellOf(leftMiddle)), 1.033), split) << split;
+    if (split) {
+      EXPECT_GT(probabilityAt(layer, leftMiddle, 1.033), 0.7);
+    }
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(rightMiddle)), 1.033)) << split;
+    EXPECT_GT(probabilityAt(layer, {0.425, 0.025}, 1.033), 0.95);
+  }
+}
+
 TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {
   Harness h(kVisionOnly);
   const double nan = std::nan("");
