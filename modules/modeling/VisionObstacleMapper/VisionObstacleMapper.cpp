@@ -15,8 +15,9 @@
 //    a cell on the segment is already occupied (explainedOccupancy), that obstacle, mapped while
 //    its foot was in view, is the one below the image: nothing is added, so that no phantom
 //    appears between it and the robot. The same holds for every scanline of a run of neighbouring
-//    such columns one of which is explained: they are one body, and its sides' lines of sight
-//    pass beside the front arc the map holds (markExplainedRuns);
+//    such columns one of which is explained: they are one body, its sides' lines of sight pass
+//    beside the front arc the map holds, and their segments start at that front's range
+//    (markExplainedRuns);
 //  - every other scanline marks the cells of its Bresenham line from start to end free,
 //    (c_f) += 1 (a foot below the image saw no ground free).
 // Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
@@ -44,6 +45,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +61,8 @@
 #include "representations/platform/FrameInfo.h"
 
 namespace {
+
+constexpr double kExplained = -2.0;  ///< runRange_ of a scanline whose own segment is explained
 
 float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 
@@ -188,12 +192,20 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
       const bool segment = s.endsOnObstacle && s.footBelowImage;
       if (!segment) rays_.push_back({position + r * s.groundStart, position + r * s.groundEnd});
       if (!s.endsOnObstacle) continue;
-      if (segment && explainedRun_[k]) continue;
+      Eigen::Vector2d near = s.groundNear;  // robot frame
+      if (segment && runRange_[k] == kExplained) continue;
+      if (segment && runRange_[k] >= 0.0) {
+        // A neighbour in its run met the body's mapped front at this range: the foot is no nearer.
+        const double n = s.groundNear.norm();
+        const double f = s.groundEnd.norm();
+        const double t = f > n ? std::clamp((runRange_[k] - n) / (f - n), 0.0, 1.0) : 1.0;
+        near = s.groundNear + t * (s.groundEnd - s.groundNear);
+      }
       Eigen::Vector2d foot = s.groundEnd;  // robot frame
       Eigen::Matrix2d footCovariance = s.endCovariance;
-      const Eigen::Vector2d along = s.groundEnd - s.groundNear;
+      const Eigen::Vector2d along = s.groundEnd - near;
       if (segment) {
-        foot = 0.5 * (s.groundNear + s.groundEnd);
+        foot = 0.5 * (near + s.groundEnd);
         footCovariance += along * along.transpose() / 12.0;
       }
       const Eigen::Vector2d end = position + r * foot;
@@ -253,17 +265,19 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   }
 
  private:
-  /// Marks in explainedRun_ every scanline of a run of consecutive foot-below-image scanlines
-  /// (neighbouring image columns, left to right, each filled by black from the bottom row up with
-  /// no column between them that saw the ground) of which at least one is explained. Such a run
-  /// is one body filling the bottom of the image (or bodies overlapping in view, nothing between
-  /// them seen): where its middle columns meet the obstacle mapped while its foot was in view, its
-  /// outer columns are the same body's sides, whose lines of sight pass beside the mapped front
-  /// arc (the map holds the foot points seen, not the hidden back and sides). Stamped on their
-  /// own, their segments' middles were a phantom between that obstacle and the robot.
+  /// Per scanline, in runRange_: kExplained for a foot below the image whose segment meets an
+  /// obstacle already mapped (explained); for the other scanlines of its run, the nearest range
+  /// (m from the robot) at which a scanline of the run met it; -1 otherwise. A run is consecutive
+  /// foot-below-image scanlines (neighbouring image columns, left to right, each filled by black
+  /// from the bottom row up, no column between them that saw the ground): one body filling the
+  /// bottom of the image, or bodies overlapping in view with nothing seen between them. Its outer
+  /// columns are the body's sides, whose lines of sight pass beside the front arc the map holds
+  /// (the foot points seen, not the hidden sides): their foot is no nearer than that front, and
+  /// their segments start there. Stamped from the robot's body on, their middles were a phantom
+  /// between the body and the robot (look-at-ball, goal scene, seed 1: docs/navigation.md).
   void markExplainedRuns(const OccupancyLayer& layer, const std::vector<ObstacleScanline>& scanlines,
                          const Eigen::Vector2d& position, const Eigen::Matrix2d& r, double now) {
-    explainedRun_.assign(scanlines.size(), 0);
+    runRange_.assign(scanlines.size(), -1.0);
     if (params.explainedOccupancy >= 1.0) return;
     auto belowImage = [](const ObstacleScanline& s) {
       return s.endsOnObstacle && s.footBelowImage && s.groundNear.allFinite() && s.groundEnd.allFinite();
@@ -274,25 +288,38 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         continue;
       }
       std::size_t e = k;
-      bool found = false;
-      for (; e < scanlines.size() && belowImage(scanlines[e]); ++e)
-        found = found ||
-                explained(layer, position + r * scanlines[e].groundNear, position + r * scanlines[e].groundEnd, now);
-      if (found)
-        std::fill(explainedRun_.begin() + static_cast<std::ptrdiff_t>(k),
-                  explainedRun_.begin() + static_cast<std::ptrdiff_t>(e), 1);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (; e < scanlines.size() && belowImage(scanlines[e]); ++e) {
+        const double range = explained(layer, position + r * scanlines[e].groundNear,
+                                       position + r * scanlines[e].groundEnd, position, now);
+        if (range < 0.0) continue;
+        runRange_[e] = kExplained;
+        nearest = std::min(nearest, range);
+      }
+      if (std::isfinite(nearest)) {
+        for (std::size_t m = k; m < e; ++m)
+          if (runRange_[m] != kExplained) runRange_[m] = nearest;
+      }
       k = e;
     }
   }
 
-  /// True if a cell on the segment from `near` to `far` (field frame) is already mapped occupied
-  /// (p above explainedOccupancy at `now`): "an obstacle somewhere on the segment" is then the
-  /// obstacle mapped there while its foot was in view, and says nothing new about any cell.
-  bool explained(const OccupancyLayer& layer, const Eigen::Vector2d& near, const Eigen::Vector2d& far,
-                 double now) const {
-    bool found = false;
+  /// The distance from `origin` of the nearest cell on the segment from `near` to `far` (field
+  /// frame) that is already mapped occupied (p above explainedOccupancy at `now`), -1 if none: "an
+  /// obstacle somewhere on the segment" is then the obstacle mapped there while its foot was in
+  /// view, and says nothing new about any cell.
+  double explained(const OccupancyLayer& layer, const Eigen::Vector2d& near, const Eigen::Vector2d& far,
+                   const Eigen::Vector2d& origin, double now) const {
+    double found = -1.0;
     fovea::bresenhamLine(layer.geometry, near, far, [&](int column, int row) {
-      if (!found && layer.probability(layer.geometry.index(column, row), now) > params.explainedOccupancy) found = true;
+      if (found >= 0.0) return;
+      // The evidence's own occupancy, p before the fading: fading says how current the cell is,
+      // not whether an obstacle was seen there, and the faded p fell below explainedOccupancy
+      // 2.4 s after the last look, while the gaze was elsewhere.
+      const std::size_t i = layer.geometry.index(column, row);
+      const double reliability = layer.reliability(i, now);
+      if (reliability > 0.0 && 0.5 + (layer.probability(i, now) - 0.5) / reliability > params.explainedOccupancy)
+        found = (layer.geometry.centreOf({column, row}) - origin).norm();
     });
     return found;
   }
@@ -329,11 +356,11 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   OccupancyLayer::Model model_ = OccupancyLayer::Model::counting;
   float hitLogOdds_ = 0.0f;
   float missLogOdds_ = 0.0f;
-  std::vector<std::uint32_t> stamp_;        ///< per cell: the cycle that last touched it
-  std::vector<float> weight_;               ///< per cell: largest Gaussian weight of the stamping cycle
-  std::vector<std::uint8_t> footSeen_;      ///< per cell: 1 if a seen foot's Gaussian, not only a segment, stamped it
-  std::vector<std::size_t> stamped_;        ///< cells stamped by a Gaussian this cycle
-  std::vector<std::uint8_t> explainedRun_;  ///< per scanline of the percept: 1 if in an explained run
+  std::vector<std::uint32_t> stamp_;    ///< per cell: the cycle that last touched it
+  std::vector<float> weight_;           ///< per cell: largest Gaussian weight of the stamping cycle
+  std::vector<std::uint8_t> footSeen_;  ///< per cell: 1 if a seen foot's Gaussian, not only a segment, stamped it
+  std::vector<std::size_t> stamped_;    ///< cells stamped by a Gaussian this cycle
+  std::vector<double> runRange_;        ///< per scanline of the percept: markExplainedRuns
   std::vector<Ray> rays_;
   std::uint32_t cycle_ = 0;
 };
