@@ -243,6 +243,11 @@ TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
   for (int k = 1; k <= 10; ++k) seen.cycle(1.0 + 0.033 * k);
   EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.33), 0.5 + 0.5 * (1.0 - 0.33 / 4.0), 1e-3);
   EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.33));
+  // Three seconds after the last look the foot's cell has faded to 0.625, below 0.7, and still
+  // explains the segment: the fading says how current the evidence is, not that nothing was seen.
+  seen.cycle(4.0);
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 4.0), 0.625, 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 4.0));
   // Without that rule the segment is stamped, and still its undecided rim does not wear the foot
   // down (ten rim updates of (0.62, 0.38) would take it to 0.65, below a planner's 0.7).
   Harness always(kVisionOnly, {{"VisionObstacleMapper", {{"explainedOccupancy", YAML::Node(1.0)}}}});
@@ -256,11 +261,13 @@ TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
 }
 
 // A body 0.4 m ahead, its front mapped while its foot was in view, then filling the bottom of the
-// image over three neighbouring columns: the middle column's segment meets the mapped front, the
-// outer ones (the body's sides) pass beside it. The run is one body: nothing is stamped on the
-// sides' segments, whose middles would be a phantom between it and the robot. A column between
-// them that saw the ground splits the run, and the outer segments are then stamped.
-TEST(VisionObstacleMapper, ARunOfFeetBelowTheImageIsExplainedByTheBodyItsMiddleMeets) {
+// image over three neighbouring columns: the middle column's segment meets the mapped front (0.43
+// m from the robot), the outer ones (the body's sides) pass beside it. The run is one body: the
+// middle adds nothing, and the sides' feet are no nearer than its front, so their segments start
+// at 0.43 m; from the robot's body on, their middles (0.33 m) would be a phantom between the body
+// and the robot. A column between them that saw the ground splits the run: the left side is then
+// a foot of its own, anywhere from the robot's body on.
+TEST(VisionObstacleMapper, ARunOfFeetBelowTheImageStartsAtTheBodyItsMiddleMeets) {
   const Eigen::Matrix2d covariance = Eigen::Vector2d(4e-4, 1e-4).asDiagonal();
   auto below = [&](Eigen::Vector2d end) {
     ObstacleScanline s = scanline(end, end, true, covariance);
@@ -289,6 +296,8 @@ TEST(VisionObstacleMapper, ARunOfFeetBelowTheImageIsExplainedByTheBodyItsMiddleM
       EXPECT_GT(probabilityAt(layer, leftMiddle, 1.033), 0.7);
     }
     EXPECT_FALSE(layer.known(g.index(g.cellOf(rightMiddle)), 1.033)) << split;
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(0.375, -0.075))), 1.033)) << split;
+    EXPECT_GT(probabilityAt(layer, {0.47, -0.104}, 1.033), 0.6) << split;  // the right side, beyond the front
     EXPECT_GT(probabilityAt(layer, {0.425, 0.025}, 1.033), 0.95);
   }
 }
