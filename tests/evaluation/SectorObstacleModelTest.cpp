@@ -78,6 +78,22 @@ TEST(SectorObstacleModel, ReportsTheNearestEndpointAtTheSectorCentre) {
   EXPECT_FALSE(h.model().fieldValid);
 }
 
+// A walker at the robot's feet fills the image's bottom row: its foot lies between the robot's
+// body (0.12 m) and the bottom row's ground (0.52 m). The sector holds the segment's middle,
+// 0.32 m, not the bottom row, which is beyond a walker whose front is at 0.2-0.4 m.
+TEST(SectorObstacleModel, AFootBelowTheImageIsAtItsSegmentsMiddle) {
+  Harness h(false);
+  ObstacleScanline s;
+  s.groundStart = s.groundEnd = {0.52, 0.0};
+  s.groundNear = {0.12, 0.0};
+  s.endsOnObstacle = true;
+  s.footBelowImage = true;
+  h.get<ObstaclePercept>().scanlines = {s};
+  h.step(0.1);
+  ASSERT_EQ(h.model().obstacles.size(), 1u);
+  EXPECT_NEAR(h.model().obstacles.front().relative.norm(), 0.32, 1e-9);
+}
+
 TEST(SectorObstacleModel, IgnoresObstaclesBeyondItsRadius) {
   Harness h(false);
   h.see({2.8, 0.0});
@@ -128,7 +144,8 @@ TEST(SectorObstacleModel, MovesWithOdometry) {
   EXPECT_NEAR(turned.x(), (seen - Eigen::Vector2d(0.5, 0.0)).y(), 1e-9);
   EXPECT_NEAR(turned.y(), -(seen - Eigen::Vector2d(0.5, 0.0)).x(), 1e-9);
   // Now in the sector to the robot's right, where a new observation would land too.
-  const auto k = static_cast<std::size_t>(std::floor((std::atan2(turned.y(), turned.x()) + std::numbers::pi) / kSector));
+  const auto k =
+      static_cast<std::size_t>(std::floor((std::atan2(turned.y(), turned.x()) + std::numbers::pi) / kSector));
   EXPECT_GT(h.model().sectors.at(k).seenCount, 0);
 }
 

@@ -8,7 +8,8 @@
 //  2. Ageing: at every multiple of ageingInterval seconds of FrameInfo time each seen count drops
 //     by one; a sector at zero is empty.
 //  3. Observation: each ObstaclePercept scanline that ended on an obstacle within maxDistance
-//     votes for the sector of its endpoint's bearing; per sector the nearest endpoint of the cycle
+//     votes for the sector of its endpoint's bearing (a foot below the image: the middle of the
+//     segment it can lie on, groundNear .. groundEnd); per sector the nearest endpoint of the cycle
 //     replaces the stored point, at the sector's centre bearing (the model stores a distance per
 //     sector, which is where its quantisation error comes from), and the seen count rises by one
 //     up to maxSeenCount. Free scanlines clear nothing: a ray passing beside an obstacle in the
@@ -145,9 +146,14 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
     nearest_.assign(count_, params.maxDistance + 1.0);
     for (const ObstacleScanline& s : percept_->scanlines) {
       if (!s.endsOnObstacle || !s.groundEnd.allFinite()) continue;
-      const double d = s.groundEnd.norm();
+      // A foot below the image lies anywhere between groundNear and groundEnd: the middle is at
+      // most half that segment off wherever it is, the bottom row's point (groundEnd) up to all
+      // of it, beyond the obstacle's front (the grid's VisionObstacleMapper uses the same middle).
+      const bool below = s.footBelowImage && s.groundNear.allFinite();
+      const Eigen::Vector2d foot = below ? Eigen::Vector2d(0.5 * (s.groundNear + s.groundEnd)) : s.groundEnd;
+      const double d = foot.norm();
       if (!(d > 0.0) || d > params.maxDistance) continue;
-      double& best = nearest_[sectorOf(s.groundEnd)];
+      double& best = nearest_[sectorOf(foot)];
       best = std::min(best, d);
     }
     for (std::size_t k = 0; k < count_; ++k) {
