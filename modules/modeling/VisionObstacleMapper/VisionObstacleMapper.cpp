@@ -12,12 +12,12 @@
 //    centred on the segment's middle with the segment's variance L^2 / 12 added along it, and
 //    laid only on cells whose centres lie alongside the segment. The middle is at most L / 2 off
 //    wherever the foot is; the far end, where such a scanline used to be stamped, up to L. Where
-//    a cell on the segment is already occupied (explainedOccupancy), that obstacle, mapped while
-//    its foot was in view, is the one below the image: nothing is added, so that no phantom
-//    appears between it and the robot. The same holds for every scanline of a run of neighbouring
-//    such columns one of which is explained: they are one body, its sides' lines of sight pass
-//    beside the front arc the map holds, and their segments start at that front's range
-//    (markExplainedRuns);
+//    a cell on the segment is already occupied (explainedOccupancy, on the evidence before the
+//    fading), that obstacle, mapped while its foot was in view, is the one below the image:
+//    nothing is added, so that no phantom appears between it and the robot. The other scanlines
+//    of a run of neighbouring such columns one of which is explained are the same body's sides,
+//    whose lines of sight pass beside the front arc the map holds: their segments start at that
+//    front's range (markExplainedRuns);
 //  - every other scanline marks the cells of its Bresenham line from start to end free,
 //    (c_f) += 1 (a foot below the image saw no ground free).
 // Update rule: each cell changes at most once per cycle, and occupied wins over free. The mapper
@@ -99,9 +99,9 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         .withUnit("s")
         .range(0.0, 3600.0);
     d.parameter("updateRule", &Params::updateRule, "'counting' (the paper's model) or 'octomap' (clamped log-odds)");
-    d.parameter(
-         "explainedOccupancy", &Params::explainedOccupancy,
-         "a foot below the image adds nothing where a cell on its segment is above this occupancy; 1: always adds")
+    d.parameter("explainedOccupancy", &Params::explainedOccupancy,
+                "a foot below the image adds nothing where a cell on its segment holds evidence above this occupancy "
+                "(before the fading); 1: always adds")
         .range(0.5, 1.0);
     d.parameter("stampSigmas", &Params::stampSigmas,
                 "Mahalanobis radius out to which an obstacle endpoint adds evidence")
