@@ -201,6 +201,107 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
   EXPECT_FLOAT_EQ(layer.cells[obstacle].free + layer.cells[obstacle].occupied, 2.0f);
 }
 
+// A walker's feet below the image: the scanline says "an obstacle between the robot's body
+// (0.12 m) and the bottom row's ground (0.52 m)". The evidence lies along that segment, peaked in
+// its middle, frees nothing on it, and claims nothing beyond its ends.
+TEST(VisionObstacleMapper, AFootBelowTheImageIsStampedAlongItsSegment) {
+  Harness h(kVisionOnly);
+  ObstacleScanline s = scanline({0.525, 0.025}, {0.525, 0.025}, true, Eigen::Vector2d(4e-4, 1e-4).asDiagonal());
+  s.footBelowImage = true;
+  s.groundNear = {0.125, 0.025};
+  h.percept().scanlines = {s};
+  h.cycle(1.0);
+  const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
+  const fovea::GridGeometry& g = layer.geometry;
+  // The segment's middle, 0.325 m, is certain; its ends are undecided evidence, nothing is free.
+  EXPECT_NEAR(probabilityAt(layer, {0.325, 0.025}, 1.0), 1.0, 1e-3);
+  for (double x = 0.125; x < 0.53; x += 0.05) {
+    const std::size_t i = g.index(g.cellOf(Eigen::Vector2d(x, 0.025)));
+    EXPECT_TRUE(layer.known(i, 1.0)) << x;
+    EXPECT_GE(layer.probability(i, 1.0), 0.5) << x;
+  }
+  EXPECT_GT(probabilityAt(layer, {0.325, 0.025}, 1.0), probabilityAt(layer, {0.525, 0.025}, 1.0) + 0.2);
+  EXPECT_GT(probabilityAt(layer, {0.225, 0.025}, 1.0), 0.7);  // a planner keeps out of it
+  EXPECT_GT(probabilityAt(layer, {0.425, 0.025}, 1.0), 0.7);
+  // Nothing beyond the ends: the Gaussian's tails along the line of sight are cut off there.
+  for (const double x : {0.025, 0.075, 0.575, 0.625})
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(x, 0.025))), 1.0)) << x;
+  // The same scanline with its foot seen (the old reading of it) is stamped at the bottom row.
+  Harness seen(kVisionOnly);
+  ObstacleScanline foot = s;
+  foot.footBelowImage = false;
+  foot.groundNear = foot.groundEnd;
+  seen.percept().scanlines = {foot};
+  seen.cycle(1.0);
+  const OccupancyLayer& seenLayer = seen.layer("VisionObstacleLayer");
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.0), 1.0, 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.0));
+  // The foot, once seen there, then below the image: the obstacle mapped on the segment explains
+  // it, nothing is added (the cell only fades with the time since it was seen) and no phantom
+  // appears between it and the robot.
+  seen.percept().scanlines = {s};
+  for (int k = 1; k <= 10; ++k) seen.cycle(1.0 + 0.033 * k);
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 1.33), 0.5 + 0.5 * (1.0 - 0.33 / 4.0), 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 1.33));
+  // Three seconds after the last look the foot's cell has faded to 0.625, below 0.7, and still
+  // explains the segment: the fading says how current the evidence is, not that nothing was seen.
+  seen.cycle(4.0);
+  EXPECT_NEAR(probabilityAt(seenLayer, {0.525, 0.025}, 4.0), 0.625, 1e-3);
+  EXPECT_FALSE(seenLayer.known(g.index(g.cellOf(Eigen::Vector2d(0.325, 0.025))), 4.0));
+  // Without that rule the segment is stamped, and still its undecided rim does not wear the foot
+  // down (ten rim updates of (0.62, 0.38) would take it to 0.65, below a planner's 0.7).
+  Harness always(kVisionOnly, {{"VisionObstacleMapper", {{"explainedOccupancy", YAML::Node(1.0)}}}});
+  always.percept().scanlines = {foot};
+  always.cycle(1.0);
+  always.percept().scanlines = {s};
+  for (int k = 1; k <= 10; ++k) always.cycle(1.0 + 0.033 * k);
+  const OccupancyLayer& alwaysLayer = always.layer("VisionObstacleLayer");
+  EXPECT_GT(probabilityAt(alwaysLayer, {0.525, 0.025}, 1.33), 0.95);
+  EXPECT_GT(probabilityAt(alwaysLayer, {0.325, 0.025}, 1.33), 0.95);
+}
+
+// A body 0.4 m ahead, its front mapped while its foot was in view, then filling the bottom of the
+// image over three neighbouring columns: the middle column's segment meets the mapped front (0.43
+// m from the robot), the outer ones (the body's sides) pass beside it. The run is one body: the
+// middle adds nothing, and the sides' feet are no nearer than its front, so their segments start
+// at 0.43 m; from the robot's body on, their middles (0.33 m) would be a phantom between the body
+// and the robot. A column between them that saw the ground splits the run: the left side is then
+// a foot of its own, anywhere from the robot's body on.
+TEST(VisionObstacleMapper, ARunOfFeetBelowTheImageStartsAtTheBodyItsMiddleMeets) {
+  const Eigen::Matrix2d covariance = Eigen::Vector2d(4e-4, 1e-4).asDiagonal();
+  auto below = [&](Eigen::Vector2d end) {
+    ObstacleScanline s = scanline(end, end, true, covariance);
+    s.footBelowImage = true;
+    s.groundNear = {0.125, 0.025};
+    return s;
+  };
+  const std::vector<ObstacleScanline> run = {below({0.525, 0.175}), below({0.525, 0.025}), below({0.525, -0.125})};
+  const Eigen::Vector2d leftMiddle(0.325, 0.1);
+  const Eigen::Vector2d rightMiddle(0.325, -0.05);
+  for (const bool split : {false, true}) {
+    Harness h(kVisionOnly);
+    h.percept().scanlines = {scanline({0.125, 0.025}, {0.425, 0.025}, true, covariance)};
+    h.cycle(1.0);
+    const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
+    const fovea::GridGeometry& g = layer.geometry;
+    ASSERT_GT(probabilityAt(layer, {0.425, 0.025}, 1.0), 0.95);
+    ASSERT_FALSE(layer.known(g.index(g.cellOf(leftMiddle)), 1.0));
+    std::vector<ObstacleScanline> percept = run;
+    // A column between the middle and the left side that saw the carpet up to a foot beyond.
+    if (split) percept.insert(percept.begin() + 1, scanline({0.6, 0.12}, {0.9, 0.2}, true, covariance));
+    h.percept().scanlines = percept;
+    h.cycle(1.033);
+    EXPECT_EQ(layer.known(g.index(g.cellOf(leftMiddle)), 1.033), split) << split;
+    if (split) {
+      EXPECT_GT(probabilityAt(layer, leftMiddle, 1.033), 0.7);
+    }
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(rightMiddle)), 1.033)) << split;
+    EXPECT_FALSE(layer.known(g.index(g.cellOf(Eigen::Vector2d(0.375, -0.075))), 1.033)) << split;
+    EXPECT_GT(probabilityAt(layer, {0.47, -0.104}, 1.033), 0.6) << split;  // the right side, beyond the front
+    EXPECT_GT(probabilityAt(layer, {0.425, 0.025}, 1.033), 0.95);
+  }
+}
+
 TEST(VisionObstacleMapper, NonFinitePerceptsAreSkippedAndCounted) {
   Harness h(kVisionOnly);
   const double nan = std::nan("");
