@@ -29,8 +29,9 @@ struct OccupancyCell {
 ///
 /// Occupancy follows the paper's equation (1), a counting model with a reliability r:
 ///   p = 0.5                                   if c_f + c_o = 0,
-///   p = c_o / (c_f + c_o) * r + 0.5 - r / 2   otherwise,
-/// (the log-odds model replaces c_o / (c_f + c_o) by 1 / (1 + exp(-logOdds))).
+///   p = c_o / (c_f + c_o + c_0) * r + 0.5 - r / 2   otherwise,
+/// with c_0 = freePrior (0 in the paper; the log-odds model replaces the ratio by
+/// 1 / (1 + exp(-logOdds))).
 /// Reliability decays linearly with the time since the cell was last observed,
 ///   r = max(0, 1 - (now - lastObserved) / reliabilityTimeout),
 /// so a cell fades to 0.5 over reliabilityTimeout seconds; when r reaches zero the cell counts as
@@ -52,6 +53,11 @@ struct OccupancyLayer {
   /// that old evidence is forgotten geometrically and a moved obstacle clears in bounded time.
   /// 0: unlimited (the paper's model).
   double evidenceLimit = 0.0;
+  /// Counting model: c_0, free evidence (a weighted count) that every observed cell holds before
+  /// its first observation: occupancy is c_o / (c_f + c_o + c_0), so a cell needs repeated
+  /// occupied evidence to approach 1. 0: the paper's model, where one stamp makes a fresh cell
+  /// fully occupied.
+  double freePrior = 0.0;
   double logOddsMin = -1.99243;      ///< log-odds clamp, logit(0.12) (OctoMap's default)
   double logOddsMax = 3.47610;       ///< log-odds clamp, logit(0.97) (OctoMap's default)
   std::vector<OccupancyCell> cells;  ///< row-major, geometry.cellCount() entries
@@ -83,7 +89,7 @@ struct OccupancyLayer {
     const double r = reliability(i, now);
     if (r <= 0.0) return 0.5;
     const OccupancyCell& c = cells[i];
-    const double ratio = model == Model::counting ? c.occupied / (c.free + c.occupied)
+    const double ratio = model == Model::counting ? c.occupied / (c.free + c.occupied + freePrior)
                                                   : 1.0 / (1.0 + std::exp(-static_cast<double>(c.logOdds)));
     return ratio * r + 0.5 - 0.5 * r;
   }
@@ -176,8 +182,8 @@ struct OccupancyLayer {
   template <class Archive>
   void serialize(Archive& ar) {
     ar(CEREAL_NVP(geometry), CEREAL_NVP(model), CEREAL_NVP(reliabilityTimeout), CEREAL_NVP(evidenceLimit),
-       CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time),
+       CEREAL_NVP(freePrior), CEREAL_NVP(logOddsMin), CEREAL_NVP(logOddsMax), CEREAL_NVP(cells), CEREAL_NVP(time),
        CEREAL_NVP(rejectedObservations));
   }
 };
-FOVEA_REPRESENTATION(OccupancyLayer, 1);
+FOVEA_REPRESENTATION(OccupancyLayer, 2);

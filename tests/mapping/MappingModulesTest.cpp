@@ -121,8 +121,12 @@ TEST(VisionObstacleMapper, MarksTheCellsAlongAFreeRay) {
   EXPECT_DOUBLE_EQ(probabilityAt(layer, {1.0, 0.01}, 5.0), 0.5);
 }
 
+// The stamp's geometry, read off one frame with the paper's model (no freePrior), where a cell's
+// p = 0.5 + w / 2 is its weight.
+const Parameters kPaperModel = {{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.0)}}}};
+
 TEST(VisionObstacleMapper, ObstacleGaussianLandsInFieldCoordinatesForARotatedPose) {
-  Harness h(kVisionOnly);
+  Harness h(kVisionOnly, kPaperModel);
   h.pose().x = 1.0;
   h.pose().y = -0.5;
   h.pose().theta = std::numbers::pi / 2;
@@ -158,8 +162,8 @@ TEST(VisionObstacleMapper, ObstacleGaussianLandsInFieldCoordinatesForARotatedPos
 }
 
 TEST(VisionObstacleMapper, PoseCovarianceWidensTheEndpoint) {
-  Harness narrow(kVisionOnly);
-  Harness wide(kVisionOnly);
+  Harness narrow(kVisionOnly, kPaperModel);
+  Harness wide(kVisionOnly, kPaperModel);
   wide.pose().covariance = Eigen::Vector3d(0.0, 0.0, 0.01).asDiagonal();  // 0.1 rad heading sigma
   const Eigen::Vector2d end(2.01, 0.01);
   for (Harness* h : {&narrow, &wide}) {
@@ -191,7 +195,8 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   const fovea::GridGeometry& g = layer.geometry;
   const std::size_t obstacle = g.index(g.cellOf(Eigen::Vector2d(2.025, 0.025)));
-  EXPECT_DOUBLE_EQ(layer.probability(obstacle, 1.0), 1.0);
+  // One certain stamp: c_o / (c_f + c_o + c_0) with the module's freePrior c_0 = 0.5.
+  EXPECT_NEAR(layer.probability(obstacle, 1.0), 1.0 / 1.5, 1e-9);
   EXPECT_FLOAT_EQ(layer.cells[obstacle].free + layer.cells[obstacle].occupied, 1.0f);
   const std::size_t beyond = g.index(g.cellOf(Eigen::Vector2d(2.6, 0.025)));
   EXPECT_FLOAT_EQ(layer.cells[beyond].free, 1.0f);
@@ -333,7 +338,9 @@ TEST(ObstacleMapFusion, ExtractsConnectedObstacles) {
   const Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.0009;  // 3 cm sigma
   h.percept().scanlines = {scanline({0.2, 0.0}, {1.513, 0.412}, true, covariance),
                            scanline({0.2, 0.0}, {1.0, -1.2}, true, covariance)};
-  for (int k = 0; k < 5; ++k) h.cycle(1.0 + 0.033 * k);
+  // A third of a second: with the mapper's freePrior the narrow stamps' neighbour cells
+  // (w of about 0.5) cross 0.7 after 8 frames (c_o / (c_f + c_o + 0.5) > 0.7).
+  for (int k = 0; k < 10; ++k) h.cycle(1.0 + 0.033 * k);
   const ObstacleList& list = h.get<ObstacleList>();
   // 4 goal posts, 2 poles, 2 vision obstacles.
   ASSERT_EQ(list.obstacles.size(), 8u);
@@ -456,11 +463,65 @@ TEST(ObstacleMapFusion, OneRobotStaysOneObstacle) {
     for (int k = 0; k < 60; ++k) {
       h.percept().scanlines = robotSeenFromOrigin(robot, &noise);
       h.cycle(1.0 + 0.033 * k);
+      if (k == 0) continue;  // one frame is no obstacle yet (freePrior)
       const std::vector<Obstacle> near = obstaclesNear(h.get<ObstacleList>(), robot, 0.6);
       ASSERT_EQ(near.size(), 1u) << "cycle " << k;
       EXPECT_LT((near[0].centroid - robot).norm(), 0.3);
     }
   }
+}
+
+// A robot seen in one frame only (a partial robot at the image's border, a shadow) and then never
+// again: its cells lie outside the view, no ray frees them, only the reliability decay lets them go.
+TEST(VisionObstacleMapper, OneFrameOfAFalseRobotIsNoObstacle) {
+  const Eigen::Vector2d robot(1.2, 0.9);
+  auto listedCycles = [&](const Parameters& parameters) {
+    Harness h(kFused, parameters);
+    int listed = 0;
+    for (int k = 0; k < 150; ++k) {
+      h.percept().scanlines = k == 0 ? robotSeenFromOrigin(robot) : std::vector<ObstacleScanline>{};
+      h.cycle(1.0 + 0.033 * k);
+      if (!obstaclesNear(h.get<ObstacleList>(), robot, 0.6).empty()) ++listed;
+    }
+    return listed;
+  };
+  // The module's default (freePrior 0.5): never an obstacle.
+  EXPECT_EQ(listedCycles({}), 0);
+  EXPECT_EQ(listedCycles(defaultFusion()), 0);
+  // The paper's counting model: an obstacle for 2.4 s (until r = 0.4), 73 cycles.
+  EXPECT_EQ(listedCycles({{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.0)}}}}), 73);
+}
+
+// A robot that is there: listed from the second frame on where the cells were unknown, and
+// within 14 frames (0.46 s) where the camera had seen the floor free for seconds (the evidence
+// limit of configs/default.yaml; 13 frames without the prior).
+TEST(VisionObstacleMapper, ConsistentFramesAreAnObstacleWithinCycles) {
+  const Eigen::Vector2d robot(1.5, 0.3);
+  auto firstListed = [&](const Parameters& parameters, int freeFrames) {
+    Harness h(kFused, parameters);
+    const double bearing = std::atan2(robot.y(), robot.x());
+    for (int k = 0; k < freeFrames; ++k) {
+      h.percept().scanlines.clear();
+      for (double b = bearing - 0.15; b < bearing + 0.15; b += 0.01)
+        h.percept().scanlines.push_back(
+            scanline({0.2 * std::cos(b), 0.2 * std::sin(b)}, {3.0 * std::cos(b), 3.0 * std::sin(b)}));
+      h.cycle(1.0 + 0.033 * k);
+    }
+    for (int k = 0; k < 60; ++k) {
+      h.percept().scanlines = robotSeenFromOrigin(robot);
+      h.cycle(1.0 + 0.033 * (freeFrames + k));
+      const std::vector<Obstacle> near = obstaclesNear(h.get<ObstacleList>(), robot, 0.3);
+      if (!near.empty()) return k + 1;
+    }
+    return -1;
+  };
+  EXPECT_EQ(firstListed({}, 0), 2);
+  EXPECT_EQ(firstListed(defaultFusion(), 0), 2);
+  EXPECT_EQ(firstListed(defaultFusion(), 60), 14);
+  const Parameters paper = {
+      {"VisionObstacleMapper", {{"freePrior", YAML::Node(0.0)}, {"evidenceLimit", YAML::Node(10.0)}}}};
+  EXPECT_EQ(firstListed(paper, 0), 1);
+  EXPECT_EQ(firstListed(paper, 60), 13);
 }
 
 TEST(ObstacleMapFusion, ARobotBesideAPostIsAnObstacleOfItsOwn) {

@@ -77,6 +77,26 @@ TEST(OccupancyLayer, EvidenceLimitKeepsTheRatioAndForgets) {
   EXPECT_LT(layer.probability(0, 0.0), 0.5);
 }
 
+TEST(OccupancyLayer, FreePriorNeedsRepeatedOccupiedEvidence) {
+  OccupancyLayer layer = makeLayer(4.0);
+  layer.freePrior = 0.5;
+  EXPECT_DOUBLE_EQ(layer.probability(0, 1.0), 0.5);  // unobserved: unknown, as without the prior
+  // One certain stamp on a fresh cell: c_o / (c_o + c_0) = 1 / 1.5, below the fusion's 0.7; the
+  // paper's model would say 1.
+  layer.observe(0, 1.0, 1.0f, 0.0f, 0.0f);
+  EXPECT_NEAR(layer.probability(0, 1.0), 2.0 / 3.0, 1e-6);
+  // A second one: 2 / 2.5.
+  layer.observe(0, 1.033, 1.0f, 0.0f, 0.0f);
+  EXPECT_NEAR(layer.probability(0, 1.033), 0.8, 1e-6);
+  // Free space stays free: 0 / (1 + 0.5).
+  layer.observe(1, 1.0, 0.0f, 1.0f, 0.0f);
+  EXPECT_DOUBLE_EQ(layer.probability(1, 1.0), 0.0);
+  // With the evidence limit a cell seen occupied all the time saturates at 10 / 10.5.
+  layer.evidenceLimit = 10.0;
+  for (int k = 0; k < 30; ++k) layer.observe(2, 1.0, 1.0f, 0.0f, 0.0f);
+  EXPECT_NEAR(layer.probability(2, 1.0), 10.0 / 10.5, 1e-6);
+}
+
 TEST(OccupancyLayer, LogOddsModelClampsLikeOctoMap) {
   OccupancyLayer layer = makeLayer(0.0);
   layer.model = OccupancyLayer::Model::logOdds;

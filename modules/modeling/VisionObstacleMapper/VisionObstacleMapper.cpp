@@ -59,6 +59,7 @@ struct VisionObstacleMapperParameters {
   std::string updateRule = "counting";
   double stampSigmas = 3.0;          ///< Mahalanobis radius of the endpoint Gaussian
   double evidenceLimit = 0.0;        ///< largest c_f + c_o per cell, 0: unlimited
+  double freePrior = 0.5;            ///< c_0, free evidence a cell holds before it is observed
   double maxEndpointSigma = 1.0;     ///< m
   bool usePoseCovariance = true;
   double hitProbability = 0.7;       ///< octomap rule
@@ -84,6 +85,10 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     d.parameter("evidenceLimit", &Params::evidenceLimit,
                 "counting rule: largest c_f + c_o per cell, older evidence is scaled down beyond it; 0: unlimited")
         .range(0.0, 1e9);
+    d.parameter("freePrior", &Params::freePrior,
+                "counting rule: free evidence c_0 a cell holds before it is observed, p = c_o / (c_f + c_o + c_0), "
+                "so that one frame's stamp is no obstacle; 0: the paper's model")
+        .range(0.0, 100.0);
     d.parameter("maxEndpointSigma", &Params::maxEndpointSigma,
                 "scanlines whose endpoint standard deviation (largest axis, robot frame) exceeds this are skipped")
         .withUnit("m")
@@ -222,6 +227,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     layer.model = model_;
     layer.reliabilityTimeout = params.reliabilityTimeout;
     layer.evidenceLimit = params.evidenceLimit;
+    layer.freePrior = params.freePrior;
     layer.logOddsMin = logit(params.clampMin);
     layer.logOddsMax = logit(params.clampMax);
     if (grid == layer.geometry && layer.cells.size() == grid.cellCount()) return;
