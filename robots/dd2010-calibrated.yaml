@@ -65,10 +65,12 @@ errors:
   # worn competition servos.
   headBacklash: [0.0087, 0.0087]
   # Camera calibration error fixed for a run: what remains after a manual calibration of the
-  # camera's mounting, drawn per run (seed). Assumption: 0.2 deg in each axis, a careful
-  # calibration. At 0.5 deg of tilt the SelfLocator's position RMSE on Table I's scene grew from
-  # 0.1 m to 1.1 m (docs/experiments.md), so 0.5 deg would measure localization, not mapping.
-  calibrationSigma: [0.0035, 0.0035, 0.0035]
+  # camera's mounting, drawn per run (seed). Assumption: 0.5 deg in each axis, a few tenths of a
+  # degree as a careful manual calibration leaves. FITTED (Table I's sector column at 1 m, with
+  # the grid's false positives gone; docs/experiments.md): 0.2 deg before, when 0.5 deg made the
+  # SelfLocator's position RMSE on Table I's scene 1.1 m; on the line-localizing SelfLocator it is
+  # 0.05 m.
+  calibrationSigma: [0.0087, 0.0087, 0.0087]
   # IMU: attitude from a filtered accelerometer and rate gyros over the RS232 link. Assumption:
   # 15 ms latency; drift 0.001 rad/sqrt(s) (a few tenths of a degree over a minute).
   imuLatency: 0.015
