@@ -78,6 +78,7 @@ struct VisionObstacleMapperParameters {
   /// navigation figures (fitted-values list, docs/experiments.md).
   double explainedOccupancy = 0.7;
   double evidenceLimit = 0.0;     ///< largest c_f + c_o per cell, 0: unlimited
+  double freePrior = 0.5;         ///< c_0, free evidence a cell holds before it is observed
   double maxEndpointSigma = 1.0;  ///< m
   bool usePoseCovariance = true;
   double hitProbability = 0.7;   ///< octomap rule
@@ -109,6 +110,10 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     d.parameter("evidenceLimit", &Params::evidenceLimit,
                 "counting rule: largest c_f + c_o per cell, older evidence is scaled down beyond it; 0: unlimited")
         .range(0.0, 1e9);
+    d.parameter("freePrior", &Params::freePrior,
+                "counting rule: free evidence c_0 a cell holds before it is observed, p = c_o / (c_f + c_o + c_0), "
+                "so that one frame's stamp is no obstacle; 0: the paper's model")
+        .range(0.0, 100.0);
     d.parameter("maxEndpointSigma", &Params::maxEndpointSigma,
                 "scanlines whose endpoint standard deviation (largest axis, robot frame) exceeds this are skipped")
         .withUnit("m")
@@ -254,11 +259,13 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     // never lowers a cell's occupancy: where the foot is below the image nothing was seen free,
     // and its undecided rim, (0.5 + w/2, 0.5 - w/2) with a small w, would otherwise wear down the
     // obstacle mapped there while its foot was in view (a pole the robot passes was eroded
-    // below the planner's threshold and walked into).
+    // below the planner's threshold and walked into). Adding (a, 1 - a) raises c_o / (c_f + c_o +
+    // c_0) exactly when a is at least that ratio.
     for (const std::size_t i : stamped_) {
       const float w = weight[i];
       if (!footSeen[i] && model_ == OccupancyLayer::Model::counting && layer.known(i, now) &&
-          layer.cells[i].occupied >= (0.5f + 0.5f * w) * (layer.cells[i].occupied + layer.cells[i].free))
+          layer.cells[i].occupied >=
+              (0.5f + 0.5f * w) * (layer.cells[i].occupied + layer.cells[i].free + static_cast<float>(layer.freePrior)))
         continue;
       observe(i, 0.5f + 0.5f * w, 0.5f - 0.5f * w, w * hitLogOdds_);
     }
@@ -343,6 +350,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
     layer.model = model_;
     layer.reliabilityTimeout = params.reliabilityTimeout;
     layer.evidenceLimit = params.evidenceLimit;
+    layer.freePrior = params.freePrior;
     layer.logOddsMin = logit(params.clampMin);
     layer.logOddsMax = logit(params.clampMax);
     if (grid == layer.geometry && layer.cells.size() == grid.cellCount()) return;
