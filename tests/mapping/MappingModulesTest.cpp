@@ -195,8 +195,7 @@ TEST(VisionObstacleMapper, OccupiedBeatsFreeAndEachCellChangesOncePerCycle) {
   const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
   const fovea::GridGeometry& g = layer.geometry;
   const std::size_t obstacle = g.index(g.cellOf(Eigen::Vector2d(2.025, 0.025)));
-  // One certain stamp: c_o / (c_f + c_o + c_0) with the module's freePrior c_0 = 0.5.
-  EXPECT_NEAR(layer.probability(obstacle, 1.0), 1.0 / 1.5, 1e-9);
+  EXPECT_DOUBLE_EQ(layer.probability(obstacle, 1.0), 1.0);
   EXPECT_FLOAT_EQ(layer.cells[obstacle].free + layer.cells[obstacle].occupied, 1.0f);
   const std::size_t beyond = g.index(g.cellOf(Eigen::Vector2d(2.6, 0.025)));
   EXPECT_FLOAT_EQ(layer.cells[beyond].free, 1.0f);
@@ -566,7 +565,7 @@ TEST(ObstacleMapFusion, OneRobotStaysOneObstacle) {
     for (int k = 0; k < 60; ++k) {
       h.percept().scanlines = robotSeenFromOrigin(robot, &noise);
       h.cycle(1.0 + 0.033 * k);
-      if (k == 0) continue;  // one frame is no obstacle yet (freePrior)
+      if (k == 0) continue;  // with a freePrior one frame is no obstacle yet
       const std::vector<Obstacle> near = obstaclesNear(h.get<ObstacleList>(), robot, 0.6);
       ASSERT_EQ(near.size(), 1u) << "cycle " << k;
       EXPECT_LT((near[0].centroid - robot).norm(), 0.3);
@@ -588,16 +587,18 @@ TEST(VisionObstacleMapper, OneFrameOfAFalseRobotIsNoObstacle) {
     }
     return listed;
   };
-  // The module's default (freePrior 0.5): never an obstacle.
-  EXPECT_EQ(listedCycles({}), 0);
-  EXPECT_EQ(listedCycles(defaultFusion()), 0);
-  // The paper's counting model: an obstacle for 2.4 s (until r = 0.4), 73 cycles.
-  EXPECT_EQ(listedCycles({{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.0)}}}}), 73);
+  // With the free prior c_0 = 0.5: never an obstacle.
+  EXPECT_EQ(listedCycles({{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.5)}}}}), 0);
+  Parameters prior = defaultFusion();
+  prior["VisionObstacleMapper"]["freePrior"] = YAML::Node(0.5);
+  EXPECT_EQ(listedCycles(prior), 0);
+  // The module's default, the paper's counting model: an obstacle for 2.4 s (until r = 0.4), 73 cycles.
+  EXPECT_EQ(listedCycles({}), 73);
 }
 
 // A robot that is there: listed from the second frame on where the cells were unknown, and
 // within 14 frames (0.46 s) where the camera had seen the floor free for seconds (the evidence
-// limit of configs/default.yaml; 13 frames without the prior).
+// limit of configs/default.yaml; 13 frames without the prior, the default).
 TEST(VisionObstacleMapper, ConsistentFramesAreAnObstacleWithinCycles) {
   const Eigen::Vector2d robot(1.5, 0.3);
   auto firstListed = [&](const Parameters& parameters, int freeFrames) {
@@ -618,13 +619,14 @@ TEST(VisionObstacleMapper, ConsistentFramesAreAnObstacleWithinCycles) {
     }
     return -1;
   };
-  EXPECT_EQ(firstListed({}, 0), 2);
-  EXPECT_EQ(firstListed(defaultFusion(), 0), 2);
-  EXPECT_EQ(firstListed(defaultFusion(), 60), 14);
-  const Parameters paper = {
-      {"VisionObstacleMapper", {{"freePrior", YAML::Node(0.0)}, {"evidenceLimit", YAML::Node(10.0)}}}};
-  EXPECT_EQ(firstListed(paper, 0), 1);
-  EXPECT_EQ(firstListed(paper, 60), 13);
+  Parameters prior = defaultFusion();
+  prior["VisionObstacleMapper"]["freePrior"] = YAML::Node(0.5);
+  EXPECT_EQ(firstListed({{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.5)}}}}, 0), 2);
+  EXPECT_EQ(firstListed(prior, 0), 2);
+  EXPECT_EQ(firstListed(prior, 60), 14);
+  // The module's default, the paper's model (with configs/default.yaml's evidence limit).
+  EXPECT_EQ(firstListed(defaultFusion(), 0), 1);
+  EXPECT_EQ(firstListed(defaultFusion(), 60), 13);
 }
 
 TEST(ObstacleMapFusion, ARobotBesideAPostIsAnObstacleOfItsOwn) {

@@ -78,7 +78,7 @@ struct VisionObstacleMapperParameters {
   /// navigation figures (fitted-values list, docs/experiments.md).
   double explainedOccupancy = 0.7;
   double evidenceLimit = 0.0;     ///< largest c_f + c_o per cell, 0: unlimited
-  double freePrior = 0.5;         ///< c_0, free evidence a cell holds before it is observed
+  double freePrior = 0.0;         ///< c_0, free evidence a cell holds before it is observed
   double maxEndpointSigma = 1.0;  ///< m
   bool usePoseCovariance = true;
   double hitProbability = 0.7;   ///< octomap rule
