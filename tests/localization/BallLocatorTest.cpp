@@ -34,6 +34,7 @@ class BallRig {
     pose.covariance = Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal();
     BallPercept& p = pipeline_.get<BallPercept>();
     p = BallPercept{};
+    p.time = world_->time();  // a new image every cycle
     p.seen = true;
     p.position = robot_.inverse() * world_->ballPosition() + Eigen::Vector2d(noise_(rng_), noise_(rng_)) * 0.03;
     p.covariance = Eigen::Matrix2d::Identity() * 0.03 * 0.03;
@@ -111,6 +112,27 @@ TEST(BallLocator, BecomesInvalidWhenNotSeenForTheTimeout) {
   EXPECT_FALSE(rig.ball().valid) << "not seen for " << rig.ball().timeSinceLastSeen << " s";
   // A velocity estimated from noise decays by friction, so the ball drifts only a little.
   EXPECT_LT(rig.positionError(), 0.15) << "a resting ball stays near where it was";
+}
+
+// A camera that keeps handing over its last image (dropped frames) shows no new ball: the
+// repeated percept, stamped with the old image's time, neither corrects the filter nor refreshes
+// the time since the ball was seen.
+TEST(BallLocator, ARepeatedImageIsNoNewSighting) {
+  BallRig rig(fovea::Pose2(0.0, 0.0, 0.0));
+  rig.world().setBall({1.0, 0.2}, {0.0, 0.0});
+  for (int k = 0; k < 30; ++k) rig.step();
+  ASSERT_TRUE(rig.ball().valid);
+  const double lastImage = rig.world().time() - 0.033;
+  rig.world().setBall({2.0, -1.0}, {0.0, 0.0});  // the ball moves on while the image is stale
+  for (int k = 0; k < 70; ++k) {
+    rig.step([&](BallPercept& p, RobotPose&) {
+      p.time = lastImage;
+      p.position = Eigen::Vector2d(2.0, -1.0);
+    });
+  }
+  EXPECT_NEAR(rig.ball().timeSinceLastSeen, rig.world().time() - 0.033 - lastImage, 1e-9);
+  EXPECT_FALSE(rig.ball().valid);
+  EXPECT_LT((rig.ball().position - Eigen::Vector2d(1.0, 0.2)).norm(), 0.15) << "no correction from the stale image";
 }
 
 TEST(BallLocator, FindsTheFig2BallBehindVisionAndSelfLocator) {

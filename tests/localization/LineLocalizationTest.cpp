@@ -29,6 +29,7 @@
 #include "representations/perception/BallPercept.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
+#include "representations/platform/CameraImage.h"
 #include "representations/platform/FieldFeatures.h"
 #include "representations/platform/HeadJointRequest.h"
 #include "representations/platform/WalkRequest.h"
@@ -278,6 +279,8 @@ class SyntheticLineRig {
     truth_ = world_->robotPose(0);
     bb.get<LandmarkPercept>() = LandmarkPercept{};
     bb.get<LinePercept>() = synthetic(model_, truth_, rng_);
+    // Percepts of a new image every cycle (SelfLocator weighs an image's percepts once).
+    bb.get<LandmarkPercept>().time = bb.get<LinePercept>().time = bb.get<CameraImage>().timestamp;
     BallPercept& own = bb.get<BallPercept>();
     own = BallPercept{};
     if (ball) {

@@ -16,6 +16,7 @@
 #include "fovea/math/Gaussian2.h"
 #include "representations/perception/LandmarkPercept.h"
 #include "representations/perception/LinePercept.h"
+#include "representations/platform/CameraImage.h"
 
 namespace {
 
@@ -169,6 +170,7 @@ class SyntheticRig {
     world_->fillInputs(0, bb);
     LandmarkPercept& percept = bb.get<LandmarkPercept>();
     percept = LandmarkPercept{};
+    percept.time = bb.get<CameraImage>().timestamp;  // SelfLocator weighs an image's percepts once
     const fovea::Pose2 truth = world_->robotPose(0);
     truth_ = truth;
     for (const FieldPole& pole : world_->field().poles) addIfVisible(truth, pole.position, pole.bands, percept);

@@ -63,6 +63,12 @@ class Harness : public fovea::testing::PipelineHarness {
     pose().valid = true;
     pose().covariance.setZero();
   }
+  /// One cycle at `time`, the percept stamped as from a new image of that time (VisionObstacleMapper
+  /// stamps an image's scanlines once).
+  void cycle(double time) {
+    percept().time = time;
+    PipelineHarness::cycle(time);
+  }
   ObstaclePercept& percept() { return get<ObstaclePercept>(); }
   RobotPose& pose() { return get<RobotPose>(); }
   const OccupancyLayer& layer(const std::string& name) { return get<OccupancyLayer>(name); }
@@ -594,6 +600,28 @@ TEST(VisionObstacleMapper, OneFrameOfAFalseRobotIsNoObstacle) {
   EXPECT_EQ(listedCycles(prior), 0);
   // The module's default, the paper's counting model: an obstacle for 2.4 s (until r = 0.4), 73 cycles.
   EXPECT_EQ(listedCycles({}), 73);
+}
+
+// A dropped frame hands the pipeline the previous image again, with that image's time: its
+// scanlines must not count as a second view (with the prior, a second view would list the robot).
+TEST(VisionObstacleMapper, ARepeatedImageIsStampedOnce) {
+  const Eigen::Vector2d robot(1.2, 0.9);
+  Parameters prior = defaultFusion();
+  prior["VisionObstacleMapper"]["freePrior"] = YAML::Node(0.5);
+  Harness h(kFused, prior);
+  h.percept().scanlines = robotSeenFromOrigin(robot);
+  h.cycle(1.0);
+  const std::vector<OccupancyCell> once = h.layer("VisionObstacleLayer").cells;
+  h.PipelineHarness::cycle(1.033);  // the same percept, still stamped 1.0
+  const OccupancyLayer& layer = h.layer("VisionObstacleLayer");
+  ASSERT_EQ(layer.cells.size(), once.size());
+  for (std::size_t i = 0; i < once.size(); ++i) {
+    ASSERT_EQ(layer.cells[i].occupied, once[i].occupied) << "cell " << i;
+    ASSERT_EQ(layer.cells[i].free, once[i].free) << "cell " << i;
+  }
+  EXPECT_TRUE(obstaclesNear(h.get<ObstacleList>(), robot, 0.6).empty());
+  h.cycle(1.066);  // the next image sees it again: two views, an obstacle
+  EXPECT_FALSE(obstaclesNear(h.get<ObstacleList>(), robot, 0.6).empty());
 }
 
 // A robot that is there: listed from the second frame on where the cells were unknown, and

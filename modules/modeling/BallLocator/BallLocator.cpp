@@ -85,7 +85,11 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
     if (!std::isfinite(now)) return;
     if (lastTime_ && initialized_) predict(std::clamp(now - *lastTime_, 0.0, 1.0));
     lastTime_ = now;
-    if (const auto z = measurement(*percept_, pose)) correct(z->first, z->second, now);
+    // A dropped frame hands the cycle the previous image again; its percept carries that image's
+    // time and was corrected with already.
+    const bool fresh = !lastPerceptTime_ || percept_->time > *lastPerceptTime_;
+    if (fresh) lastPerceptTime_ = percept_->time;
+    if (const auto z = measurement(*percept_, pose); z && fresh) correct(z->first, z->second, now);
 
     if (initialized_) {
       ball.position = x_.head<2>();
@@ -184,8 +188,9 @@ class BallLocator : public fovea::Module<BallLocatorParameters> {
   Matrix4 P_ = BallModel{}.covariance;
   bool initialized_ = false;
   int rejections_ = 0;
-  std::optional<double> lastTime_;  ///< s
-  std::optional<double> lastSeen_;  ///< s
+  std::optional<double> lastTime_;         ///< s
+  std::optional<double> lastPerceptTime_;  ///< s, image time of the last percept corrected with
+  std::optional<double> lastSeen_;         ///< s
 };
 
 FOVEA_MODULE(BallLocator,

@@ -259,7 +259,14 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
     if (particles_.empty()) initializeParticles(field);
 
     move(odometry_->pose, robot_->noise);
-    sensor_.collect(*percept_, *lines_, field, params);
+    // A dropped frame hands the cycle the previous image again: its percepts carry that image's
+    // time and were weighed already, so only the motion update runs.
+    if (!lastImageTime_ || percept_->time > *lastImageTime_) {
+      lastImageTime_ = percept_->time;
+      sensor_.collect(*percept_, *lines_, field, params);
+    } else {
+      sensor_.collect(LandmarkPercept{}, LinePercept{}, field, params);
+    }
     pose_->resets.clear();
     if (!sensor_.empty()) {
       weigh(field, frame.time);
@@ -455,6 +462,7 @@ class SelfLocator : public fovea::Module<SelfLocatorParameters> {
   std::optional<fovea::Pose2> lastOdometry_;
   std::optional<fovea::Pose2> lastEstimate_;  ///< last cycle's pose, or the known start pose
   std::optional<double> lastSupport_;         ///< s, last cycle whose observations the set explained
+  std::optional<double> lastImageTime_;       ///< s, image time of the last percepts weighed
   double meanLikelihood_ = 0.0;               ///< running average of the set's per-observation likelihood
   std::uint64_t nextAncestry_ = 0;
 };

@@ -46,6 +46,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -148,6 +149,10 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
         !pose.covariance.allFinite()) {
       return;
     }
+    // A dropped frame hands the cycle the previous image again; its scanlines carry that image's
+    // time and were stamped already (a second stamp would count one view as two).
+    if (lastPerceptTime_ && percept_->time <= *lastPerceptTime_) return;
+    lastPerceptTime_ = percept_->time;
     if (++cycle_ == 0) {  // the stamp counter wrapped: forget every stamp once
       std::fill(stamp_.begin(), stamp_.end(), 0u);
       cycle_ = 1;
@@ -371,6 +376,7 @@ class VisionObstacleMapper : public fovea::Module<VisionObstacleMapperParameters
   std::vector<double> runRange_;        ///< per scanline of the percept: markExplainedRuns
   std::vector<Ray> rays_;
   std::uint32_t cycle_ = 0;
+  std::optional<double> lastPerceptTime_;  ///< s, image time of the last percept stamped
 };
 
 FOVEA_MODULE(VisionObstacleMapper, "Counting-model occupancy layer from camera scanlines")
