@@ -4,6 +4,7 @@
 #include <cereal/types/vector.hpp>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "fovea/Representation.h"
@@ -85,9 +86,13 @@ struct OccupancyLayer {
   bool known(std::size_t i, double now) const { return reliability(i, now) > 0.0; }
 
   /// p(m_i) by equation (1) at time `now` (s), in [0, 1]; 0.5 for an unknown cell.
-  double probability(std::size_t i, double now) const {
+  double probability(std::size_t i, double now) const { return knownProbability(i, now).value_or(0.5); }
+
+  /// p(m_i) at time `now` (s) if the cell is known, else nothing: known() and probability() in
+  /// one read of the reliability, for loops that skip unknown cells.
+  std::optional<double> knownProbability(std::size_t i, double now) const {
     const double r = reliability(i, now);
-    if (r <= 0.0) return 0.5;
+    if (r <= 0.0) return std::nullopt;
     const OccupancyCell& c = cells[i];
     const double ratio = model == Model::counting ? c.occupied / (c.free + c.occupied + freePrior)
                                                   : 1.0 / (1.0 + std::exp(-static_cast<double>(c.logOdds)));

@@ -11,16 +11,15 @@
 // what is timed is the steady state of a robot looking at the same scene.
 
 #include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <octomap/OcTree.h>
 
 #include "fovea/Pipeline.h"
 #include "fovea/Registry.h"
@@ -84,7 +83,8 @@ struct MapperRig {
                          {"FieldDimensions", &fovea::typeOps<FieldDimensions>()},
                          {"ObstaclePercept", &fovea::typeOps<ObstaclePercept>()},
                          {"RobotPose", &fovea::typeOps<RobotPose>()}};
-    pipeline = std::make_unique<fovea::Pipeline>(config({{"VisionObstacleLayer", "VisionObstacleMapper"}}, cellSize), registry(), platform);
+    pipeline = std::make_unique<fovea::Pipeline>(config({{"VisionObstacleLayer", "VisionObstacleMapper"}}, cellSize),
+                                                 registry(), platform);
     fovea::Blackboard& bb = pipeline->blackboard();
     bb.get<FieldDimensions>() = f;
     RobotPose& pose = bb.get<RobotPose>();
@@ -104,6 +104,7 @@ struct MapperRig {
   void cycle() {
     time += 0.033;
     pipeline->blackboard().get<FrameInfo>().time = time;
+    pipeline->blackboard().get<ObstaclePercept>().time = time;  // a new image each cycle
     pipeline->runCycle();
   }
 };
@@ -139,7 +140,8 @@ void fusionCycle(benchmark::State& state, double cellSize, double length, double
   vision.cycle();
   fovea::PlatformSpec staticPlatform;
   staticPlatform.provides = {{"FieldDimensions", &fovea::typeOps<FieldDimensions>()}};
-  fovea::Pipeline statics(config({{"StaticObstacleLayer", "StaticObstacleMapper"}}, cellSize), registry(), staticPlatform);
+  fovea::Pipeline statics(config({{"StaticObstacleLayer", "StaticObstacleMapper"}}, cellSize), registry(),
+                          staticPlatform);
   statics.blackboard().get<FieldDimensions>() = f;
   statics.runCycle();
 
@@ -152,7 +154,8 @@ void fusionCycle(benchmark::State& state, double cellSize, double length, double
   c.providers["ObstacleList"] = {YAML::Node("ObstacleMapFusion"), {}};
   fovea::Pipeline fusion(c, registry(), platform);
   fovea::Blackboard& bb = fusion.blackboard();
-  bb.get<OccupancyLayer>("VisionObstacleLayer") = vision.pipeline->blackboard().get<OccupancyLayer>("VisionObstacleLayer");
+  bb.get<OccupancyLayer>("VisionObstacleLayer") =
+      vision.pipeline->blackboard().get<OccupancyLayer>("VisionObstacleLayer");
   bb.get<OccupancyLayer>("StaticObstacleLayer") = statics.blackboard().get<OccupancyLayer>("StaticObstacleLayer");
   bb.get<FrameInfo>().time = vision.time;
   for (auto _ : state) fusion.runCycle();
@@ -166,8 +169,10 @@ void configure(benchmark::internal::Benchmark* b) {
 const bool kRegistered = [] {
   configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:5cm/rays:100", mapperCycle, 0.05, 100, 9.0, 6.0));
   configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:1cm/rays:640", mapperCycle, 0.01, 640, 9.0, 6.0));
-  configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:5cm/rays:100/map:30x20", mapperCycle, 0.05, 100, 30.0, 20.0));
-  configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:1cm/rays:640/map:30x20", mapperCycle, 0.01, 640, 30.0, 20.0));
+  configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:5cm/rays:100/map:30x20", mapperCycle, 0.05, 100,
+                                         30.0, 20.0));
+  configure(benchmark::RegisterBenchmark("VisionObstacleMapper/res:1cm/rays:640/map:30x20", mapperCycle, 0.01, 640,
+                                         30.0, 20.0));
   configure(benchmark::RegisterBenchmark("OctoMap/res:5cm/rays:100", octomapCycle, 0.05, 100));
   configure(benchmark::RegisterBenchmark("OctoMap/res:1cm/rays:640", octomapCycle, 0.01, 640));
   configure(benchmark::RegisterBenchmark("ObstacleMapFusion/field:9x6/res:5cm", fusionCycle, 0.05, 9.0, 6.0));

@@ -114,6 +114,7 @@ struct Rig {
     time += 0.033;
     fovea::Blackboard& bb = pipeline->blackboard();
     bb.get<FrameInfo>().time = time;
+    bb.get<ObstaclePercept>().time = time;  // a new image each cycle
     for (TeammateData::Teammate& t : bb.get<TeammateData>().teammates) {
       if (time - t.timeOfLastMessage >= 0.5) t.timeOfLastMessage = time;
     }

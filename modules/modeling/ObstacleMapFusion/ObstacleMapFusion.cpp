@@ -36,6 +36,7 @@
 #include <bit>
 #include <boost/sort/spreadsort/integer_sort.hpp>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -129,16 +130,15 @@ class ObstacleMapFusion : public fovea::Module<ObstacleMapFusionParameters> {
     std::uint8_t* claimed = claimed_.data();
     for (std::size_t k = 0; k < layers_.size(); ++k) {
       const OccupancyLayer& layer = layers_[k];
-      const OccupancyCell* cells = layer.cells.data();
       const bool separate = separate_[k] != 0;
       for (std::size_t i = 0; i < n; ++i) {
-        if (!(cells[i].free + cells[i].occupied > 0.0f) || !layer.known(i, now)) continue;  // no say
-        const double q = layer.probability(i, now);
+        const std::optional<double> q = layer.knownProbability(i, now);
+        if (!q) continue;  // never observed, or expired: no say
         // max() of the floats is the float of the max: rounding to float keeps the order.
-        const float p = static_cast<float>(q);
+        const float p = static_cast<float>(*q);
         probability[i] = known[i] ? std::max(probability[i], p) : p;
         known[i] = 1;
-        if (separate && q > params.obstacleThreshold) claimed[i] = 1;
+        if (separate && *q > params.obstacleThreshold) claimed[i] = 1;
       }
     }
     extract(map, *list_);
