@@ -9,7 +9,11 @@ providers:
   GameState: GameControllerReceiver
   NavigationTarget: MatchBehavior
   KickRequest: MatchBehavior
+  # Teammates share what they see (docs/mapping.md "Shared layer"): the robots they detected,
+  # from the standard message's `others`, as a fourth layer of the fusion.
+  SharedObstacleLayer: SharedObstacleMapper
 parameters:
+  ObstacleMapFusion: { layers: [VisionObstacleLayer, StaticObstacleLayer, TeammateObstacleLayer, SharedObstacleLayer] }
   # The simulated GameController broadcasts on loopback; without a `port` here each simulation
   # gives its GameController and robots free ports of their own, as team messages get.
   GameControllerReceiver: { bindAddress: 127.255.255.255, teamNumber: 1 }

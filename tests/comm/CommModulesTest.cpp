@@ -302,7 +302,8 @@ TEST(TeamCommunication, TeammatesReportsReachTheFusedMap) {
 }
 
 // Only what the own camera supports is sent: an obstacle that is in the list through another
-// layer (a teammate's report, a static post) would otherwise echo between robots.
+// layer (a teammate's report, a static post) would otherwise echo between robots, and one the
+// camera last saw more than reportAge ago would reach teammates as news.
 TEST(TeamCommunication, SendsOnlyObstaclesTheOwnCameraSupports) {
   const int port = basePort() + 5;
   fovea::testing::Parameters p;
@@ -326,6 +327,9 @@ TEST(TeamCommunication, SendsOnlyObstaclesTheOwnCameraSupports) {
   // Seen occupied at 0.9 s; a cell of the second obstacle seen free.
   vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(1.01, 0.51))), 0.9, 1.0f, 0.0f, 0.0f);
   vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(-1.01, 0.51))), 0.9, 0.0f, 1.0f, 0.0f);
+  // Seen occupied at 0.2 s: still in the layer (p > 0.5) at 1 s, but 0.8 s old.
+  vision.observe(grid.index(grid.cellOf(Eigen::Vector2d(2.01, -0.99))), 0.2, 1.0f, 0.0f, 0.0f);
+  ASSERT_GT(vision.probability(grid.index(grid.cellOf(Eigen::Vector2d(2.01, -0.99))), 1.0), 0.5);
   auto obstacle = [](Eigen::Vector2d at) {
     Obstacle o;
     o.centroid = at;
@@ -333,7 +337,8 @@ TEST(TeamCommunication, SendsOnlyObstaclesTheOwnCameraSupports) {
     o.max = at + Eigen::Vector2d::Constant(0.05);
     return o;
   };
-  robot.get<ObstacleList>().obstacles = {obstacle({1.0, 0.5}), obstacle({-1.0, 0.5}), obstacle({0.0, -1.5})};
+  robot.get<ObstacleList>().obstacles = {obstacle({1.0, 0.5}), obstacle({-1.0, 0.5}), obstacle({0.0, -1.5}),
+                                         obstacle({2.0, -1.0})};
   robot.cycle(1.0);
 
   std::vector<std::uint8_t> buffer(2048);

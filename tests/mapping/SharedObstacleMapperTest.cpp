@@ -143,11 +143,71 @@ TEST(SharedObstacleMapper, TheOwnCameraDecidesWhereItHasEvidence) {
   h.get<ObstaclePercept>().scanlines = {free};
   h.mates() = {sender(5.0, {report(1.025, 0.025), report(1.025, 1.525)})};
   // The vision layer is only USED: it may be read as the last cycle left it, so two cycles.
+  h.get<ObstaclePercept>().time = 5.0;
   h.cycle(5.0);
+  h.get<ObstaclePercept>().time = 5.033;
   h.cycle(5.033);
   EXPECT_TRUE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.025, 0.025, 5.033));
   EXPECT_FALSE(knownAt(h.layer(), 1.025, 0.025, 5.033));
   EXPECT_GT(at(h.layer(), 1.025, 1.525, 5.033), 0.98);
+}
+
+// The newer view decides: floor the own camera saw before the message came (a glimpse over a
+// shoulder, then the view blocked) does not veto the report; floor seen after it does.
+TEST(SharedObstacleMapper, AnOlderViewOfTheFloorDoesNotVetoANewerReport) {
+  Harness h(
+      Providers{{"VisionObstacleLayer", "VisionObstacleMapper"}, {"SharedObstacleLayer", "SharedObstacleMapper"}});
+  h.pose().x = 0.0;
+  h.pose().y = 0.0;
+  ObstacleScanline free;
+  free.groundStart = {0.2, 0.025};
+  free.groundEnd = {2.0, 0.025};
+  h.get<ObstaclePercept>().scanlines = {free};
+  h.get<ObstaclePercept>().time = 3.0;
+  h.cycle(3.0);  // the floor along y = 0.025 m, seen at 3 s
+  h.get<ObstaclePercept>().scanlines.clear();
+  h.mates() = {sender(4.0, {report(1.025, 0.025)})};  // a message of 4 s: something stands there now
+  for (const double t : {4.0, 4.033}) {
+    h.get<ObstaclePercept>().time = t;
+    h.cycle(t);
+  }
+  ASSERT_TRUE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.025, 0.025, 4.033));
+  EXPECT_GT(at(h.layer(), 1.025, 0.025, 4.033), 0.98);
+}
+
+// A teammate's report of an obstacle the robot maps already is the same obstacle seen from
+// elsewhere, offset by two localisations: one in the cells behind what the own camera sees (which
+// it cannot know), one beside a landmark pole every robot knows. Neither becomes a second
+// obstacle; a report away from both is mapped.
+TEST(SharedObstacleMapper, AReportOfAnObstacleTheRobotMapsIsLeftOut) {
+  Harness h(Providers{{"VisionObstacleLayer", "VisionObstacleMapper"},
+                      {"StaticObstacleLayer", "StaticObstacleMapper"},
+                      {"SharedObstacleLayer", "SharedObstacleMapper"}});
+  FieldPole pole;
+  pole.position = {0.0, 1.5};
+  pole.bands = {"yellow", "blue", "yellow"};
+  h.get<FieldDimensions>().poles = {pole};
+  h.pose().x = 0.0;
+  h.pose().y = 0.0;
+  // The own camera sees an obstacle's foot 1.5 m ahead; the ground behind it stays unknown.
+  ObstacleScanline seen;
+  seen.groundStart = {0.2, 0.0};
+  seen.groundEnd = {1.5, 0.0};
+  seen.endsOnObstacle = true;
+  seen.endCovariance = Eigen::Matrix2d::Identity() * 0.03 * 0.03;
+  h.get<ObstaclePercept>().scanlines = {seen};
+  const Eigen::Matrix2d spread = Eigen::Matrix2d::Identity() * 0.1 * 0.1;
+  h.mates() = {sender(5.0, {report(1.75, 0.05, spread), report(0.15, 1.6, spread), report(-1.0, -1.0, spread)})};
+  for (const double t : {5.0, 5.033}) {  // the vision layer is USED: read as the last cycle left it
+    h.get<ObstaclePercept>().time = t;
+    h.cycle(t);
+  }
+  const double now = 5.033;
+  ASSERT_GT(at(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.5, 0.0, now), 0.7);
+  ASSERT_FALSE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.75, 0.05, now));
+  EXPECT_FALSE(knownAt(h.layer(), 1.75, 0.05, now)) << "the report behind the own camera's obstacle";
+  EXPECT_FALSE(knownAt(h.layer(), 0.15, 1.6, now)) << "the report beside the known pole";
+  EXPECT_GT(at(h.layer(), -1.0, -1.0, now), 0.9);
 }
 
 TEST(SharedObstacleMapper, AFourthLayerOfTheFusionByOneParameter) {

@@ -19,13 +19,15 @@ namespace fovea::cli {
 
 namespace {
 
-/// A UDP port no socket of this host uses now (the kernel's pick for port 0), or 0 if none.
+/// A UDP port no socket of this host uses now at any address (the kernel's pick for port 0 on
+/// the wildcard address), or 0 if none. A probe on 127.0.0.1 alone could return a port that
+/// another run's robots hold on 127.255.255.255, and the two runs would hear each other.
 int freeUdpPort() {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd < 0) return 0;
   sockaddr_in a{};
   a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
   socklen_t length = sizeof a;
   int port = 0;
   if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&

@@ -15,10 +15,18 @@
 //    TeammateObstacleMapper already lays from its pose;
 //  - a report within selfRadius of the receiving robot's own RobotPose: the receiver itself, seen
 //    by a teammate (the robot is no obstacle to itself);
-//  - a report whose mean cell VisionObstacleLayer (if provided) knows now: where the own camera has
-//    evidence, it decides; a teammate's report, offset by two robots' localisation errors, would
-//    otherwise sit beside the own camera's obstacle as a second one. The vision layer is USED, not
-//    required (a pipeline without vision still maps reports), so it may be last cycle's.
+//  - a report whose mean cell VisionObstacleLayer (if provided) observed at or after the message
+//    was received: the newer view decides, and the own camera's is newer (an obstacle the
+//    teammate saw there has left, or was never there). Older own evidence does not veto a report:
+//    a glimpse of the floor over a shoulder 3 s ago says nothing of what stands there now. The
+//    vision layer is USED, not required (a pipeline without vision still maps reports), so it
+//    may be last cycle's.
+//  - a report whose footprint holds a cell that VisionObstacleLayer or StaticObstacleLayer (each if
+//    provided) holds as occupied (p > 0.5): the robot maps that obstacle already, and the report
+//    is the same one seen from elsewhere. A teammate's report of an obstacle the own camera sees
+//    can land in the cells behind it, which the own camera cannot know; a report of a goal post,
+//    which every robot knows, lands beside the static layer's post. Either would stand beside
+//    the own obstacle as a second one.
 //  - reports from penalised teammates (off the field, their view says nothing about the game).
 // The layer is rebuilt every cycle; only the cells stamped last cycle are cleared.
 
@@ -27,6 +35,7 @@
 #include <vector>
 
 #include "fovea/Module.h"
+#include "fovea/math/GaussianStamp.h"
 #include "fovea/math/Grid.h"
 #include "representations/modeling/OccupancyLayer.h"
 #include "representations/modeling/RobotPose.h"
@@ -50,7 +59,8 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
         .require(&SharedObstacleMapper::frame_)
         .require(&SharedObstacleMapper::field_)
         .use(&SharedObstacleMapper::pose_)
-        .use(&SharedObstacleMapper::visionLayer_, "VisionObstacleLayer");
+        .use(&SharedObstacleMapper::visionLayer_, "VisionObstacleLayer")
+        .use(&SharedObstacleMapper::staticLayer_, "StaticObstacleLayer");
     d.provide(&SharedObstacleMapper::layer_, "SharedObstacleLayer");
     d.parameter("cellSize", &Params::cellSize, "grid resolution; must match the other layers'")
         .withUnit("m")
@@ -83,7 +93,8 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
     layer.reliabilityTimeout = params.fadeTime;
     layer.time = now;
 
-    const OccupancyLayer* own = ownView(grid);
+    const OccupancyLayer* own = sameGrid(visionLayer_, grid);
+    const OccupancyLayer* known = sameGrid(staticLayer_, grid);
     const bool selfKnown = pose_.provided() && std::isfinite(pose_->x) && std::isfinite(pose_->y);
     const Eigen::Vector2d self = selfKnown ? Eigen::Vector2d(pose_->x, pose_->y) : Eigen::Vector2d::Zero();
     const Eigen::Matrix2d footprint =
@@ -100,7 +111,9 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
         }
         if (selfKnown && (report.position - self).norm() < params.selfRadius) continue;
         if (isTeammate(report.position, mates)) continue;
-        if (own && own->known(grid.index(grid.cellOf(report.position)), now)) continue;
+        if (own && seenSince(*own, grid.index(grid.cellOf(report.position)), sender.timeOfLastMessage, now)) continue;
+        const fovea::GaussianStamp stamp(report.position, report.covariance + footprint, params.stampSigmas);
+        if (holdsOccupied(own, stamp, now) || holdsOccupied(known, stamp, now)) continue;
         layer.stampFootprint(report.position, report.covariance + footprint, params.stampSigmas,
                              sender.timeOfLastMessage, touched_);
       }
@@ -113,14 +126,30 @@ class SharedObstacleMapper : public fovea::Module<SharedObstacleMapperParameters
   fovea::In<FieldDimensions> field_;
   fovea::In<RobotPose> pose_;
   fovea::In<OccupancyLayer> visionLayer_;
+  fovea::In<OccupancyLayer> staticLayer_;
   fovea::Out<OccupancyLayer> layer_;
   std::vector<std::size_t> touched_;
 
-  /// The own camera's layer if it shares this layer's geometry (the fusion insists on that too).
-  const OccupancyLayer* ownView(const fovea::GridGeometry& grid) const {
-    if (!visionLayer_.provided()) return nullptr;
-    const OccupancyLayer& v = *visionLayer_;
+  /// A used layer if it is provided and shares this layer's geometry (the fusion insists on that too).
+  static const OccupancyLayer* sameGrid(const fovea::In<OccupancyLayer>& in, const fovea::GridGeometry& grid) {
+    if (!in.provided()) return nullptr;
+    const OccupancyLayer& v = *in;
     return v.geometry == grid && v.cells.size() == grid.cellCount() ? &v : nullptr;
+  }
+
+  /// True if `layer` observed cell i at or after `since` (s) and still knows it at `now`.
+  static bool seenSince(const OccupancyLayer& layer, std::size_t i, double since, double now) {
+    return layer.known(i, now) && static_cast<double>(layer.cells[i].lastObserved) >= since;
+  }
+
+  /// True if a cell of the footprint `stamp` is occupied (p > 0.5) in `layer`.
+  static bool holdsOccupied(const OccupancyLayer* layer, const fovea::GaussianStamp& stamp, double now) {
+    if (!layer) return false;
+    bool found = false;
+    stamp.visit(layer->geometry, [&](int column, int row, double, double) {
+      found = found || layer->probability(layer->geometry.index(column, row), now) > 0.5;
+    });
+    return found;
   }
 
   bool isTeammate(const Eigen::Vector2d& p, const std::vector<TeammateData::Teammate>& mates) const {

@@ -2,7 +2,10 @@
 // the teammates' latest messages as TeammateData.
 //
 // Obstacles (`others`): the ObstacleList entries the robot's own camera supports, i.e. whose
-// bounding box holds a cell that VisionObstacleLayer knows as occupied (p > 0.5) now. Obstacles
+// bounding box holds a cell that VisionObstacleLayer holds as occupied (p > 0.5) and observed
+// within the last `reportAge`. The message carries no time per obstacle, so a receiver takes a
+// report as seen when the message came: an obstacle the camera left seconds ago (its cells still
+// above 0.5 while they fade) would reach teammates as news, where it may have walked on. Obstacles
 // that are only in the list through the static layer (field posts every robot knows), the
 // teammate layer (teammates report themselves) or the shared layer (a teammate's report) are not
 // sent back: echoing a teammate's report would keep it alive by the two robots repeating it to
@@ -42,6 +45,7 @@ struct TeamCommunicationParameters {
   double sendInterval = 0.5;     ///< s
   double teammateTimeout = 2.0;  ///< s
   bool sendObstacles = true;
+  double reportAge = 0.5;  ///< s
 };
 
 class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
@@ -71,6 +75,11 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
         .range(0.1, 60.0);
     d.parameter("sendObstacles", &Params::sendObstacles,
                 "send the obstacles the own camera supports as the standard's `others`");
+    d.parameter("reportAge", &Params::reportAge,
+                "an obstacle is sent if the own camera observed one of its occupied cells this recently "
+                "(the default: one sendInterval, what happened since the last message)")
+        .withUnit("s")
+        .range(0.0, 10.0);
   }
 
  protected:
@@ -170,7 +179,7 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
   }
 
   /// Whether the own camera supports obstacle `o`: a cell of its bounding box that the vision
-  /// layer knows as occupied at `now`.
+  /// layer holds as occupied at `now` and observed within the last reportAge.
   bool seenByOwnCamera(const Obstacle& o, double now) const {
     if (!visionLayer_.provided()) return true;
     const OccupancyLayer& layer = *visionLayer_;
@@ -182,7 +191,9 @@ class TeamCommunication : public fovea::Module<TeamCommunicationParameters> {
     for (int row = low.y(); row <= high.y(); ++row) {
       for (int column = low.x(); column <= high.x(); ++column) {
         const std::size_t i = grid.index(column, row);
-        if (layer.known(i, now) && layer.probability(i, now) > 0.5) return true;
+        if (now - static_cast<double>(layer.cells[i].lastObserved) <= params.reportAge &&
+            layer.probability(i, now) > 0.5)
+          return true;
       }
     }
     return false;
