@@ -1,6 +1,6 @@
 # Baseline head behaviour of Table II: look at the ball, sweep to search while the ball model is
 # invalid. Everything else is the default pipeline.
-extends: default.yaml
+extends: paper.yaml
 providers:
   HeadMotionRequest: LookAtBall
 parameters:

@@ -1,5 +1,5 @@
 # Baseline head behaviour: a fixed pan/tilt sweep, blind to what the models need.
-extends: default.yaml
+extends: paper.yaml
 providers:
   HeadMotionRequest: ScanPattern
 parameters:

@@ -3,7 +3,7 @@
 # PathFollower -> WalkRequest), stopping lined up
 # behind the ball for a kick towards the opponent goal. The other robots of the scene keep their
 # own behaviours (docs/navigation.md).
-extends: default.yaml
+extends: paper.yaml
 providers:
   NavigationTarget: Striker
   TrackedObstacles: ObstacleTracker

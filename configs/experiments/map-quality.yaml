@@ -3,7 +3,7 @@
 # on the Fig. 2 scene and four crowded or awkward scenes of its own. Schema: docs/experiments.md.
 description: "map quality: precision/recall per scene, band and kind, trail, error causes"
 report: map-quality
-pipeline: ../default.yaml
+pipeline: ../paper.yaml
 seeds: 5
 duration: 60.0
 metrics: [map.precision, map.recall, map.trail.mean]

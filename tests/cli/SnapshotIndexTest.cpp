@@ -29,7 +29,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 TEST(SnapshotIndex, LabelsEveryFigureWithCycleTimeAndRobot) {
   const std::string html =
-      fovea::cli::snapshotIndexHtml(records(), {"configs/default.yaml, seed 1", "run.avi", {"maps/fig4_a_vision.png"}});
+      fovea::cli::snapshotIndexHtml(records(), {"configs/paper.yaml, seed 1", "run.avi", {"maps/fig4_a_vision.png"}});
   EXPECT_NE(html.find("<figcaption>camera_000030.png: cycle 30, t = 0.99 s, robot &lt;1&gt;</figcaption>"),
             std::string::npos)
       << html;

@@ -65,8 +65,9 @@ INSTANTIATE_TEST_SUITE_P(Configs, ConfigFile, ::testing::ValuesIn(configFiles())
 // The search itself: the pipelines no other test loads are among the files found.
 TEST(Configs, FindsEveryKindOfConfig) {
   const std::vector<fs::path> files = configFiles();
-  for (const char* file : {"configs/default.yaml", "configs/look-at-ball.yaml", "configs/scan-pattern.yaml",
-                           "configs/scenarios/fig2.yaml", "configs/fields/kidsize-2011.yaml"}) {
+  for (const char* file :
+       {"configs/default.yaml", "configs/paper.yaml", "configs/look-at-ball.yaml", "configs/scan-pattern.yaml",
+        "configs/scenarios/fig2.yaml", "configs/fields/kidsize-2011.yaml"}) {
     EXPECT_NE(std::find(files.begin(), files.end(), fs::path(file)), files.end()) << file;
   }
 }

@@ -514,7 +514,7 @@ std::vector<ObstacleScanline> robotSeenFromOrigin(const Eigen::Vector2d& centre,
   return out;
 }
 
-// configs/default.yaml's fusion settings, with `changes` on top.
+// configs/paper.yaml's fusion settings, with `changes` on top.
 Parameters defaultFusion(std::map<std::string, YAML::Node> changes = {}) {
   std::map<std::string, YAML::Node> fusion = {{"separateLayers", YAML::Load("[StaticObstacleLayer]")},
                                               {"coreDepth", YAML::Node(0.08)}};
@@ -626,7 +626,7 @@ TEST(VisionObstacleMapper, ARepeatedImageIsStampedOnce) {
 
 // A robot that is there: listed from the second frame on where the cells were unknown, and
 // within 14 frames (0.46 s) where the camera had seen the floor free for seconds (the evidence
-// limit of configs/default.yaml; 13 frames without the prior, the default).
+// limit of configs/paper.yaml; 13 frames without the prior, the default).
 TEST(VisionObstacleMapper, ConsistentFramesAreAnObstacleWithinCycles) {
   const Eigen::Vector2d robot(1.5, 0.3);
   auto firstListed = [&](const Parameters& parameters, int freeFrames) {
@@ -652,7 +652,7 @@ TEST(VisionObstacleMapper, ConsistentFramesAreAnObstacleWithinCycles) {
   EXPECT_EQ(firstListed({{"VisionObstacleMapper", {{"freePrior", YAML::Node(0.5)}}}}, 0), 2);
   EXPECT_EQ(firstListed(prior, 0), 2);
   EXPECT_EQ(firstListed(prior, 60), 14);
-  // The module's default, the paper's model (with configs/default.yaml's evidence limit).
+  // The module's default, the paper's model (with configs/paper.yaml's evidence limit).
   EXPECT_EQ(firstListed(defaultFusion(), 0), 1);
   EXPECT_EQ(firstListed(defaultFusion(), 60), 13);
 }

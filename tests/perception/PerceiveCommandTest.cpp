@@ -208,14 +208,14 @@ TEST(PerceiveCommand, ConfigSuppliesTheChainsParameters) {
   const std::string image = (dir / "goal.png").string();
   const ProgramResult builtIn = runFovea("perceive " + image + " " + f.arguments + " --json");
   const ProgramResult withDefault =
-      runFovea("perceive " + image + " " + f.arguments + " --json --config configs/default.yaml");
+      runFovea("perceive " + image + " " + f.arguments + " --json --config configs/paper.yaml");
   ASSERT_EQ(builtIn.status, 0) << builtIn.err;
   ASSERT_EQ(withDefault.status, 0) << withDefault.err;
   EXPECT_EQ(withDefault.out, builtIn.out);
   {
     std::FILE* overlay = std::fopen((dir / "strict.yaml").string().c_str(), "w");
     std::fputs("extends: " FOVEA_SOURCE_DIR
-               "/configs/default.yaml\nparameters:\n  LinePerceptor: { minSegmentLength: 5.0 }\n",
+               "/configs/paper.yaml\nparameters:\n  LinePerceptor: { minSegmentLength: 5.0 }\n",
                overlay);
     std::fclose(overlay);
   }

@@ -1,5 +1,5 @@
 # cmake -DFOVEA=... -DOUT=... -DMAX_GROWTH=... -P Soak.cmake (from the source tree)
-execute_process(COMMAND ${FOVEA} run configs/default.yaml --cycles 109091 --seed 1 --out ${OUT} RESULT_VARIABLE rc)
+execute_process(COMMAND ${FOVEA} run configs/paper.yaml --cycles 109091 --seed 1 --out ${OUT} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the soak run failed with exit code ${rc}")
 endif()

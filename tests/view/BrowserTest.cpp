@@ -141,7 +141,7 @@ TEST(Browser, LiveRunShowsEveryFigureAndPauses) {
   TemporaryDirectory dir("fovea-browser");
   // --view-nice 0: the page must get frames even where the test shares the machine's cores with
   // others (at the default 19 a saturated machine starves it, docs/viewer.md).
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 1800 --view 0 --view-nice 0", dir, "run");
+  Background run(kFovea + " run configs/paper.yaml --realtime --cycles 1800 --view 0 --view-nice 0", dir, "run");
   const std::string url = viewerUrl(run);
   Browser browser(binary, url, dir);
   // The top view, the three layers and the fused map, the entropy map, the camera and vision
@@ -190,7 +190,7 @@ TEST(Browser, LogSliderMovesTheTime) {
   if (binary.empty()) GTEST_SKIP() << "Chromium is not installed (tools/setup installs Debian's chromium package)";
   TemporaryDirectory dir("fovea-browser");
   const std::string log = (dir / "run.log").string();
-  const auto record = fovea::testing::runProgram(kFovea + " run configs/default.yaml --cycles 45 --log " + log);
+  const auto record = fovea::testing::runProgram(kFovea + " run configs/paper.yaml --cycles 45 --log " + log);
   ASSERT_EQ(record.status, 0) << record.err;
   Background view(kFovea + " view " + log + " --port 0 --view-nice 0", dir, "view");
   Browser browser(binary, viewerUrl(view), dir);

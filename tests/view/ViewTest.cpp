@@ -20,7 +20,7 @@ using nlohmann::json;
 const std::string kFovea = FOVEA_EXECUTABLE;
 /// The Fig. 2 scene's full pipeline with its three cognition robots, paced in real time so that
 /// a test has time to talk to it.
-const std::string kLive = kFovea + " run configs/default.yaml --realtime --cycles 1800 --view 0";
+const std::string kLive = kFovea + " run configs/paper.yaml --realtime --cycles 1800 --view 0";
 
 unsigned short portOf(Background& run) {
   return static_cast<unsigned short>(std::stoi(run.await(R"(viewer: http://127\.0\.0\.1:(\d+)/)")));
@@ -75,7 +75,7 @@ TEST(View, ListensOnLoopbackOnlyByDefault) {
 
 TEST(View, AnyOtherAddressIsWarnedAbout) {
   TemporaryDirectory dir("fovea-view");
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 1800 --view 0 --bind 0.0.0.0", dir, "run");
+  Background run(kFovea + " run configs/paper.yaml --realtime --cycles 1800 --view 0 --bind 0.0.0.0", dir, "run");
   run.await(R"(viewer: (http://0\.0\.0\.0:\d+/))");
   EXPECT_NE(run.err().find("warning: the viewer listens on 0.0.0.0, which other hosts can reach"), std::string::npos)
       << run.err();
@@ -108,7 +108,7 @@ TEST(View, ApiStateDescribesTheRun) {
   for (const json& r : api["robots"]) names.push_back(r["name"]);
   EXPECT_EQ(names, (std::vector<std::string>{"self", "keeper", "defender"}));
   const json& self = api["robots"][0];
-  EXPECT_EQ(self["timing"]["modules"].size(), 21u);  // the modules of configs/default.yaml
+  EXPECT_EQ(self["timing"]["modules"].size(), 21u);  // the modules of configs/paper.yaml
   EXPECT_EQ(self["timing"]["cycles"], api["cycle"].get<std::uint64_t>() + 1);
   EXPECT_DOUBLE_EQ(self["timing"]["budget"], 0.033);
   const double dx = self["pose"]["x"].get<double>() - self["truePose"]["x"].get<double>();
@@ -180,12 +180,12 @@ TEST(View, MalformedMessagesGetAnErrorFrameAndNothingElse) {
 TEST(View, ParameterChangesAreValidatedAsInYamlAndLogged) {
   TemporaryDirectory dir("fovea-view");
   const std::string log = (dir / "run.log").string();
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 90 --view 0 --allow-control --log " + log, dir,
+  Background run(kFovea + " run configs/paper.yaml --realtime --cycles 90 --view 0 --allow-control --log " + log, dir,
                  "run");
   const unsigned short port = portOf(run);
   WsClient client(port);
   // The same value in a configuration overlay: `fovea check` says what is wrong with it.
-  std::ofstream(dir / "bad.yaml") << "extends: " << std::filesystem::absolute("configs/default.yaml").string()
+  std::ofstream(dir / "bad.yaml") << "extends: " << std::filesystem::absolute("configs/paper.yaml").string()
                                   << "\nparameters:\n  ObstacleMapFusion: {obstacleThreshold: 1.5}\n";
   const auto check = fovea::testing::runProgram(kFovea + " check " + (dir / "bad.yaml").string());
   ASSERT_NE(check.status, 0);
@@ -231,7 +231,7 @@ TEST(View, AStalledClientIsCutOffAndTheRunGoesOn) {
   // the stall timeout however few frames the run makes (under the sanitizers, a handful).
   TemporaryDirectory dir("fovea-view");
   // --view-nice 0: the reader must get frames even where the test shares the machine's cores.
-  Background run(kFovea + " run configs/default.yaml --realtime --cycles 330 --view 0 --view-nice 0", dir, "run");
+  Background run(kFovea + " run configs/paper.yaml --realtime --cycles 330 --view 0 --view-nice 0", dir, "run");
   const unsigned short port = portOf(run);
   fovea::viewtest::StalledClient stalled(port);
   {

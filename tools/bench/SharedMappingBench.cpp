@@ -65,7 +65,7 @@ struct Rig {
     c.providers["ObstacleMap"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.providers["ObstacleList"] = {YAML::Node("ObstacleMapFusion"), {}};
     c.parameters["ObstacleMapFusion"]["layers"] = {names, {}};
-    // As configs/default.yaml: per-cell forgetting, posts apart, regions split by their maxima.
+    // As configs/paper.yaml: per-cell forgetting, posts apart, regions split by their maxima.
     c.parameters["VisionObstacleMapper"]["evidenceLimit"] = {YAML::Node(10.0), {}};
     c.parameters["ObstacleMapFusion"]["separateLayers"] = {YAML::Load("[StaticObstacleLayer]"), {}};
     c.parameters["ObstacleMapFusion"]["coreDepth"] = {YAML::Node(0.08), {}};

@@ -1,7 +1,7 @@
 # Table II experiment (fovea experiment gaze-coverage, docs/gaze.md): the default pipeline on the
 # gaze-coverage scenario, the robot walking a loop 0.8 m inside the field's lines. The experiment
 # swaps HeadMotionRequest between ActiveGazeControl, LookAtBall and ScanPattern.
-extends: ../../default.yaml
+extends: ../../paper.yaml
 scenario: ../../scenarios/gaze-coverage.yaml
 providers:
   WalkRequest: TrajectoryWalker

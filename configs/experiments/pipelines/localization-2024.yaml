@@ -2,7 +2,7 @@
 # docs/localization.md): the default pipeline on configs/scenarios/localization-2024.yaml, the robot
 # walking a figure eight in the direction of travel. The experiment swaps HeadMotionRequest between
 # ActiveGazeControl, LookAtBall and ScanPattern, and the scene.
-extends: ../../default.yaml
+extends: ../../paper.yaml
 scenario: ../../scenarios/localization-2024.yaml
 providers:
   WalkRequest: TrajectoryWalker

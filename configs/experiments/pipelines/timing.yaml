@@ -1,6 +1,6 @@
 # Fig. 6 experiment (fovea experiment timing, docs/gaze.md): the default pipeline in a match
 # situation; the experiment sets RoleProvider to goalie, then striker from --switch seconds.
-extends: ../../default.yaml
+extends: ../../paper.yaml
 scenario: ../../scenarios/timing.yaml
 providers:
   WalkRequest: TrajectoryWalker

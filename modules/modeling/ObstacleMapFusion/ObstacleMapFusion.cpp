@@ -16,7 +16,7 @@
 //
 // Two kinds of neighbours touch in the map and must still be listed apart:
 // - A robot beside a goal post. The layers named in separateLayers (StaticObstacleLayer in
-//   configs/default.yaml) hold objects whose place is known exactly; vision never maps them
+//   configs/paper.yaml) hold objects whose place is known exactly; vision never maps them
 //   (ObstaclePerceptor ends a scanline free at a post's foot), so evidence of another layer that
 //   touches such an object is something else. A cell such a layer claims (knows with
 //   p > obstacleThreshold) only connects with cells that layer claims too, and the rest of the
@@ -67,7 +67,7 @@ struct ObstacleMapFusionParameters {
   int minCells = 1;
   std::vector<std::string> separateLayers;  ///< layers of exactly placed objects, never joined to other evidence
   /// Depth of an occupancy maximum below its peak at which it is an obstacle of its own; 0: no splitting.
-  /// 0.08 in configs/default.yaml, fitted (docs/experiments.md).
+  /// 0.08 in configs/paper.yaml, fitted (docs/experiments.md).
   double coreDepth = 0.0;
 };
 
