@@ -28,3 +28,9 @@ parameters:
   # The robot is placed at its start position, as before a kick-off: localization tracks from
   # there (the paper maps "with known poses", taking the localization's estimate for granted).
   SelfLocator: { startPose: [-1.5, 0.0, 0.0] }
+  # The paper's baseline ("a simple robot centric obstacle model", "sector-based") reports the pole
+  # in all three of Table I's experiments, so its range reached the farthest; B-Human's 2.7 m (the
+  # module's default, an SPL model of 2013) is not the paper's and ends before the 3 m pole. Here
+  # the model covers the field as the grid does: no two points of the paper's 6 x 4 m field lie
+  # farther apart than its diagonal, 7.2 m (docs/experiments.md "Table I").
+  SectorObstacleModel: { maxDistance: 7.2 }
