@@ -1,5 +1,8 @@
 // The robot-centric sector obstacle model, the baseline of the paper's Table I (after B-Human's
-// obstacle models: 6 deg sectors out to 2.7 m, a seen count decremented every 1.2 s).
+// ObstacleWheelProvider of 2013: 6 deg sectors out to 2.7 m, a seen count decremented every 1.2 s).
+// The 2.7 m default is B-Human's, for the planner's sector map; the paper's own baseline is not
+// B-Human's and reported its pole in all three of Table I's experiments, so Table I's pipeline sets
+// maxDistance to cover the field (docs/experiments.md "Table I").
 //
 // Per cycle:
 //  1. Motion: the odometry delta since the last cycle moves every remembered obstacle point into
