@@ -48,7 +48,13 @@ class Harness {
     get<ObstaclePercept>().scanlines = {s};
   }
   void blind() { get<ObstaclePercept>().scanlines.clear(); }
+  /// A cycle at `time` on a new image taken then.
   void step(double time) {
+    get<ObstaclePercept>().time = time;
+    repeat(time);
+  }
+  /// A cycle at `time` on the last image again, as after a dropped frame.
+  void repeat(double time) {
     get<FrameInfo>().time = time;
     pipeline_->runCycle();
   }
@@ -123,6 +129,18 @@ TEST(SectorObstacleModel, SeenCountsAgeEveryAgeingInterval) {
   }
   often.step(3.7);  // third tick: 3 - 3 = 0
   EXPECT_TRUE(often.model().obstacles.empty());
+}
+
+TEST(SectorObstacleModel, ADroppedFramesRepeatedPerceptIsNoSecondView) {
+  Harness h(false);
+  h.see({1.0, 0.0});
+  h.step(0.1);
+  h.repeat(0.133);
+  h.repeat(0.166);
+  ASSERT_EQ(h.model().obstacles.size(), 1u);
+  EXPECT_EQ(h.model().obstacles[0].seenCount, 1);
+  h.step(0.2);
+  EXPECT_EQ(h.model().obstacles[0].seenCount, 2);
 }
 
 TEST(SectorObstacleModel, MovesWithOdometry) {

@@ -10,10 +10,11 @@
 //     nearer one winning where two meet; points beyond maxDistance are dropped.
 //  2. Ageing: at every multiple of ageingInterval seconds of FrameInfo time each seen count drops
 //     by one; a sector at zero is empty.
-//  3. Observation: each ObstaclePercept scanline that ended on an obstacle within maxDistance
-//     votes for the sector of its endpoint's bearing (a foot below the image: the middle of the
-//     segment it can lie on, groundNear .. groundEnd); per sector the nearest endpoint of the cycle
-//     replaces the stored point, at the sector's centre bearing (the model stores a distance per
+//  3. Observation, once per image (a percept no newer than the last is a dropped frame's repeat):
+//     each ObstaclePercept scanline that ended on an obstacle within maxDistance votes for the
+//     sector of its endpoint's bearing (a foot below the image: the middle of the segment it can
+//     lie on, groundNear .. groundEnd); per sector the nearest endpoint of the cycle replaces the
+//     stored point, at the sector's centre bearing (the model stores a distance per
 //     sector, which is where its quantisation error comes from), and the seen count rises by one
 //     up to maxSeenCount. Free scanlines clear nothing: a ray passing beside an obstacle in the
 //     same 6 deg sector would otherwise erase it.
@@ -94,7 +95,12 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
 
     move(model, odometry_->pose);
     age(model, now);
-    observe(model, now);
+    // A dropped frame hands the cycle the previous image again; its scanlines carry that image's
+    // time and voted already (a second vote would count one view as two).
+    if (!lastPerceptTime_ || percept_->time > *lastPerceptTime_) {
+      lastPerceptTime_ = percept_->time;
+      observe(model, now);
+    }
     report(model);
   }
 
@@ -187,6 +193,7 @@ class SectorObstacleModel : public fovea::Module<SectorObstacleModelParameters> 
   std::size_t count_ = 1;
   std::optional<fovea::Pose2> lastOdometry_;
   std::optional<long long> lastTick_;
+  std::optional<double> lastPerceptTime_;  ///< s, image time of the last percept observed
   std::vector<ObstacleSector> moved_;
   std::vector<double> nearest_;
 };
