@@ -157,7 +157,9 @@ TEST(ObstacleAccuracyExperiment, GridBeatsSectorAndJobsDoNotChangeTheResults) {
     // see the 3 m pole's front (2.9 m), not stop short of it. Every point within 2.7 m (B-Human's
     // radius, the module's default) lies at least 0.3 m from the pole's centre; the front at a
     // sector's centre bearing, up to 3 deg beside the pole, lies 0.19 m from it.
-    if (distance == 3.0) EXPECT_LT(e["sector"]["mean"].get<double>(), 0.3) << "the sector model stops short";
+    if (distance == 3.0) {
+      EXPECT_LT(e["sector"]["mean"].get<double>(), 0.3) << "the sector model stops short";
+    }
   }
 }
 
