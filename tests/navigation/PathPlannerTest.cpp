@@ -300,6 +300,28 @@ TEST(PathPlanner, ARobotInAWalkersWayStepsAsideNotAheadAndTakesAFragmentForARobo
   EXPECT_GE(std::abs(path.target.x), strip) << path.target.translation().transpose();
 }
 
+// A standing track the map no longer lists (ObstacleTracker holds one lost near the robot) is an
+// obstacle as wide as a robot where it stood; one the map lists is the map's.
+TEST(PathPlanner, AStandingTrackTheMapNoLongerListsIsPlannedRoundAsARobot) {
+  auto planWith = [](double unseen) {
+    Planner planner;
+    TrackedObstacle held{{0.0, 0.0}, {0.0, 0.0}, 0.03, 5.0, 150};
+    held.unseen = unseen;
+    planner.h.get<TrackedObstacles>().obstacles = {held};
+    planner.h.get<TrackedObstacles>().time = 1.0;
+    return planner.plan(freeMap(), {-1.0, 0.0}, {1.0, 0.0, 0.0}, 1.0);
+  };
+  const Path listed = planWith(0.0);
+  ASSERT_TRUE(listed.valid);
+  EXPECT_EQ(listed.waypoints.size(), 2u);  // straight through: the map has nothing there
+  const Path held = planWith(1.5);
+  ASSERT_TRUE(held.valid);
+  ObstacleMap where = freeMap();
+  addObstacle(where, {0.0, 0.0}, 0.01);
+  // Round it beyond a robot's radius (0.15 m, the test robot's), its own and the clearance.
+  EXPECT_GE(clearanceOf(held, where), 2.0 * kRadius + 0.05 - 0.036);
+}
+
 TEST(PathPlanner, ABudgetTooSmallKeepsTheLastPathWhileItIsFree) {
   // 200 expansions: enough for the straight line over free field (A* walks it cell by cell),
   // far too few once a costly unknown patch lies across it.

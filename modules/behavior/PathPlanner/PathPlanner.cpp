@@ -27,6 +27,9 @@
 // nearest passable cell that is not further along the walker's way (the lane ends at the
 // horizon, the walker does not), rather than standing in it.
 //
+// A standing track the map has stopped listing (held by ObstacleTracker near the robot, where
+// the camera does not see it) is planned round as an obstacle where it stood.
+//
 // A start inside the inflated zone (the robot already too close to an obstacle) starts from the
 // nearest passable cell off every walker's way; a target inside it, or one no path reaches, is replaced by the
 // reachable cell nearest to it, and the Path says so (targetReachable = false).
@@ -234,6 +237,7 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
         stamp(kernel_, column, row, 0.0f);
       }
     }
+    stampHeld();
     // The stationary obstacles' distances alone: a step out of a walker's lane must not cut
     // through an obstacle's zone on its way (offTheWay).
     mapNearest_ = nearest_;
@@ -269,6 +273,22 @@ class PathPlanner : public fovea::Module<PathPlannerParameters> {
       if (c < 0 || r < 0 || c >= geometry.columns() || r >= geometry.rows()) continue;
       float& nearest = nearest_[geometry.index(c, r)];
       nearest = std::min(nearest, k.distance - closer);
+    }
+  }
+
+  // A standing track the map no longer lists (ObstacleTracker holds one lost near the robot while
+  // the map keeps occupied evidence at its place, below the threshold) is an obstacle where it
+  // stood, as wide as a robot: the map's threshold forgets an unobserved obstacle before the
+  // robot has walked past it.
+  void stampHeld() {
+    const fovea::GridGeometry& geometry = grid_.geometry;
+    for (const TrackedObstacle& track : tracks_->obstacles) {
+      if (!(track.unseen > 0.0) || track.velocity.norm() > params.movingSpeed || !track.position.allFinite() ||
+          !geometry.contains(track.position))
+        continue;
+      const double radius = std::clamp(std::max(track.radius, robot_->body.radius), 0.0, kMaxTrackRadius);
+      const fovea::CellIndex c = geometry.cellOf(track.position);
+      stamp(predictionKernel_, c.x(), c.y(), static_cast<float>(radius));
     }
   }
 

@@ -15,7 +15,17 @@
 // A walker the map loses at close range is below the robot's camera, not gone: a track lost
 // within `nearRange` of the robot (RobotPose, from the cycle before) that was moving is kept for
 // `nearTimeout` instead of `timeout`, coasting, so that the planner still keeps out of its way
-// while it passes the robot's feet.
+// while it passes the robot's feet. Likewise a walker's region that stops following it there (the
+// map freezes the cells last seen while its foot is below the image) is unseen, not stopped: near
+// the robot the residual against a moving track's way is left out for up to `nearTimeout`, so the
+// track keeps its velocity (match, seed 2: a walker at 0.1 m/s whose region froze 0.5 m from the
+// robot was tracked as standing within 0.3 s and walked into 1.9 s later). A standing track lost there is kept until
+// the fused ObstacleMap has seen its place free (its cell known, no known cell within its radius above 0.5, the value
+// of no evidence): the planner's threshold forgets an unobserved obstacle when its cells fade below it, some 2.4 s
+// after the last look, and the map forgets it altogether at its reliability timeout, while the robot is still walking
+// past it with the obstacle beside or below the image (look-at-ball, goal scene: the static opponent beside the line-up
+// pose walked into 2.4-3.3 s after it left the list, docs/navigation.md "Contacts at 8ba8357"). Walking on, beyond
+// nearRange, ends the hold as the timeout does for any track.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -26,6 +36,7 @@
 
 #include "fovea/Module.h"
 #include "representations/modeling/ObstacleList.h"
+#include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TrackedObstacles.h"
 
@@ -45,10 +56,15 @@ struct ObstacleTrackerParameters {
 };
 
 class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
+  /// Share of the predicted advance below which a region near the robot counts as left behind
+  /// (assumption: a walker's region that follows it advances about as predicted, a frozen one not
+  /// at all; not varied).
+  static constexpr double kBehindShare = 0.5;
+
  public:
   static void declare(fovea::Declaration& d) {
     d.require(&ObstacleTracker::list_);
-    d.use(&ObstacleTracker::pose_);
+    d.use(&ObstacleTracker::pose_).use(&ObstacleTracker::map_);
     d.provide(&ObstacleTracker::tracked_);
     d.parameter("gate", &Params::gate, "distance beyond the predicted position within which an entry joins a track")
         .withUnit("m")
@@ -90,7 +106,9 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
         const Track& track = tracks_[t];
         const double dt = std::max(0.0, now - track.time);
         const double d = (z - (track.position + dt * track.velocity)).norm();
-        if (d <= params.gate + params.maxSpeed * dt) pairs_.push_back({d, e, t});
+        // The gate grows with the time unseen for at most `timeout`: a track held longer (near
+        // the robot) is where it was predicted, not anywhere a runner could have gone.
+        if (d <= params.gate + params.maxSpeed * std::min(dt, params.timeout)) pairs_.push_back({d, e, t});
       }
     }
     std::sort(pairs_.begin(), pairs_.end(), [](const Pair& a, const Pair& b) {
@@ -99,11 +117,16 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     });
     entryTaken_.assign(list.obstacles.size(), 0);
     trackTaken_.assign(tracks_.size(), 0);
+    const bool located = pose_.provided() && std::isfinite(pose_->x) && std::isfinite(pose_->y);
+    const Eigen::Vector2d robot = located ? Eigen::Vector2d(pose_->x, pose_->y) : Eigen::Vector2d::Zero();
     for (const Pair& p : pairs_) {
       if (entryTaken_[p.entry] || trackTaken_[p.track]) continue;
       entryTaken_[p.entry] = 1;
       trackTaken_[p.track] = 1;
-      correct(tracks_[p.track], list.obstacles[p.entry], now);
+      Track& track = tracks_[p.track];
+      const bool near =
+          located && (track.position + (now - track.time) * track.velocity - robot).norm() <= params.nearRange;
+      correct(track, list.obstacles[p.entry], now, near);
     }
     for (std::size_t e = 0; e < list.obstacles.size(); ++e) {
       if (entryTaken_[e] || !list.obstacles[e].centroid.allFinite()) continue;
@@ -113,16 +136,18 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
       track.start = now;
       track.time = now;
       track.updates = 1;
+      track.keptUp = now;
+      track.upCentroid = track.position;
       tracks_.push_back(track);
     }
-    const bool located = pose_.provided() && std::isfinite(pose_->x) && std::isfinite(pose_->y);
-    const Eigen::Vector2d robot = located ? Eigen::Vector2d(pose_->x, pose_->y) : Eigen::Vector2d::Zero();
     std::erase_if(tracks_, [&](const Track& track) {
       const double lost = now - track.time;
       if (lost <= params.timeout) return false;
-      const bool near = located && track.velocity.norm() > params.movingSpeed &&
-                        (track.position + lost * track.velocity - robot).norm() <= params.nearRange;
-      return !near || lost > params.nearTimeout;
+      const bool moving = track.velocity.norm() > params.movingSpeed;
+      const Eigen::Vector2d at = track.position + lost * track.velocity;
+      const bool near = located && (at - robot).norm() <= params.nearRange;
+      if (!near) return true;
+      return moving ? lost > params.nearTimeout : !heldByMap(at, track.radius);
     });
 
     out.time = now;
@@ -131,7 +156,8 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
       // A track the map lost lately (a walker beside the robot, below the camera's view, leaves
       // no region) coasts along its velocity until the timeout.
       const Eigen::Vector2d position = track.position + (now - track.time) * track.velocity;
-      out.obstacles.push_back({position, track.velocity, track.radius, now - track.start, track.updates});
+      out.obstacles.push_back(
+          {position, track.velocity, track.radius, now - track.start, track.updates, now - track.time});
     }
   }
 
@@ -140,8 +166,10 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     double radius = 0.0;
-    double start = 0.0;  ///< s, first list
-    double time = 0.0;   ///< s, last update
+    double start = 0.0;   ///< s, first list
+    double time = 0.0;    ///< s, last update
+    double keptUp = 0.0;  ///< s, last update whose region kept up with the track (see correct)
+    Eigen::Vector2d upCentroid = Eigen::Vector2d::Zero();  ///< m, that update's entry
     int updates = 0;
   };
   struct Pair {
@@ -150,17 +178,53 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     std::size_t track;
   };
 
+  // True while the fused map has not seen the place free: unless the cell of `at` is known and no
+  // known cell within `radius` of it holds occupied evidence (p above 0.5). Without a map, false.
+  bool heldByMap(const Eigen::Vector2d& at, double radius) const {
+    if (!map_.provided() || !at.allFinite()) return false;
+    const ObstacleMap& map = *map_;
+    const fovea::GridGeometry& g = map.geometry;
+    if (g.cellCount() == 0 || map.probability.size() != g.cellCount() || map.known.size() != g.cellCount())
+      return false;
+    const fovea::CellIndex centre = g.cellOf(at);
+    if (!g.contains(centre) || !map.known[g.index(centre)]) return true;
+    const int reach = static_cast<int>(std::ceil(radius / g.cellSize()));
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const fovea::CellIndex c(centre.x() + dx, centre.y() + dy);
+        if (!g.contains(c) || std::hypot(dx, dy) * g.cellSize() > radius) continue;
+        const std::size_t i = g.index(c);
+        if (map.known[i] && map.probability[i] > 0.5f) return true;
+      }
+    }
+    return false;
+  }
+
   static double radiusOf(const Obstacle& o) { return 0.5 * (o.max - o.min).maxCoeff(); }
 
-  void correct(Track& track, const Obstacle& entry, double now) {
+  void correct(Track& track, const Obstacle& entry, double now, bool near) {
     const double dt = now - track.time;
     const Eigen::Vector2d predicted = track.position + dt * track.velocity;
-    const Eigen::Vector2d residual = entry.centroid - predicted;
+    Eigen::Vector2d residual = entry.centroid - predicted;
+    // Near the robot a moving track's region that has advanced along the way by less than half
+    // of what the track predicted since it last kept up is the map no longer seeing the walker's
+    // front (its foot below the image), not the walker stopping: the part of the residual against
+    // the way is left out, for at most nearTimeout.
+    const double speed = track.velocity.norm();
+    const bool behind =
+        near && speed > params.movingSpeed &&
+        (entry.centroid - track.upCentroid).dot(track.velocity) / speed < kBehindShare * speed * (now - track.keptUp);
+    if (!behind) {
+      track.keptUp = now;
+      track.upCentroid = entry.centroid;
+    } else if (now - track.keptUp <= params.nearTimeout) {
+      residual -= std::min(0.0, residual.dot(track.velocity) / speed) * track.velocity / speed;
+    }
     track.position = predicted + params.positionGain * residual;
     if (dt > 0.0) {
       track.velocity += (params.velocityGain / dt) * residual;
-      const double speed = track.velocity.norm();
-      if (speed > params.maxSpeed) track.velocity *= params.maxSpeed / speed;
+      const double bounded = track.velocity.norm();
+      if (bounded > params.maxSpeed) track.velocity *= params.maxSpeed / bounded;
     }
     track.radius = radiusOf(entry);
     track.time = now;
@@ -169,6 +233,7 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
 
   fovea::In<ObstacleList> list_;
   fovea::In<RobotPose> pose_;
+  fovea::In<ObstacleMap> map_;
   fovea::Out<TrackedObstacles> tracked_;
   std::vector<Track> tracks_;
   std::vector<Pair> pairs_;
