@@ -8,6 +8,7 @@
 #include "fovea/testing/Harness.h"
 #include "representations/behavior/NavigationTarget.h"
 #include "representations/behavior/Path.h"
+#include "representations/modeling/ObstacleList.h"
 #include "representations/modeling/ObstacleMap.h"
 #include "representations/modeling/RobotPose.h"
 #include "representations/modeling/TrackedObstacles.h"
@@ -259,6 +260,68 @@ TEST(Navigation, ARobotYieldsToAWalkerOnACollisionCourseAndReturns) {
   EXPECT_GT(closestApproach(course, 3.0, end), 0.24);  // the two radii
   EXPECT_LT((end.translation() - course.target.translation()).norm(), 0.05);
   EXPECT_LT(closestApproach(course, 0.0, end), 0.24);
+}
+
+// The match's contacts at 8ba8357 (docs/navigation.md "Contacts at 8ba8357"), closed round the
+// planner, the follower and ObstacleTracker: a walker at 0.15 m/s walks straight through the
+// place where the robot stands at its target. The test plays the mapper as the fused grid
+// behaved: the walker's region (0.12 m) follows it until it is 0.5 m from the robot, then stays
+// where it was (its foot below the image) until the walker is 0.6 m past. With the tracker's
+// near rules the track keeps its velocity, the robot steps out of the lane and is not touched;
+// with `nearTimeout: 0` (the rules off) the track stands on the stopped region and the walker
+// walks into the robot.
+TEST(Navigation, AWalkerWhoseRegionStopsNearTheRobotIsStillGivenWay) {
+  auto closest = [](double nearTimeout) {
+    Platform platform = Platform().clock(&FrameInfo::time);
+    platform.provide<ObstacleMap>().provide<ObstacleList>().provide<RobotPose>().provide<NavigationTarget>();
+    platform.provide<RobotDescription>();
+    fovea::PipelineConfig config = fovea::testing::makeConfig(
+        {{"Path", "PathPlanner"}, {"WalkRequest", "PathFollower"}, {"TrackedObstacles", "ObstacleTracker"}});
+    config.parameters["ObstacleTracker"]["nearTimeout"] = {YAML::Node(nearTimeout), {}};
+    PipelineHarness h(config, platform);
+    RobotDescription& robot = h.get<RobotDescription>();
+    robot.body.radius = 0.12;
+    robot.walk = walkLimits();
+    const fovea::Pose2 target(0.0, 0.0, 0.0);
+    h.get<NavigationTarget>() = {true, target};
+    ObstacleMap free;
+    free.geometry = fovea::GridGeometry({-5.5, -4.0}, 0.05, 220, 160);
+    free.probability.assign(free.geometry.cellCount(), 0.1f);
+    free.known.assign(free.geometry.cellCount(), 1);
+    fovea::Pose2 pose = target;
+    const double dt = 0.033;
+    double nearest = INFINITY;
+    Eigen::Vector2d region(0.0, -1.5);
+    for (int cycle = 0; cycle < 600; ++cycle) {
+      const double t = cycle * dt;
+      const Eigen::Vector2d walker(0.0, -1.5 + 0.15 * t);
+      const double fromRobot = (walker - pose.translation()).norm();
+      if (fromRobot > 0.5 && !(walker.y() > pose.y && fromRobot < 0.6)) region = walker;
+      ObstacleMap& map = h.get<ObstacleMap>();
+      map = free;
+      for (std::size_t i = 0; i < map.probability.size(); ++i)
+        if ((map.geometry.centreOf(map.geometry.cellAt(i)) - region).norm() <= 0.12) map.probability[i] = 0.95f;
+      Obstacle o;
+      o.centroid = region;
+      o.min = region - Eigen::Vector2d(0.12, 0.12);
+      o.max = region + Eigen::Vector2d(0.12, 0.12);
+      o.cellCount = 20;
+      o.maxProbability = 0.95;
+      h.get<ObstacleList>() = {{o}, t};
+      RobotPose& estimate = h.get<RobotPose>();
+      estimate.x = pose.x;
+      estimate.y = pose.y;
+      estimate.theta = pose.theta;
+      h.cycle(t);
+      const WalkRequest& walk = h.get<WalkRequest>();
+      if (walk.mode != WalkRequest::Mode::stand)
+        pose = pose * fovea::Pose2(walk.vx * dt, walk.vy * dt, walk.vtheta * dt);
+      nearest = std::min(nearest, (pose.translation() - walker).norm());
+    }
+    return nearest;
+  };
+  EXPECT_GT(closest(2.0), 0.24);  // the two radii
+  EXPECT_LT(closest(0.0), 0.24);
 }
 
 }  // namespace
