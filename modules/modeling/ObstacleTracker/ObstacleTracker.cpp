@@ -17,7 +17,7 @@
 // `nearTimeout` instead of `timeout`, coasting, so that the planner still keeps out of its way
 // while it passes the robot's feet. Likewise a walker's region that stops following it there (the
 // map freezes the cells last seen while its foot is below the image) is unseen, not stopped: near
-// the robot the residual against a moving track's way is left out for up to `nearTimeout`, so the
+// the robot a moving track whose region falls behind it coasts for up to `nearTimeout`, so the
 // track keeps its velocity (match, seed 2: a walker at 0.1 m/s whose region froze 0.5 m from the
 // robot was tracked as standing within 0.3 s and walked into 1.9 s later). A standing track lost there is kept until
 // the fused ObstacleMap has seen its place free (its cell known, no known cell within its radius above 0.5, the value
@@ -205,11 +205,11 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
   void correct(Track& track, const Obstacle& entry, double now, bool near) {
     const double dt = now - track.time;
     const Eigen::Vector2d predicted = track.position + dt * track.velocity;
-    Eigen::Vector2d residual = entry.centroid - predicted;
+    const Eigen::Vector2d residual = entry.centroid - predicted;
     // Near the robot a moving track's region that has advanced along the way by less than half
     // of what the track predicted since it last kept up is the map no longer seeing the walker's
-    // front (its foot below the image), not the walker stopping: the part of the residual against
-    // the way is left out, for at most nearTimeout.
+    // front (its foot below the image), not the walker stopping: the track coasts as if lost, for
+    // at most nearTimeout, instead of being pulled back to the region.
     const double speed = track.velocity.norm();
     const bool behind =
         near && speed > params.movingSpeed &&
@@ -217,14 +217,16 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     if (!behind) {
       track.keptUp = now;
       track.upCentroid = entry.centroid;
-    } else if (now - track.keptUp <= params.nearTimeout) {
-      residual -= std::min(0.0, residual.dot(track.velocity) / speed) * track.velocity / speed;
     }
-    track.position = predicted + params.positionGain * residual;
-    if (dt > 0.0) {
-      track.velocity += (params.velocityGain / dt) * residual;
-      const double bounded = track.velocity.norm();
-      if (bounded > params.maxSpeed) track.velocity *= params.maxSpeed / bounded;
+    if (behind && now - track.keptUp <= params.nearTimeout) {
+      track.position = predicted;
+    } else {
+      track.position = predicted + params.positionGain * residual;
+      if (dt > 0.0) {
+        track.velocity += (params.velocityGain / dt) * residual;
+        const double bounded = track.velocity.norm();
+        if (bounded > params.maxSpeed) track.velocity *= params.maxSpeed / bounded;
+      }
     }
     track.radius = radiusOf(entry);
     track.time = now;
