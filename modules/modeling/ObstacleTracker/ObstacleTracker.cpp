@@ -134,6 +134,7 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
       track.position = list.obstacles[e].centroid;
       track.radius = radiusOf(list.obstacles[e]);
       track.start = now;
+      track.origin = track.position;
       track.time = now;
       track.updates = 1;
       track.keptUp = now;
@@ -143,21 +144,23 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     std::erase_if(tracks_, [&](const Track& track) {
       const double lost = now - track.time;
       if (lost <= params.timeout) return false;
-      const bool moving = track.velocity.norm() > params.movingSpeed;
-      const Eigen::Vector2d at = track.position + lost * track.velocity;
-      const bool near = located && (at - robot).norm() <= params.nearRange;
-      if (!near) return true;
-      return moving ? lost > params.nearTimeout : !heldByMap(at, track.radius);
+      const bool walking = walked(track) && track.velocity.norm() > params.movingSpeed;
+      const Eigen::Vector2d at = walking ? Eigen::Vector2d(track.position + lost * track.velocity) : track.position;
+      if (!located || (at - robot).norm() > params.nearRange) return true;
+      return walking ? lost > params.nearTimeout : !heldByMap(at, track.radius);
     });
 
     out.time = now;
     out.obstacles.clear();
     for (const Track& track : tracks_) {
       // A track the map lost lately (a walker beside the robot, below the camera's view, leaves
-      // no region) coasts along its velocity until the timeout.
-      const Eigen::Vector2d position = track.position + (now - track.time) * track.velocity;
-      out.obstacles.push_back(
-          {position, track.velocity, track.radius, now - track.start, track.updates, now - track.time});
+      // no region) coasts along its velocity until the timeout; one held beyond it that has not
+      // walked stands where it was last seen.
+      const double lost = now - track.time;
+      const bool held = lost > params.timeout && !(walked(track) && track.velocity.norm() > params.movingSpeed);
+      const Eigen::Vector2d position = held ? track.position : Eigen::Vector2d(track.position + lost * track.velocity);
+      const Eigen::Vector2d velocity = held ? Eigen::Vector2d::Zero() : track.velocity;
+      out.obstacles.push_back({position, velocity, track.radius, now - track.start, track.updates, lost});
     }
   }
 
@@ -166,8 +169,9 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     double radius = 0.0;
-    double start = 0.0;   ///< s, first list
-    double time = 0.0;    ///< s, last update
+    double start = 0.0;                                ///< s, first list
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< m, where the first list had it
+    double time = 0.0;                                 ///< s, last update
     double keptUp = 0.0;  ///< s, last update whose region kept up with the track (see correct)
     Eigen::Vector2d upCentroid = Eigen::Vector2d::Zero();  ///< m, that update's entry
     int updates = 0;
@@ -199,6 +203,10 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     }
     return false;
   }
+
+  // A track that has gone at least the gate's width from where it began is a walker; a standing
+  // obstacle's centroid jitters, and its velocity with it, but it stays put.
+  bool walked(const Track& track) const { return (track.position - track.origin).norm() >= params.gate; }
 
   static double radiusOf(const Obstacle& o) { return 0.5 * (o.max - o.min).maxCoeff(); }
 
