@@ -220,7 +220,7 @@ class ObstacleTracker : public fovea::Module<ObstacleTrackerParameters> {
     // at most nearTimeout, instead of being pulled back to the region.
     const double speed = track.velocity.norm();
     const bool behind =
-        near && speed > params.movingSpeed &&
+        near && speed > params.movingSpeed && walked(track) &&
         (entry.centroid - track.upCentroid).dot(track.velocity) / speed < kBehindShare * speed * (now - track.keptUp);
     if (!behind) {
       track.keptUp = now;
