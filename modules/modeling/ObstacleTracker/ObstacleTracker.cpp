@@ -12,20 +12,26 @@
 // fades moves its centroid at a fraction of the walker's speed, so the velocity is an underestimate in the right
 // direction, never a guess at a hidden robot.
 //
-// A walker the map loses at close range is below the robot's camera, not gone: a track lost
-// within `nearRange` of the robot (RobotPose, from the cycle before) that was moving is kept for
-// `nearTimeout` instead of `timeout`, coasting, so that the planner still keeps out of its way
-// while it passes the robot's feet. Likewise a walker's region that stops following it there (the
-// map freezes the cells last seen while its foot is below the image) is unseen, not stopped: near
-// the robot a moving track whose region falls behind it coasts for up to `nearTimeout`, so the
-// track keeps its velocity (match, seed 2: a walker at 0.1 m/s whose region froze 0.5 m from the
-// robot was tracked as standing within 0.3 s and walked into 1.9 s later). A standing track lost there is kept until
-// the fused ObstacleMap has seen its place free (its cell known, no known cell within its radius above 0.5, the value
-// of no evidence): the planner's threshold forgets an unobserved obstacle when its cells fade below it, some 2.4 s
-// after the last look, and the map forgets it altogether at its reliability timeout, while the robot is still walking
-// past it with the obstacle beside or below the image (look-at-ball, goal scene: the static opponent beside the line-up
-// pose walked into 2.4-3.3 s after it left the list, docs/navigation.md "Contacts at 8ba8357"). Walking on, beyond
-// nearRange, ends the hold as the timeout does for any track.
+// A walker is a track that has gone at least `gate` from where it began: a standing obstacle's
+// centroid jitters, and its velocity with it (and moves round its body as the robot walks past
+// and sees other sides of it), but it stays put. A walker the map loses at close range is below
+// the robot's camera, not gone: a walker's track lost within `nearRange` of the robot (RobotPose,
+// from the cycle before) that was moving is kept for `nearTimeout` instead of `timeout`,
+// coasting, so that the planner still keeps out of its way while it passes the robot's feet.
+// Likewise a walker's region that stops following it there (the map keeps the cells last seen
+// while its foot is below the image) is unseen, not stopped: a walker's track whose region falls
+// behind it near the robot coasts for up to `nearTimeout` and keeps its velocity (match, seed 2:
+// a walker at 0.1 m/s whose region froze 0.5 m from the robot was tracked as standing within
+// 0.3 s and walked into 1.9 s later).
+//
+// Any other track lost near the robot is held where it was last seen until the fused
+// ObstacleMap has seen its place free (its cell known, no known cell within its radius above
+// 0.5, the value of no evidence): the planner's threshold forgets an unobserved obstacle when its
+// cells fade below it, some 2.4 s after the last look, and the map forgets it altogether at its
+// reliability timeout, while the robot is still walking past it with the obstacle beside or
+// below the image (look-at-ball, goal scene: the static opponent beside the line-up pose walked
+// into 2.4-3.3 s after it left the list, docs/navigation.md "Contacts at 8ba8357"). Walking on,
+// beyond nearRange, ends the hold as the timeout does for any track.
 
 #include <Eigen/Core>
 #include <algorithm>
