@@ -171,7 +171,9 @@ TEST(ObstacleTracker, AStandingObstacleLostNearTheRobotIsHeldUntilTheMapSeesItsP
     h.get<ObstacleList>() = {{}, 2.0 + lost};
     h.cycle();
     const TrackedObstacles& out = h.get<TrackedObstacles>();
-    if (out.obstacles.size() == 1) EXPECT_NEAR(out.obstacles[0].unseen, lost, 1e-9);
+    if (out.obstacles.size() == 1) {
+      EXPECT_NEAR(out.obstacles[0].unseen, lost, 1e-9);
+    }
     return out.obstacles.size();
   };
   EXPECT_EQ(heldAfter({0.0, 0.0}, 3.0, unseen), 1u);
