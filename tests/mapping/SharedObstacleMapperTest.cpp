@@ -131,7 +131,9 @@ TEST(SharedObstacleMapper, LeavesOutTheReceiverTheTeammatesAndPenalisedSenders) 
   for (std::size_t i = 0; i < h.layer().cells.size(); ++i) ASSERT_FALSE(h.layer().observed(i));
 }
 
-TEST(SharedObstacleMapper, TheOwnCameraDecidesWhereItHasEvidence) {
+// The newer view decides: floor the own camera saw after the message vetoes the report; floor
+// seen before it (a glimpse past a wall, then the view blocked) does not.
+TEST(SharedObstacleMapper, TheNewerViewDecides) {
   Harness h(
       Providers{{"VisionObstacleLayer", "VisionObstacleMapper"}, {"SharedObstacleLayer", "SharedObstacleMapper"}});
   h.pose().x = 0.0;
@@ -150,29 +152,15 @@ TEST(SharedObstacleMapper, TheOwnCameraDecidesWhereItHasEvidence) {
   EXPECT_TRUE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.025, 0.025, 5.033));
   EXPECT_FALSE(knownAt(h.layer(), 1.025, 0.025, 5.033));
   EXPECT_GT(at(h.layer(), 1.025, 1.525, 5.033), 0.98);
-}
-
-// The newer view decides: floor the own camera saw before the message came (a glimpse over a
-// shoulder, then the view blocked) does not veto the report; floor seen after it does.
-TEST(SharedObstacleMapper, AnOlderViewOfTheFloorDoesNotVetoANewerReport) {
-  Harness h(
-      Providers{{"VisionObstacleLayer", "VisionObstacleMapper"}, {"SharedObstacleLayer", "SharedObstacleMapper"}});
-  h.pose().x = 0.0;
-  h.pose().y = 0.0;
-  ObstacleScanline free;
-  free.groundStart = {0.2, 0.025};
-  free.groundEnd = {2.0, 0.025};
-  h.get<ObstaclePercept>().scanlines = {free};
-  h.get<ObstaclePercept>().time = 3.0;
-  h.cycle(3.0);  // the floor along y = 0.025 m, seen at 3 s
+  // A message of 6 s: the floor seen until 5.033 s, still known, is older than the report.
   h.get<ObstaclePercept>().scanlines.clear();
-  h.mates() = {sender(4.0, {report(1.025, 0.025)})};  // a message of 4 s: something stands there now
-  for (const double t : {4.0, 4.033}) {
+  h.mates() = {sender(6.0, {report(1.025, 0.025)})};
+  for (const double t : {6.0, 6.033}) {
     h.get<ObstaclePercept>().time = t;
     h.cycle(t);
   }
-  ASSERT_TRUE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.025, 0.025, 4.033));
-  EXPECT_GT(at(h.layer(), 1.025, 0.025, 4.033), 0.98);
+  ASSERT_TRUE(knownAt(h.get<OccupancyLayer>("VisionObstacleLayer"), 1.025, 0.025, 6.033));
+  EXPECT_GT(at(h.layer(), 1.025, 0.025, 6.033), 0.98);
 }
 
 // A teammate's report of an obstacle the robot maps already is the same obstacle seen from
