@@ -42,15 +42,25 @@ Path straightPath(const Eigen::Vector2d& from, const fovea::Pose2& to) {
   return p;
 }
 
+/// Marks the cells of `map` within `radius` of `centre` as obstacle (p 0.95).
+void markDisc(ObstacleMap& map, const Eigen::Vector2d& centre, double radius) {
+  for (std::size_t i = 0; i < map.probability.size(); ++i)
+    if ((map.geometry.centreOf(map.geometry.cellAt(i)) - centre).norm() <= radius) map.probability[i] = 0.95f;
+}
+
+/// The robot's estimate is the true pose.
+void setEstimate(RobotPose& estimate, const fovea::Pose2& pose) {
+  estimate.x = pose.x;
+  estimate.y = pose.y;
+  estimate.theta = pose.theta;
+}
+
 struct Follower {
   ModuleHarness h{"PathFollower"};
   Follower() { h.get<RobotDescription>().walk = walkLimits(); }
   const WalkRequest& follow(const Path& path, const fovea::Pose2& robot) {
     h.get<Path>() = path;
-    RobotPose& pose = h.get<RobotPose>();
-    pose.x = robot.x;
-    pose.y = robot.y;
-    pose.theta = robot.theta;
+    setEstimate(h.get<RobotPose>(), robot);
     h.cycle();
     return h.get<WalkRequest>();
   }
@@ -147,11 +157,7 @@ TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
   map.probability.assign(map.geometry.cellCount(), 0.1f);
   map.known.assign(map.geometry.cellCount(), 1);
   const std::vector<Eigen::Vector2d> obstacles = {{0.0, 0.0}, {0.6, 0.5}, {-0.5, -0.4}};
-  for (std::size_t i = 0; i < map.probability.size(); ++i) {
-    for (const Eigen::Vector2d& o : obstacles) {
-      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - o).norm() <= 0.15) map.probability[i] = 0.95f;
-    }
-  }
+  for (const Eigen::Vector2d& o : obstacles) markDisc(map, o, 0.15);
   h.get<ObstacleMap>() = map;
   const fovea::Pose2 target(2.0, 0.3, -M_PI / 2);
   h.get<NavigationTarget>() = {true, target};
@@ -160,10 +166,7 @@ TEST(Navigation, PlannerAndFollowerReachTheTargetRoundObstaclesLinedUp) {
   double nearest = INFINITY;
   int cycles = 0;
   for (; cycles < 1200; ++cycles) {
-    RobotPose& estimate = h.get<RobotPose>();
-    estimate.x = pose.x;
-    estimate.y = pose.y;
-    estimate.theta = pose.theta;
+    setEstimate(h.get<RobotPose>(), pose);
     h.cycle(cycles * dt);
     const WalkRequest& walk = h.get<WalkRequest>();
     if (walk.mode == WalkRequest::Mode::stand) break;
@@ -218,13 +221,9 @@ double closestApproach(const WalkerRun& run, double horizon, fovea::Pose2& end) 
     const Eigen::Vector2d walker = run.walkerStart + t * run.walkerVelocity;
     ObstacleMap& map = h.get<ObstacleMap>();
     map = free;
-    for (std::size_t i = 0; i < map.probability.size(); ++i)
-      if ((map.geometry.centreOf(map.geometry.cellAt(i)) - walker).norm() <= run.mapped) map.probability[i] = 0.95f;
+    markDisc(map, walker, run.mapped);
     h.get<TrackedObstacles>() = {{{walker, run.walkerVelocity, run.mapped, t, cycle + 1}}, t};
-    RobotPose& estimate = h.get<RobotPose>();
-    estimate.x = pose.x;
-    estimate.y = pose.y;
-    estimate.theta = pose.theta;
+    setEstimate(h.get<RobotPose>(), pose);
     h.cycle(t);
     const WalkRequest& walk = h.get<WalkRequest>();
     if (walk.mode == WalkRequest::Mode::stand) {
@@ -299,8 +298,7 @@ TEST(Navigation, AWalkerWhoseRegionStopsNearTheRobotIsStillGivenWay) {
       if (fromRobot > 0.5 && !(walker.y() > pose.y && fromRobot < 0.6)) region = walker;
       ObstacleMap& map = h.get<ObstacleMap>();
       map = free;
-      for (std::size_t i = 0; i < map.probability.size(); ++i)
-        if ((map.geometry.centreOf(map.geometry.cellAt(i)) - region).norm() <= 0.12) map.probability[i] = 0.95f;
+      markDisc(map, region, 0.12);
       Obstacle o;
       o.centroid = region;
       o.min = region - Eigen::Vector2d(0.12, 0.12);
@@ -308,10 +306,7 @@ TEST(Navigation, AWalkerWhoseRegionStopsNearTheRobotIsStillGivenWay) {
       o.cellCount = 20;
       o.maxProbability = 0.95;
       h.get<ObstacleList>() = {{o}, t};
-      RobotPose& estimate = h.get<RobotPose>();
-      estimate.x = pose.x;
-      estimate.y = pose.y;
-      estimate.theta = pose.theta;
+      setEstimate(h.get<RobotPose>(), pose);
       h.cycle(t);
       const WalkRequest& walk = h.get<WalkRequest>();
       if (walk.mode != WalkRequest::Mode::stand)
