@@ -18,7 +18,7 @@
 //  - a report whose mean cell VisionObstacleLayer (if provided) observed at or after the message
 //    was received: the newer view decides, and the own camera's is newer (an obstacle the
 //    teammate saw there has left, or was never there). Older own evidence does not veto a report:
-//    a glimpse of the floor over a shoulder 3 s ago says nothing of what stands there now. The
+//    a glimpse of the floor past a wall of robots 3 s ago says nothing of what stands there now. The
 //    vision layer is USED, not required (a pipeline without vision still maps reports), so it
 //    may be last cycle's.
 //  - a report whose footprint holds a cell that VisionObstacleLayer or StaticObstacleLayer (each if
